@@ -1,0 +1,46 @@
+// The renderer interface every method implements, and the frame it returns.
+#pragma once
+
+#include <volfuse/camera.hpp>
+#include <volfuse/image.hpp>
+#include <volfuse/scene.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace volfuse {
+
+struct RenderStats {
+    double gpu_ms = 0.0;        // GPU time of the frame from timer queries (0 for CPU renderers)
+    double wall_ms = 0.0;       // wall-clock time of render(), including the read-back
+    std::uint64_t rays = 0;     // rays (pixels) that were marched
+    std::uint64_t samples = 0;  // volume sample positions evaluated
+    std::uint64_t programs_compiled = 0; // shader variants compiled for this frame (GL)
+};
+
+struct Frame {
+    Image image;        // the final picture, background composited under
+    RenderStats stats;
+};
+
+class Renderer {
+public:
+    virtual ~Renderer() = default;
+    virtual std::string_view name() const = 0;
+    // Takes the scene's data (uploads textures, builds acceleration structures). The scene
+    // must stay alive while the renderer uses it. May be called again with another scene.
+    virtual void set_scene(const Scene& scene) = 0;
+    // Renders the scene set last through `camera` at the scene's image size.
+    virtual Frame render(const Camera& camera) = 0;
+};
+
+// Renderer names the CLI accepts.
+std::vector<std::string> renderer_names();
+// Makes a renderer by name; throws InputError for an unknown name and GlError when a GL renderer
+// cannot get an OpenGL 4.5 context.
+std::unique_ptr<Renderer> make_renderer(std::string_view name);
+
+} // namespace volfuse

@@ -1,0 +1,1 @@
+# Owned by the gl work; lists only files that exist.

@@ -1,0 +1,1 @@
+# Owned by the io work; lists only files that exist.

@@ -1,0 +1,1 @@
+# Owned by the reference work; lists only files that exist.

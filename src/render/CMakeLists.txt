@@ -1,0 +1,1 @@
+# Owned by the render work; lists only files that exist.

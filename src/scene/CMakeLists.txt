@@ -1,0 +1,1 @@
+# Owned by the scene work; lists only files that exist.

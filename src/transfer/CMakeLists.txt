@@ -1,0 +1,1 @@
+# Owned by the transfer work; lists only files that exist.
