@@ -33,7 +33,6 @@ find_package(ZLIB REQUIRED)
 find_package(GDCM REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
-pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 
 include(cmake/EmbedShaders.cmake)
 

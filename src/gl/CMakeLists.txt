@@ -1,1 +1,11 @@
-# Owned by the gl work; lists only files that exist.
+# Thin layer over OpenGL 4.5 and EGL: context, shader sources and variants, objects, timers.
+# Knows no scene and no renderer.
+add_library(volfuse_gl STATIC context.cpp shader_source.cpp program.cpp)
+target_include_directories(volfuse_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(volfuse_gl PUBLIC volfuse_core PkgConfig::EPOXY)
+volfuse_embed_shaders(volfuse_gl ${PROJECT_SOURCE_DIR}/shaders
+    common/fullscreen.vert
+    common/shading.glsl
+    raycast/raycast.frag
+    raycast/ray_bounds.vert
+    raycast/ray_bounds.frag)

@@ -1,0 +1,131 @@
+// Single-pass raycaster for NUM_VOLUMES overlapping volumes (DESIGN.md §1 optical model).
+//
+// Every ray is sampled on the one global grid t = (k + 0.5) * u_step, t measured from the
+// eye (perspective) or the eye plane (orthographic). Sample k stands for the step
+// [k, k+1) * u_step; each volume's extinction is weighted by the share of that step inside
+// its box, so box boundaries need no per-sample test. Extinctions add and emission is
+// extinction-weighted: the sample's premultiplied colour is
+// (1 - exp(-S d)) / S * sum(sigma_i rgb_i), its alpha 1 - exp(-S d), S = sum sigma_i.
+//
+// Defines: NUM_VOLUMES (1..31), SHADED_MASK (bit i: volume i is shaded), PERSPECTIVE,
+// EARLY_TERMINATION.
+#include "common/shading.glsl"
+
+layout(location = 0) out vec4 o_color;
+
+layout(binding = 0) uniform sampler2D u_tf;          // row i: volume i's (rgb, sigma) table
+layout(binding = 1) uniform sampler2D u_bound_min;   // first occupied t per pixel (R32F)
+layout(binding = 2) uniform sampler2D u_bound_max;   // last occupied t per pixel (R32F)
+layout(binding = 3) uniform sampler3D u_volume[NUM_VOLUMES];
+
+uniform vec2 u_image_size;
+uniform vec3 u_eye;
+uniform vec3 u_right;     // scaled by the half-width of the image plane at distance 1 (or
+uniform vec3 u_up;        // at the eye plane for orthographic), so ndc maps straight to rays
+uniform vec3 u_forward;
+uniform float u_step;
+uniform bool u_trim_start; // false when the eye is inside the occupied region's bounds
+uniform vec4 u_background;
+
+uniform mat4 u_tex_from_world[NUM_VOLUMES];
+uniform vec2 u_value_map[NUM_VOLUMES];   // s = clamp(texel * x + y, 0, 1)
+uniform float u_tf_row[NUM_VOLUMES];     // texture coordinate of the volume's TF row
+uniform mat3 u_normal_from_index[NUM_VOLUMES]; // world gradient from index-space differences
+uniform vec3 u_texel[NUM_VOLUMES];       // one voxel in texture coordinates
+uniform vec4 u_shading[NUM_VOLUMES];     // ambient, diffuse, specular, shininess
+
+layout(std430, binding = 0) buffer Stats {
+    uint samples;
+    uint rays;
+};
+
+const float kTfScale = float(TF_SIZE - 1) / float(TF_SIZE);
+const float kTfOffset = 0.5 / float(TF_SIZE);
+
+float classify_s(int i, vec3 p) {
+    return clamp(texture(u_volume[i], p).r * u_value_map[i].x + u_value_map[i].y, 0.0, 1.0);
+}
+
+void main() {
+    const ivec2 pixel = ivec2(gl_FragCoord.xy);
+    const vec2 ndc = gl_FragCoord.xy / u_image_size * 2.0 - 1.0;
+#if PERSPECTIVE
+    const vec3 origin = u_eye;
+    const vec3 dir = normalize(u_forward + ndc.x * u_right + ndc.y * u_up);
+#else
+    const vec3 origin = u_eye + ndc.x * u_right + ndc.y * u_up;
+    const vec3 dir = u_forward;
+#endif
+
+    // Per volume: the ray in texture space and its parameter interval inside the box.
+    vec3 o[NUM_VOLUMES];
+    vec3 d[NUM_VOLUMES];
+    float t_in[NUM_VOLUMES];
+    float t_out[NUM_VOLUMES];
+    float t0 = 1e30, t1 = -1e30;
+    for (int i = 0; i < NUM_VOLUMES; ++i) {
+        o[i] = (u_tex_from_world[i] * vec4(origin, 1.0)).xyz;
+        d[i] = (u_tex_from_world[i] * vec4(dir, 0.0)).xyz;
+        vec3 safe = mix(d[i], vec3(1e-20), equal(d[i], vec3(0.0)));
+        vec3 inv = 1.0 / safe;
+        vec3 ta = -o[i] * inv, tb = (1.0 - o[i]) * inv;
+        vec3 tn = min(ta, tb), tf = max(ta, tb);
+        t_in[i] = max(max(max(tn.x, tn.y), tn.z), 0.0);
+        t_out[i] = min(min(tf.x, tf.y), tf.z);
+        if (t_out[i] > t_in[i]) {
+            t0 = min(t0, t_in[i]);
+            t1 = max(t1, t_out[i]);
+        }
+    }
+    // Trim to the occupied bricks; half a step of margin because a step whose centre lies
+    // just outside a box still samples the box's (clamped) edge.
+    const float b_min = texelFetch(u_bound_min, pixel, 0).r;
+    const float b_max = texelFetch(u_bound_max, pixel, 0).r;
+    if (u_trim_start)
+        t0 = max(t0, b_min - 0.5 * u_step);
+    t1 = min(t1, b_max + 0.5 * u_step);
+
+    vec4 acc = vec4(0.0);
+    if (t1 > t0) {
+        const int k0 = int(floor(t0 / u_step));
+        const int k1 = int(ceil(t1 / u_step));
+        const float inv_step = 1.0 / u_step;
+        const vec3 view_dir = -dir;
+        int k = k0;
+        for (; k < k1; ++k) {
+            const float t = (float(k) + 0.5) * u_step;
+            float sum_sigma = 0.0;
+            vec3 sum_emission = vec3(0.0);
+            for (int i = 0; i < NUM_VOLUMES; ++i) {
+                const float w = clamp((min(t + 0.5 * u_step, t_out[i]) -
+                                       max(t - 0.5 * u_step, t_in[i])) * inv_step, 0.0, 1.0);
+                const vec3 p = o[i] + t * d[i];
+                const float s = classify_s(i, p);
+                vec4 tf = texture(u_tf, vec2(s * kTfScale + kTfOffset, u_tf_row[i]));
+                if (((SHADED_MASK >> i) & 1u) != 0u) {
+                    const vec3 e = u_texel[i];
+                    vec3 g = vec3(classify_s(i, p + vec3(e.x, 0, 0)) - classify_s(i, p - vec3(e.x, 0, 0)),
+                                  classify_s(i, p + vec3(0, e.y, 0)) - classify_s(i, p - vec3(0, e.y, 0)),
+                                  classify_s(i, p + vec3(0, 0, e.z)) - classify_s(i, p - vec3(0, 0, e.z)));
+                    tf.rgb = shade(u_shading[i], tf.rgb, u_normal_from_index[i] * (0.5 * g), view_dir);
+                }
+                const float sigma = tf.a * w;
+                sum_sigma += sigma;
+                sum_emission += sigma * tf.rgb;
+            }
+            const float a = 1.0 - exp(-sum_sigma * u_step);
+            const float f = sum_sigma > 1e-6 ? a / sum_sigma : u_step;
+            acc += (1.0 - acc.a) * vec4(sum_emission * f, a);
+#if EARLY_TERMINATION
+            if (acc.a >= 0.99) {
+                ++k;
+                break;
+            }
+#endif
+        }
+        atomicAdd(samples, uint(k - k0) * uint(NUM_VOLUMES));
+        atomicAdd(rays, 1u);
+    }
+    o_color = vec4(acc.rgb + (1.0 - acc.a) * u_background.rgb,
+                   acc.a + (1.0 - acc.a) * u_background.a);
+}

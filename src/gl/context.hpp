@@ -1,0 +1,34 @@
+// A headless OpenGL 4.5 core context through EGL.
+//
+// Platform choice: the EGL device platform on a hardware device (NVIDIA) when one is
+// enumerated, else Mesa's surfaceless platform (llvmpipe here). VOLFUSE_EGL_PLATFORM=
+// surfaceless|device forces one. The context is made current on the creating thread
+// and stays current; there is one per process (GlContext::instance()).
+#pragma once
+
+#include <string>
+
+namespace volfuse::gl {
+
+class GlContext {
+public:
+    // Creates the context on first use; throws GlError naming what is missing
+    // (no EGL display, no OpenGL API, no 4.5 core context, ...).
+    static GlContext& instance();
+
+    const std::string& renderer() const { return renderer_; } // GL_RENDERER
+    const std::string& version() const { return version_; }   // GL_VERSION
+    const std::string& platform() const { return platform_; } // "device" or "surfaceless"
+
+    GlContext(const GlContext&) = delete;
+    GlContext& operator=(const GlContext&) = delete;
+
+private:
+    GlContext();
+    ~GlContext();
+    void* display_ = nullptr;
+    void* context_ = nullptr;
+    std::string renderer_, version_, platform_;
+};
+
+} // namespace volfuse::gl

@@ -1,0 +1,90 @@
+// Uploading volumes and transfer functions (see gpu_volume.hpp).
+#include "gpu_volume.hpp"
+
+#include <cmath>
+#include <cstdint>
+
+namespace volfuse::render {
+namespace {
+
+bool all_integers(const Volume& v) {
+    for (float x : v.values)
+        if (x != std::floor(x))
+            return false;
+    return true;
+}
+
+} // namespace
+
+GpuVolume upload_volume(const Volume& v) {
+    GpuVolume gpu;
+    gpu.dims = v.dims;
+    gpu.texture = gl::create_texture(GL_TEXTURE_3D);
+    const GLuint tex = gpu.texture.id();
+    const double range = double(v.max_value) - double(v.min_value);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (v.source_type == VoxelType::U8 && v.min_value >= 0.0f && v.max_value <= 255.0f &&
+        all_integers(v)) {
+        std::vector<std::uint8_t> texels(v.values.size());
+        for (std::size_t i = 0; i < texels.size(); ++i)
+            texels[i] = std::uint8_t(v.values[i]);
+        glTextureStorage3D(tex, 1, GL_R8, v.dims.x, v.dims.y, v.dims.z);
+        glTextureSubImage3D(tex, 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RED,
+                            GL_UNSIGNED_BYTE, texels.data());
+        gpu.scale = 255.0;
+    } else if (range <= 65535.0 && all_integers(v)) {
+        std::vector<std::uint16_t> texels(v.values.size());
+        for (std::size_t i = 0; i < texels.size(); ++i)
+            texels[i] = std::uint16_t(double(v.values[i]) - double(v.min_value));
+        glTextureStorage3D(tex, 1, GL_R16, v.dims.x, v.dims.y, v.dims.z);
+        glTextureSubImage3D(tex, 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RED,
+                            GL_UNSIGNED_SHORT, texels.data());
+        gpu.offset = v.min_value;
+        gpu.scale = 65535.0;
+    } else {
+        glTextureStorage3D(tex, 1, GL_R32F, v.dims.x, v.dims.y, v.dims.z);
+        glTextureSubImage3D(tex, 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RED, GL_FLOAT,
+                            v.values.data());
+    }
+    glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        glTextureParameteri(tex, wrap, GL_CLAMP_TO_EDGE);
+    return gpu;
+}
+
+glm::vec2 value_map(const GpuVolume& gpu, const SceneVolume& sv) {
+    // s = (offset + texel * scale - lo) / (hi - lo)
+    const double width = sv.window_hi - sv.window_lo;
+    return {float(gpu.scale / width), float((gpu.offset - sv.window_lo) / width)};
+}
+
+glm::dmat4 tex_from_world(const SceneVolume& sv) {
+    const glm::dvec3 n(sv.volume->dims);
+    glm::dmat4 tex_from_index(1.0);
+    for (int a = 0; a < 3; ++a) {
+        tex_from_index[a][a] = 1.0 / n[a];
+        tex_from_index[3][a] = 0.5 / n[a];
+    }
+    return tex_from_index * glm::inverse(sv.world_from_index());
+}
+
+gl::Texture upload_transfer_functions(const std::vector<SceneVolume>& volumes) {
+    const int width = TransferFunction::kTableSize;
+    std::vector<glm::vec4> texels;
+    texels.reserve(std::size_t(width) * volumes.size());
+    for (const SceneVolume& sv : volumes)
+        for (const glm::dvec4& e : sv.tf.table())
+            texels.emplace_back(e);
+    gl::Texture tex = gl::create_texture(GL_TEXTURE_2D);
+    glTextureStorage2D(tex.id(), 1, GL_RGBA32F, width, GLsizei(volumes.size()));
+    glTextureSubImage2D(tex.id(), 0, 0, 0, width, GLsizei(volumes.size()), GL_RGBA, GL_FLOAT,
+                        texels.data());
+    glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return tex;
+}
+
+} // namespace volfuse::render

@@ -1,0 +1,37 @@
+// Volumes and transfer functions on the GPU, shared by the GL renderers.
+//
+// A volume becomes a 3D texture (linear filtering, clamp to edge) holding a texel value
+// from which the raw voxel value is `offset + texel * scale`: R8 for uint8 data, R16 for
+// integer data spanning at most 65535 steps, R32F otherwise; so the texture is exact for
+// integer data. The transfer functions of a scene form one RGBA32F texture, one row per
+// volume, of TransferFunction::kTableSize (r, g, b, sigma) entries.
+#pragma once
+
+#include "gl/objects.hpp"
+
+#include <volfuse/scene.hpp>
+
+#include <glm/glm.hpp>
+#include <vector>
+
+namespace volfuse::render {
+
+struct GpuVolume {
+    gl::Texture texture;
+    double offset = 0.0; // raw value = offset + texel * scale
+    double scale = 1.0;
+    glm::ivec3 dims{0};
+};
+
+GpuVolume upload_volume(const Volume& volume);
+
+// (x, y) with s = clamp(texel * x + y, 0, 1) under the volume's window.
+glm::vec2 value_map(const GpuVolume& gpu, const SceneVolume& volume);
+
+// tex_from_world for a volume box: texture coordinate (i + 0.5) / n of world point.
+glm::dmat4 tex_from_world(const SceneVolume& volume);
+
+// One row per scene volume, in scene order.
+gl::Texture upload_transfer_functions(const std::vector<SceneVolume>& volumes);
+
+} // namespace volfuse::render

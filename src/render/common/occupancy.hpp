@@ -1,0 +1,40 @@
+// Empty-space skipping geometry: which bricks of a volume can give any extinction
+// under its window and transfer function, and the boundary faces of those bricks.
+//
+// A brick is a block of kBrickSize^3 voxels; its region is the part of the volume box
+// [-0.5, dims - 0.5] (index space) its voxels own. It is occupied when the TF's largest
+// extinction over the s-range of the voxels a trilinear sample inside the region can
+// touch (the brick plus a one-voxel apron) is above zero. Every sample position outside
+// all occupied regions therefore has zero extinction, so a ray may start at its first
+// occupied face and stop at its last without changing the image. Plain C++, no GL.
+#pragma once
+
+#include <volfuse/scene.hpp>
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <vector>
+
+namespace volfuse::render {
+
+inline constexpr int kBrickSize = 8;
+
+struct BrickOccupancy {
+    glm::ivec3 bricks{0};           // bricks along each axis
+    std::vector<std::uint8_t> occupied; // 1 when occupied, x fastest
+    std::size_t occupied_count = 0;
+
+    bool at(int x, int y, int z) const {
+        return occupied[(std::size_t(z) * bricks.y + std::size_t(y)) * bricks.x + std::size_t(x)] != 0;
+    }
+};
+
+BrickOccupancy compute_occupancy(const SceneVolume& volume);
+
+// Triangles (3 world-space vertices each) of the faces between occupied bricks and
+// empty bricks or the outside, in world space (SceneVolume::world_from_index()).
+// Appends to `triangles`.
+void append_occupancy_boundary(const SceneVolume& volume, const BrickOccupancy& occupancy,
+                               std::vector<glm::vec3>& triangles);
+
+} // namespace volfuse::render

@@ -1,0 +1,19 @@
+// The single-pass GL raycaster: all volumes of a scene marched together over their
+// union box on one global sampling grid (shaders/raycast/raycast.frag), with ray start
+// and end trimmed to the occupied bricks (render/common/occupancy.hpp). The baseline the
+// cell renderers are compared with.
+#pragma once
+
+#include <volfuse/renderer.hpp>
+
+#include <memory>
+
+namespace volfuse::render {
+
+// Throws GlError when no OpenGL 4.5 context can be made.
+std::unique_ptr<Renderer> make_raycast_renderer();
+
+// The most volumes one pass takes (texture units: 32 per stage on llvmpipe, 3 used besides).
+inline constexpr int kMaxRaycastVolumes = 29;
+
+} // namespace volfuse::render
