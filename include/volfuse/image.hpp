@@ -18,17 +18,20 @@ struct Image {
 
     Image() = default;
     Image(int w, int h, glm::vec4 fill = glm::vec4(0.0f));
-    glm::vec4& at(int x, int y) { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
+    glm::vec4& at(int x, int y) {
+        return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)];
+    }
     const glm::vec4& at(int x, int y) const {
         return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)];
     }
 };
 
 struct ImageDifference {
-    double rmse = 0.0;          // over the RGB channels, values in [0, 1]
-    double psnr_db = 0.0;       // 20 log10(1 / rmse); +inf when identical
-    double max_abs = 0.0;       // largest absolute channel difference
-    double share_over = 0.0;    // share of pixels with any RGB channel differing by more than threshold
+    double rmse = 0.0;    // over the RGB channels, values in [0, 1]
+    double psnr_db = 0.0; // 20 log10(1 / rmse); +inf when identical
+    double max_abs = 0.0; // largest absolute channel difference
+    double share_over =
+        0.0; // share of pixels with any RGB channel differing by more than threshold
 };
 
 // Throws std::invalid_argument when the sizes differ.

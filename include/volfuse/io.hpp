@@ -9,10 +9,10 @@
 // naming the file and what was wrong; orientation follows DESIGN.md §1 (RAS world).
 #pragma once
 
+#include <filesystem>
+
 #include <volfuse/progress.hpp>
 #include <volfuse/volume.hpp>
-
-#include <filesystem>
 
 namespace volfuse {
 

@@ -1,28 +1,28 @@
 // The renderer interface every method implements, and the frame it returns.
 #pragma once
 
-#include <volfuse/camera.hpp>
-#include <volfuse/image.hpp>
-#include <volfuse/scene.hpp>
-
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <volfuse/camera.hpp>
+#include <volfuse/image.hpp>
+#include <volfuse/scene.hpp>
+
 namespace volfuse {
 
 struct RenderStats {
-    double gpu_ms = 0.0;        // GPU time of the frame from timer queries (0 for CPU renderers)
-    double wall_ms = 0.0;       // wall-clock time of render(), including the read-back
-    std::uint64_t rays = 0;     // rays (pixels) that were marched
-    std::uint64_t samples = 0;  // volume sample positions evaluated
+    double gpu_ms = 0.0;       // GPU time of the frame from timer queries (0 for CPU renderers)
+    double wall_ms = 0.0;      // wall-clock time of render(), including the read-back
+    std::uint64_t rays = 0;    // rays (pixels) that were marched
+    std::uint64_t samples = 0; // volume sample positions evaluated
     std::uint64_t programs_compiled = 0; // shader variants compiled for this frame (GL)
 };
 
 struct Frame {
-    Image image;        // the final picture, background composited under
+    Image image; // the final picture, background composited under
     RenderStats stats;
 };
 

@@ -6,11 +6,11 @@
 // expected. Volume files are resolved relative to the scene file.
 #pragma once
 
-#include <volfuse/progress.hpp>
-#include <volfuse/scene.hpp>
-
 #include <filesystem>
 #include <string>
+
+#include <volfuse/progress.hpp>
+#include <volfuse/scene.hpp>
 
 namespace volfuse {
 

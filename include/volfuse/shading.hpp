@@ -11,9 +11,9 @@
 // clamped to [0, 1]; the TF's extinction is left alone.
 #pragma once
 
-#include <volfuse/scene.hpp>
-
 #include <glm/glm.hpp>
+
+#include <volfuse/scene.hpp>
 
 namespace volfuse {
 
@@ -21,8 +21,8 @@ inline constexpr double kGradientEpsilon = 1e-3;
 
 inline glm::dvec3 shade(const Shading& shading, const glm::dvec3& rgb, const glm::dvec3& gradient,
                         const glm::dvec3& view_dir) {
-    glm::dvec3 n = gradient / std::sqrt(glm::dot(gradient, gradient) +
-                                        kGradientEpsilon * kGradientEpsilon);
+    glm::dvec3 n =
+        gradient / std::sqrt(glm::dot(gradient, gradient) + kGradientEpsilon * kGradientEpsilon);
     double nv = std::abs(glm::dot(n, view_dir));
     glm::dvec3 lit = rgb * (shading.ambient + shading.diffuse * nv) +
                      glm::dvec3(shading.specular * std::pow(nv, shading.shininess));

@@ -16,8 +16,8 @@
 namespace volfuse {
 
 struct ControlPoint {
-    double s = 0.0;          // position in [0, 1]
-    glm::dvec4 rgba{0.0};    // colour in [0, 1], alpha = opacity per opacity_unit
+    double s = 0.0;       // position in [0, 1]
+    glm::dvec4 rgba{0.0}; // colour in [0, 1], alpha = opacity per opacity_unit
 };
 
 class TransferFunction {

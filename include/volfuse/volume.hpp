@@ -28,19 +28,20 @@ struct Box3 {
 };
 
 struct Volume {
-    glm::ivec3 dims{0};                   // voxels along i, j, k (all >= 1)
+    glm::ivec3 dims{0}; // voxels along i, j, k (all >= 1)
     VoxelType source_type = VoxelType::F32;
-    std::vector<float> values;            // i fastest, then j, then k; size = voxel_count()
-    glm::dmat4 world_from_index{1.0};     // file orientation, columns = axis steps + origin
-    float min_value = 0.0f;               // value range of `values`, set by compute_range()
+    std::vector<float> values;        // i fastest, then j, then k; size = voxel_count()
+    glm::dmat4 world_from_index{1.0}; // file orientation, columns = axis steps + origin
+    float min_value = 0.0f;           // value range of `values`, set by compute_range()
     float max_value = 0.0f;
-    std::string source;                   // where it came from (file path or "procedural:...")
+    std::string source; // where it came from (file path or "procedural:...")
 
     std::size_t voxel_count() const {
         return std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z);
     }
     float at(int i, int j, int k) const {
-        return values[(std::size_t(k) * std::size_t(dims.y) + std::size_t(j)) * std::size_t(dims.x) +
+        return values[(std::size_t(k) * std::size_t(dims.y) + std::size_t(j)) *
+                          std::size_t(dims.x) +
                       std::size_t(i)];
     }
     // Length of each index axis in world units (the columns of world_from_index).

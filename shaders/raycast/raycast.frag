@@ -13,7 +13,7 @@
 
 layout(location = 0) out vec4 o_color;
 
-layout(binding = 0) uniform sampler2D u_tf;          // row i: volume i's (rgb, sigma) table
+layout(binding = 0) uniform sampler1DArray u_tf;     // layer i: volume i's (rgb, sigma) table
 layout(binding = 1) uniform sampler2D u_bound_min;   // first occupied t per pixel (R32F)
 layout(binding = 2) uniform sampler2D u_bound_max;   // last occupied t per pixel (R32F)
 layout(binding = 3) uniform sampler3D u_volume[NUM_VOLUMES];
@@ -29,7 +29,6 @@ uniform vec4 u_background;
 
 uniform mat4 u_tex_from_world[NUM_VOLUMES];
 uniform vec2 u_value_map[NUM_VOLUMES];   // s = clamp(texel * x + y, 0, 1)
-uniform float u_tf_row[NUM_VOLUMES];     // texture coordinate of the volume's TF row
 uniform mat3 u_normal_from_index[NUM_VOLUMES]; // world gradient from index-space differences
 uniform vec3 u_texel[NUM_VOLUMES];       // one voxel in texture coordinates
 uniform vec4 u_shading[NUM_VOLUMES];     // ambient, diffuse, specular, shininess
@@ -101,7 +100,7 @@ void main() {
                                        max(t - 0.5 * u_step, t_in[i])) * inv_step, 0.0, 1.0);
                 const vec3 p = o[i] + t * d[i];
                 const float s = classify_s(i, p);
-                vec4 tf = texture(u_tf, vec2(s * kTfScale + kTfOffset, u_tf_row[i]));
+                vec4 tf = texture(u_tf, vec2(s * kTfScale + kTfOffset, float(i)));
                 if (((SHADED_MASK >> i) & 1u) != 0u) {
                     const vec3 e = u_texel[i];
                     vec3 g = vec3(classify_s(i, p + vec3(e.x, 0, 0)) - classify_s(i, p - vec3(e.x, 0, 0)),

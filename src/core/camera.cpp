@@ -1,8 +1,8 @@
 // Camera rays and matrices; camera_ray is the definition, the matrices agree with it.
-#include <volfuse/camera.hpp>
-
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
+
+#include <volfuse/camera.hpp>
 
 namespace volfuse {
 

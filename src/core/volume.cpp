@@ -1,23 +1,31 @@
 // Volume helpers: voxel type names, range, trilinear reconstruction, bounds.
-#include <volfuse/volume.hpp>
-
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
 
+#include <volfuse/volume.hpp>
+
 namespace volfuse {
 
 const char* voxel_type_name(VoxelType type) {
     switch (type) {
-    case VoxelType::U8: return "uint8";
-    case VoxelType::I8: return "int8";
-    case VoxelType::U16: return "uint16";
-    case VoxelType::I16: return "int16";
-    case VoxelType::U32: return "uint32";
-    case VoxelType::I32: return "int32";
-    case VoxelType::F32: return "float32";
-    case VoxelType::F64: return "float64";
+    case VoxelType::U8:
+        return "uint8";
+    case VoxelType::I8:
+        return "int8";
+    case VoxelType::U16:
+        return "uint16";
+    case VoxelType::I16:
+        return "int16";
+    case VoxelType::U32:
+        return "uint32";
+    case VoxelType::I32:
+        return "int32";
+    case VoxelType::F32:
+        return "float32";
+    case VoxelType::F64:
+        return "float64";
     }
     return "?";
 }
@@ -25,19 +33,24 @@ const char* voxel_type_name(VoxelType type) {
 std::size_t voxel_type_size(VoxelType type) {
     switch (type) {
     case VoxelType::U8:
-    case VoxelType::I8: return 1;
+    case VoxelType::I8:
+        return 1;
     case VoxelType::U16:
-    case VoxelType::I16: return 2;
+    case VoxelType::I16:
+        return 2;
     case VoxelType::U32:
     case VoxelType::I32:
-    case VoxelType::F32: return 4;
-    case VoxelType::F64: return 8;
+    case VoxelType::F32:
+        return 4;
+    case VoxelType::F64:
+        return 8;
     }
     return 0;
 }
 
 glm::dvec3 Volume::spacing() const {
-    return {glm::length(glm::dvec3(world_from_index[0])), glm::length(glm::dvec3(world_from_index[1])),
+    return {glm::length(glm::dvec3(world_from_index[0])),
+            glm::length(glm::dvec3(world_from_index[1])),
             glm::length(glm::dvec3(world_from_index[2]))};
 }
 

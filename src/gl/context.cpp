@@ -1,13 +1,13 @@
 // EGL context creation (see context.hpp).
 #include "context.hpp"
 
-#include <volfuse/error.hpp>
-
 #include <cstdlib>
 #include <cstring>
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 #include <vector>
+
+#include <volfuse/error.hpp>
 
 namespace volfuse::gl {
 namespace {
@@ -24,8 +24,8 @@ bool has_extension(const char* list, const char* name) {
 
 // The first EGL device that is not Mesa's software device, or EGL_NO_DEVICE_EXT.
 EGLDeviceEXT hardware_device() {
-    auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(
-        eglGetProcAddress("eglQueryDevicesEXT"));
+    auto query_devices =
+        reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
     auto query_string = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
         eglGetProcAddress("eglQueryDeviceStringEXT"));
     if (!query_devices || !query_string)
@@ -93,9 +93,13 @@ GlContext::GlContext() {
     EGLint num_configs = 0;
     if (!eglChooseConfig(display, config_attribs, &config, 1, &num_configs) || num_configs < 1)
         throw GlError("EGL: no config with desktop OpenGL rendering");
-    const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
+    const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                      4,
+                                      EGL_CONTEXT_MINOR_VERSION,
+                                      5,
                                       EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                      EGL_NONE};
     EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, context_attribs);
     if (context == EGL_NO_CONTEXT)
         throw GlError("EGL: could not create an OpenGL 4.5 core context on the " + platform_ +

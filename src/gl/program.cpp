@@ -1,9 +1,9 @@
 // Compiling, linking and caching program variants (see program.hpp).
 #include "program.hpp"
 
-#include "shader_source.hpp"
-
 #include <volfuse/error.hpp>
+
+#include "shader_source.hpp"
 
 namespace volfuse::gl {
 namespace {
@@ -29,8 +29,8 @@ GLuint compile(GLenum stage, const std::string& name, const std::vector<std::str
         std::string log(std::size_t(length > 0 ? length : 1), '\0');
         glGetShaderInfoLog(shader, length, nullptr, log.data());
         glDeleteShader(shader);
-        throw GlError("compiling shader " + name + " (defines: " + defines_text(defines) +
-                      "):\n" + src.describe_log(log.c_str()));
+        throw GlError("compiling shader " + name + " (defines: " + defines_text(defines) + "):\n" +
+                      src.describe_log(log.c_str()));
     }
     return shader;
 }

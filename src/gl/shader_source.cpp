@@ -1,13 +1,13 @@
 // Shader sources and #include expansion (see shader_source.hpp).
 #include "shader_source.hpp"
 
-#include <volfuse/error.hpp>
-
 #include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <utility>
+
+#include <volfuse/error.hpp>
 
 namespace volfuse::gl {
 
@@ -17,7 +17,8 @@ std::string shader_source(std::string_view name) {
     if (const char* dir = std::getenv("VOLFUSE_SHADER_DIR")) {
         std::ifstream in(std::string(dir) + "/" + std::string(name));
         if (!in)
-            throw GlError("shader '" + std::string(name) + "' not found in VOLFUSE_SHADER_DIR=" + dir);
+            throw GlError("shader '" + std::string(name) +
+                          "' not found in VOLFUSE_SHADER_DIR=" + dir);
         std::stringstream ss;
         ss << in.rdbuf();
         return ss.str();
@@ -73,10 +74,10 @@ std::string AssembledShader::describe_log(const std::string& log) const {
     while (std::getline(in, line)) {
         if (std::regex_search(line, m, mesa) || std::regex_search(line, m, nvidia)) {
             const std::size_t assembled = std::stoul(m[2].str());
-            const std::string where =
-                assembled >= 1 && assembled <= origins.size()
-                    ? origins[assembled - 1].file + ":" + std::to_string(origins[assembled - 1].line)
-                    : "line " + m[2].str();
+            const std::string where = assembled >= 1 && assembled <= origins.size()
+                                          ? origins[assembled - 1].file + ":" +
+                                                std::to_string(origins[assembled - 1].line)
+                                          : "line " + m[2].str();
             line = m.prefix().str() + where + m.suffix().str();
         }
         result += line + "\n";

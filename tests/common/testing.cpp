@@ -25,9 +25,9 @@ std::filesystem::path output_dir() {
                << name << ": size " << actual.width << "x" << actual.height << " vs "
                << expected.width << "x" << expected.height;
     const ImageDifference d = compare_images(actual, expected, tolerance.threshold);
-    std::cout << "[image] " << name << ": PSNR " << d.psnr_db << " dB, RMSE " << d.rmse
-              << ", max " << d.max_abs << ", share over " << tolerance.threshold << ": "
-              << d.share_over << "\n";
+    std::cout << "[image] " << name << ": PSNR " << d.psnr_db << " dB, RMSE " << d.rmse << ", max "
+              << d.max_abs << ", share over " << tolerance.threshold << ": " << d.share_over
+              << "\n";
     if (d.psnr_db >= tolerance.min_psnr_db && d.share_over <= tolerance.max_share_over)
         return ::testing::AssertionSuccess();
     const std::filesystem::path out = output_dir();

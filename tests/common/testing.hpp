@@ -2,11 +2,11 @@
 // with explicit tolerances that writes actual, expected and difference images on failure.
 #pragma once
 
-#include <volfuse/image.hpp>
-
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <string>
+
+#include <volfuse/image.hpp>
 
 namespace volfuse::testing {
 

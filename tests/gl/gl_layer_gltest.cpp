@@ -1,15 +1,15 @@
 // The GL layer on the driver at hand: a 4.5 core context, shader errors that name the
 // file and line, #include expansion, and the variant cache.
-#include "gl/context.hpp"
-#include "gl/program.hpp"
-#include "gl/shader_source.hpp"
-
-#include <volfuse/error.hpp>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+
+#include <volfuse/error.hpp>
+
+#include "gl/context.hpp"
+#include "gl/program.hpp"
+#include "gl/shader_source.hpp"
 
 namespace volfuse::gl {
 namespace {

@@ -1,1 +1,4 @@
-# Tests of render.
+# Renderers against the CPU reference (label gl), and their CPU-side parts (label cpu).
+volfuse_test(occupancy_test LABEL cpu SOURCES occupancy_test.cpp scenes.cpp
+             LIBS volfuse_render_common)
+volfuse_test(raycast_gltest LABEL gl SOURCES raycast_gltest.cpp scenes.cpp LIBS volfuse_render)

@@ -29,8 +29,8 @@ GpuVolume upload_volume(const Volume& v) {
         for (std::size_t i = 0; i < texels.size(); ++i)
             texels[i] = std::uint8_t(v.values[i]);
         glTextureStorage3D(tex, 1, GL_R8, v.dims.x, v.dims.y, v.dims.z);
-        glTextureSubImage3D(tex, 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RED,
-                            GL_UNSIGNED_BYTE, texels.data());
+        glTextureSubImage3D(tex, 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RED, GL_UNSIGNED_BYTE,
+                            texels.data());
         gpu.scale = 255.0;
     } else if (range <= 65535.0 && all_integers(v)) {
         std::vector<std::uint16_t> texels(v.values.size());
@@ -76,14 +76,13 @@ gl::Texture upload_transfer_functions(const std::vector<SceneVolume>& volumes) {
     for (const SceneVolume& sv : volumes)
         for (const glm::dvec4& e : sv.tf.table())
             texels.emplace_back(e);
-    gl::Texture tex = gl::create_texture(GL_TEXTURE_2D);
+    gl::Texture tex = gl::create_texture(GL_TEXTURE_1D_ARRAY);
     glTextureStorage2D(tex.id(), 1, GL_RGBA32F, width, GLsizei(volumes.size()));
     glTextureSubImage2D(tex.id(), 0, 0, 0, width, GLsizei(volumes.size()), GL_RGBA, GL_FLOAT,
                         texels.data());
     glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     return tex;
 }
 

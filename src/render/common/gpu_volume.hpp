@@ -3,16 +3,17 @@
 // A volume becomes a 3D texture (linear filtering, clamp to edge) holding a texel value
 // from which the raw voxel value is `offset + texel * scale`: R8 for uint8 data, R16 for
 // integer data spanning at most 65535 steps, R32F otherwise; so the texture is exact for
-// integer data. The transfer functions of a scene form one RGBA32F texture, one row per
-// volume, of TransferFunction::kTableSize (r, g, b, sigma) entries.
+// integer data. The transfer functions of a scene form one RGBA32F 1D array texture, one
+// layer per volume, of TransferFunction::kTableSize (r, g, b, sigma) entries (a 1D array
+// filters 2 texels per lookup where a 2D texture would filter 4).
 #pragma once
-
-#include "gl/objects.hpp"
-
-#include <volfuse/scene.hpp>
 
 #include <glm/glm.hpp>
 #include <vector>
+
+#include <volfuse/scene.hpp>
+
+#include "gl/objects.hpp"
 
 namespace volfuse::render {
 
@@ -31,7 +32,7 @@ glm::vec2 value_map(const GpuVolume& gpu, const SceneVolume& volume);
 // tex_from_world for a volume box: texture coordinate (i + 0.5) / n of world point.
 glm::dmat4 tex_from_world(const SceneVolume& volume);
 
-// One row per scene volume, in scene order.
+// One layer per scene volume, in scene order.
 gl::Texture upload_transfer_functions(const std::vector<SceneVolume>& volumes);
 
 } // namespace volfuse::render

@@ -9,23 +9,24 @@
 // occupied face and stop at its last without changing the image. Plain C++, no GL.
 #pragma once
 
-#include <volfuse/scene.hpp>
-
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <vector>
+
+#include <volfuse/scene.hpp>
 
 namespace volfuse::render {
 
 inline constexpr int kBrickSize = 8;
 
 struct BrickOccupancy {
-    glm::ivec3 bricks{0};           // bricks along each axis
+    glm::ivec3 bricks{0};               // bricks along each axis
     std::vector<std::uint8_t> occupied; // 1 when occupied, x fastest
     std::size_t occupied_count = 0;
 
     bool at(int x, int y, int z) const {
-        return occupied[(std::size_t(z) * bricks.y + std::size_t(y)) * bricks.x + std::size_t(x)] != 0;
+        return occupied[(std::size_t(z) * bricks.y + std::size_t(y)) * bricks.x + std::size_t(x)] !=
+               0;
     }
 };
 

@@ -1,15 +1,6 @@
 // Single-pass raycaster (see raycast_renderer.hpp).
 #include "raycast_renderer.hpp"
 
-#include "gl/context.hpp"
-#include "gl/objects.hpp"
-#include "gl/program.hpp"
-#include "gl/timer.hpp"
-#include "render/common/gpu_volume.hpp"
-#include "render/common/occupancy.hpp"
-
-#include <volfuse/error.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,6 +8,15 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <limits>
 #include <string>
+
+#include <volfuse/error.hpp>
+
+#include "gl/context.hpp"
+#include "gl/objects.hpp"
+#include "gl/program.hpp"
+#include "gl/timer.hpp"
+#include "render/common/gpu_volume.hpp"
+#include "render/common/occupancy.hpp"
 
 namespace volfuse::render {
 namespace {
@@ -30,7 +30,7 @@ struct indexed {
 
 class RaycastRenderer final : public Renderer {
 public:
-    RaycastRenderer() { gl::GlContext::instance(); }
+    RaycastRenderer() = default;
 
     std::string_view name() const override { return "raycast"; }
 
@@ -80,6 +80,8 @@ private:
     void draw_ray_bounds(const Camera& camera, bool perspective);
     bool eye_near_volumes(const Camera& camera, double near_plane) const;
 
+    // First member: the context must exist before any GL object below is made.
+    gl::GlContext& context_ = gl::GlContext::instance();
     const Scene* scene_ = nullptr;
     std::vector<GpuVolume> volumes_;
     gl::Texture tf_;
@@ -143,9 +145,10 @@ void RaycastRenderer::draw_ray_bounds(const Camera& camera, bool perspective) {
     const double near_plane = perspective ? far_plane * 1e-5 : 0.0;
     const glm::mat4 view_proj(projection_matrix(camera, width_, height_, near_plane, far_plane) *
                               view_matrix(camera));
-    const GLuint program = programs_.get(
-        {"raycast/ray_bounds.vert", "raycast/ray_bounds.frag",
-         {std::string("PERSPECTIVE ") + (perspective ? "1" : "0")}});
+    const GLuint program =
+        programs_.get({"raycast/ray_bounds.vert",
+                       "raycast/ray_bounds.frag",
+                       {std::string("PERSPECTIVE ") + (perspective ? "1" : "0")}});
     programs_.use(program);
     glBindFramebuffer(GL_FRAMEBUFFER, bound_fbo_.id());
     const float far_t = std::numeric_limits<float>::max();
@@ -198,8 +201,8 @@ Frame RaycastRenderer::render(const Camera& camera) {
     auto loc = [&](const char* uniform) { return glGetUniformLocation(program, uniform); };
     const CameraBasis basis = camera_basis(camera);
     const double aspect = double(width_) / double(height_);
-    const double half = perspective ? std::tan(glm::radians(camera.fov_y_deg) * 0.5)
-                                    : camera.height * 0.5;
+    const double half =
+        perspective ? std::tan(glm::radians(camera.fov_y_deg) * 0.5) : camera.height * 0.5;
     glUniform2f(loc("u_image_size"), float(width_), float(height_));
     glUniform3fv(loc("u_eye"), 1, glm::value_ptr(glm::vec3(camera.eye)));
     glUniform3fv(loc("u_right"), 1, glm::value_ptr(glm::vec3(basis.right * half * aspect)));
@@ -219,7 +222,6 @@ Frame RaycastRenderer::render(const Camera& camera) {
         glUniformMatrix4fv(loc(indexed("u_tex_from_world", i)), 1, GL_FALSE,
                            glm::value_ptr(glm::mat4(tex_from_world(sv))));
         glUniform2fv(loc(indexed("u_value_map", i)), 1, glm::value_ptr(value_map(gv, sv)));
-        glUniform1f(loc(indexed("u_tf_row", i)), float((i + 0.5) / n));
         // g_index = (s(+1 voxel) - s(-1 voxel)) / 2 per index axis; world gradient is the
         // inverse transpose of world_from_index's linear part applied to it.
         const glm::dmat3 linear(sv.world_from_index());
@@ -227,8 +229,9 @@ Frame RaycastRenderer::render(const Camera& camera) {
                            glm::value_ptr(glm::mat3(glm::transpose(glm::inverse(linear)))));
         glUniform3fv(loc(indexed("u_texel", i)), 1,
                      glm::value_ptr(glm::vec3(1.0f) / glm::vec3(sv.volume->dims)));
-        glUniform4f(loc(indexed("u_shading", i)), float(sv.shading.ambient), float(sv.shading.diffuse),
-                    float(sv.shading.specular), float(sv.shading.shininess));
+        glUniform4f(loc(indexed("u_shading", i)), float(sv.shading.ambient),
+                    float(sv.shading.diffuse), float(sv.shading.specular),
+                    float(sv.shading.shininess));
     }
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, stats_.id());
     glBindVertexArray(empty_vao_.id());
@@ -257,6 +260,8 @@ Frame RaycastRenderer::render(const Camera& camera) {
 
 } // namespace
 
-std::unique_ptr<Renderer> make_raycast_renderer() { return std::make_unique<RaycastRenderer>(); }
+std::unique_ptr<Renderer> make_raycast_renderer() {
+    return std::make_unique<RaycastRenderer>();
+}
 
 } // namespace volfuse::render

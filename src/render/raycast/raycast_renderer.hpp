@@ -4,9 +4,9 @@
 // cell renderers are compared with.
 #pragma once
 
-#include <volfuse/renderer.hpp>
-
 #include <memory>
+
+#include <volfuse/renderer.hpp>
 
 namespace volfuse::render {
 

@@ -1,0 +1,78 @@
+// Procedural test scenes (see scenes.hpp).
+#include "scenes.hpp"
+
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <random>
+
+namespace volfuse::testing {
+
+std::shared_ptr<Volume> blob_volume(glm::ivec3 dims, glm::dvec3 spacing, unsigned seed) {
+    auto v = std::make_shared<Volume>();
+    v->dims = dims;
+    v->source_type = VoxelType::F32;
+    v->source = "procedural:blobs";
+    v->world_from_index = glm::scale(glm::dmat4(1.0), spacing);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    struct Blob {
+        glm::dvec3 c;
+        double r, a;
+    };
+    std::vector<Blob> blobs;
+    for (int b = 0; b < 6; ++b)
+        blobs.push_back({glm::dvec3(u(rng), u(rng), u(rng)) * 0.6 + 0.2, 0.12 + 0.15 * u(rng),
+                         0.5 + 0.5 * u(rng)});
+    v->values.resize(v->voxel_count());
+    std::size_t n = 0;
+    for (int k = 0; k < dims.z; ++k)
+        for (int j = 0; j < dims.y; ++j)
+            for (int i = 0; i < dims.x; ++i) {
+                const glm::dvec3 p = (glm::dvec3(i, j, k) + 0.5) / glm::dvec3(dims);
+                double s = 0.0;
+                for (const Blob& b : blobs) {
+                    const glm::dvec3 d = (p - b.c) / b.r;
+                    s += b.a * std::exp(-glm::dot(d, d));
+                }
+                v->values[n++] = float(std::min(s, 1.0));
+            }
+    v->compute_range();
+    return v;
+}
+
+SceneVolume centred_volume(std::shared_ptr<const Volume> volume, glm::dvec3 axis, double angle_deg,
+                           glm::dvec3 colour, double opacity) {
+    SceneVolume sv;
+    sv.name = volume->source;
+    const Box3 b = world_bounds(volume->world_from_index, volume->dims);
+    sv.transform = glm::rotate(glm::dmat4(1.0), glm::radians(angle_deg), glm::normalize(axis)) *
+                   glm::translate(glm::dmat4(1.0), -0.5 * (b.lo + b.hi));
+    sv.volume = std::move(volume);
+    sv.window_lo = 0.0;
+    sv.window_hi = 1.0;
+    sv.tf = TransferFunction({{0.0, {colour, 0.0}},
+                              {0.2, {colour, 0.0}},
+                              {0.6, {glm::mix(colour, glm::dvec3(1.0), 0.3), opacity * 0.5}},
+                              {1.0, {glm::dvec3(1.0), opacity}}},
+                             1.0);
+    return sv;
+}
+
+Scene test_scene(std::vector<SceneVolume> volumes, Projection projection) {
+    Scene scene;
+    scene.width = scene.height = 128;
+    scene.camera.projection = projection;
+    scene.camera.eye = {30.0, 45.0, 140.0};
+    scene.camera.target = {0.0, 0.0, 0.0};
+    scene.camera.up = {0.0, 1.0, 0.0};
+    scene.camera.fov_y_deg = 35.0;
+    scene.camera.height = 90.0;
+    scene.background = {0.1, 0.1, 0.15, 1.0};
+    scene.volumes = std::move(volumes);
+    scene.render.step = 0.5;
+    scene.render.early_termination = false;
+    scene.source = "test";
+    return scene;
+}
+
+} // namespace volfuse::testing

@@ -1,0 +1,22 @@
+// Small procedural scenes for renderer tests (128x128 images, volumes of a few dozen
+// voxels a side, so the CPU reference renders each in a second or two).
+#pragma once
+
+#include <memory>
+
+#include <volfuse/scene.hpp>
+
+namespace volfuse::testing {
+
+// Smooth blobs: a sum of Gaussians, values in [0, 1], deterministic for a seed.
+std::shared_ptr<Volume> blob_volume(glm::ivec3 dims, glm::dvec3 spacing, unsigned seed);
+
+// A scene volume centred on the world origin (its box centre at 0), rotated by `angle_deg`
+// about `axis`, with a coloured transfer function that is transparent below s = 0.2.
+SceneVolume centred_volume(std::shared_ptr<const Volume> volume, glm::dvec3 axis, double angle_deg,
+                           glm::dvec3 colour, double opacity);
+
+// A 128x128 scene looking at the origin from +z-ish, exact (no early termination), step 0.5.
+Scene test_scene(std::vector<SceneVolume> volumes, Projection projection = Projection::Perspective);
+
+} // namespace volfuse::testing
