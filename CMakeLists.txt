@@ -16,6 +16,11 @@ option(VOLFUSE_BUILD_TESTS "Build the test suite" ON)
 option(VOLFUSE_BUILD_BENCH "Build the Google Benchmark micro benchmarks" ON)
 
 add_compile_options(-Wall -Wextra -Wshadow)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string operator+
+    # at -O2 (GCC bug 105329); fixed in GCC 13.
+    add_compile_options(-Wno-restrict)
+endif()
 if(VOLFUSE_WERROR)
     add_compile_options(-Werror)
 endif()
