@@ -1,1 +1,2 @@
-# Tests of core.
+# Tests of core: images, PNG, progress.
+volfuse_test(core_image_test LABEL cpu SOURCES image_test.cpp LIBS volfuse_core PNG::PNG)

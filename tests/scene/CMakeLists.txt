@@ -1,1 +1,3 @@
-# Tests of scene.
+# Tests of scene: the JSON loader, procedural volumes, the demo scene.
+volfuse_test(scene_test LABEL cpu SOURCES scene_test.cpp LIBS volfuse_scene)
+target_include_directories(scene_test PRIVATE ${PROJECT_SOURCE_DIR}/src/scene)

@@ -1,0 +1,139 @@
+// Helpers the volfuse subcommands share: image-size parsing, the renderer-name check, loading the
+// scene (or the demo) with the command-line overrides, and atomically written text files.
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <volfuse/error.hpp>
+#include <volfuse/progress.hpp>
+#include <volfuse/renderer.hpp>
+#include <volfuse/scene_loader.hpp>
+
+#include "commands.hpp"
+
+namespace volfuse::cli {
+
+namespace {
+
+constexpr int kMaxSize = 16384;
+
+std::string joined_renderer_names() {
+    std::string known;
+    for (const std::string& n : renderer_names())
+        known += (known.empty() ? "" : ", ") + n;
+    return known;
+}
+
+} // namespace
+
+std::optional<ImageSize> parse_size(const std::string& text) {
+    const std::size_t x = text.find('x');
+    if (x == std::string::npos || x == 0 || x + 1 == text.size() ||
+        text.find_first_not_of("0123456789x") != std::string::npos ||
+        text.find('x', x + 1) != std::string::npos || x > 5 || text.size() - x - 1 > 5)
+        return std::nullopt;
+    const ImageSize size{std::stoi(text.substr(0, x)), std::stoi(text.substr(x + 1))};
+    if (size.width < 1 || size.width > kMaxSize || size.height < 1 || size.height > kMaxSize)
+        return std::nullopt;
+    return size;
+}
+
+CLI::Validator size_validator() {
+    return CLI::Validator(
+        [](std::string& text) {
+            return parse_size(text) ? std::string()
+                                    : "expected WxH with W and H in 1..16384, got '" + text + "'";
+        },
+        "WxH");
+}
+
+CLI::Validator renderer_validator() {
+    return CLI::Validator(
+        [](std::string& name) {
+            const std::vector<std::string> names = renderer_names();
+            if (std::find(names.begin(), names.end(), name) != names.end())
+                return std::string();
+            return "unknown renderer '" + name + "' (known: " + joined_renderer_names() + ")";
+        },
+        "{" + joined_renderer_names() + "}");
+}
+
+Scene load_cli_scene(const std::string& scene_path, bool demo, const std::string& renderer,
+                     const std::string& size, double& load_ms) {
+    if (demo == !scene_path.empty())
+        throw UsageError(demo ? "give either SCENE or --demo, not both"
+                              : "give a SCENE file or --demo");
+    const auto start = std::chrono::steady_clock::now();
+    Scene scene = demo ? demo_scene() : load_scene(scene_path, terminal_progress("loading"));
+    load_ms = elapsed_ms(start);
+    if (!renderer.empty()) {
+        scene.render.renderer = renderer;
+    } else {
+        const std::vector<std::string> names = renderer_names();
+        if (std::find(names.begin(), names.end(), scene.render.renderer) == names.end())
+            throw InputError(scene.source, "render.renderer: unknown renderer '" +
+                                               scene.render.renderer +
+                                               "' (known: " + joined_renderer_names() + ")");
+    }
+    if (!size.empty()) {
+        const std::optional<ImageSize> s = parse_size(size); // checked by size_validator()
+        scene.width = s->width;
+        scene.height = s->height;
+    }
+    return scene;
+}
+
+double elapsed_ms(std::chrono::steady_clock::time_point since) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
+        .count();
+}
+
+PendingTextFile::PendingTextFile(std::filesystem::path path, const std::string& text)
+    : path_(std::move(path)) {
+    const std::filesystem::path dir = path_.has_parent_path() ? path_.parent_path() : ".";
+    std::string temp_name = ".";
+    temp_name += path_.filename().string();
+    temp_name += ".XXXXXX";
+    std::string temp = (dir / temp_name).string();
+    const int fd = ::mkstemp(temp.data());
+    if (fd < 0)
+        throw InputError(path_.string(),
+                         "cannot create a file in " + dir.string() + ": " + std::strerror(errno));
+    temp_ = temp;
+    ::fchmod(fd, 0644);
+    std::size_t done = 0;
+    while (done < text.size()) {
+        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        if (n <= 0) {
+            const std::string reason = std::strerror(errno);
+            ::close(fd);
+            std::remove(temp_.c_str());
+            throw InputError(path_.string(), "cannot write: " + reason);
+        }
+        done += std::size_t(n);
+    }
+    if (::close(fd) != 0) {
+        const std::string reason = std::strerror(errno);
+        std::remove(temp_.c_str());
+        throw InputError(path_.string(), "cannot write: " + reason);
+    }
+}
+
+PendingTextFile::~PendingTextFile() {
+    if (!committed_)
+        std::remove(temp_.c_str());
+}
+
+void PendingTextFile::commit() {
+    std::error_code ec;
+    std::filesystem::rename(temp_, path_, ec);
+    if (ec)
+        throw InputError(path_.string(),
+                         "cannot rename " + temp_.string() + " into place: " + ec.message());
+    committed_ = true;
+}
+
+} // namespace volfuse::cli

@@ -1,0 +1,136 @@
+// volfuse bench: frame times of one renderer on one scene while the camera orbits the target
+// about its up axis. set_scene() runs once; then `warmup` frames at the start pose are rendered
+// and dropped, and `frames` frames are timed at orbit angles orbit * i / frames.
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include <volfuse/image.hpp>
+#include <volfuse/renderer.hpp>
+
+#include "commands.hpp"
+
+namespace volfuse::cli {
+
+namespace {
+
+struct BenchOptions {
+    std::string scene;
+    bool demo = false;
+    std::string renderer;
+    int frames = 10;
+    std::string size;
+    double orbit_deg = 360.0;
+    int warmup = 1;
+    std::string json;
+    std::string save_first;
+};
+
+struct Summary {
+    double median = 0.0, min = 0.0, max = 0.0;
+};
+
+Summary summarize(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    const double median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    return {median, v.front(), v.back()};
+}
+
+nlohmann::ordered_json to_json(const Summary& s) {
+    return {{"median", s.median}, {"min", s.min}, {"max", s.max}};
+}
+
+int run_bench(const BenchOptions& o) {
+    double load_ms = 0.0;
+    const Scene scene = load_cli_scene(o.scene, o.demo, o.renderer, o.size, load_ms);
+    std::unique_ptr<Renderer> renderer = make_renderer(scene.render.renderer);
+    const auto setup_start = std::chrono::steady_clock::now();
+    renderer->set_scene(scene);
+    const double setup_ms = elapsed_ms(setup_start);
+    for (int i = 0; i < o.warmup; ++i)
+        renderer->render(scene.camera);
+
+    std::vector<double> gpu_ms, wall_ms;
+    std::vector<std::uint64_t> samples;
+    std::uint64_t total_samples = 0, total_rays = 0, programs = 0;
+    for (int i = 0; i < o.frames; ++i) {
+        const Camera camera = orbit(scene.camera, o.orbit_deg * double(i) / double(o.frames));
+        const Frame frame = renderer->render(camera);
+        if (i == 0 && !o.save_first.empty())
+            write_png(o.save_first, frame.image);
+        gpu_ms.push_back(frame.stats.gpu_ms);
+        wall_ms.push_back(frame.stats.wall_ms);
+        samples.push_back(frame.stats.samples);
+        total_samples += frame.stats.samples;
+        total_rays += frame.stats.rays;
+        programs += frame.stats.programs_compiled;
+    }
+    const Summary gpu = summarize(gpu_ms), wall = summarize(wall_ms);
+    const double mean_samples = double(total_samples) / double(o.frames);
+
+    std::printf("%s, %s, %dx%d, %d frames over %g degrees (%d warm-up)\n", scene.source.c_str(),
+                std::string(renderer->name()).c_str(), scene.width, scene.height, o.frames,
+                o.orbit_deg, o.warmup);
+    std::printf("gpu ms:   median %.3f  min %.3f  max %.3f\n", gpu.median, gpu.min, gpu.max);
+    std::printf("wall ms:  median %.3f  min %.3f  max %.3f\n", wall.median, wall.min, wall.max);
+    std::printf("samples per frame: %.0f (mean)\n", mean_samples);
+    std::printf("load %.1f ms, set_scene %.1f ms\n", load_ms, setup_ms);
+    std::fflush(stdout);
+
+    if (!o.json.empty()) {
+        const nlohmann::ordered_json j = {
+            {"scene", scene.source},
+            {"renderer", std::string(renderer->name())},
+            {"width", scene.width},
+            {"height", scene.height},
+            {"frames", o.frames},
+            {"warmup", o.warmup},
+            {"orbit_deg", o.orbit_deg},
+            {"gpu_ms", to_json(gpu)},
+            {"wall_ms", to_json(wall)},
+            {"samples_per_frame", mean_samples},
+            {"rays_per_frame", double(total_rays) / double(o.frames)},
+            {"programs_compiled", programs},
+            {"load_ms", load_ms},
+            {"setup_ms", setup_ms},
+            {"frame_gpu_ms", gpu_ms},
+            {"frame_wall_ms", wall_ms},
+            {"frame_samples", samples},
+        };
+        PendingTextFile out(o.json, j.dump(2) + "\n");
+        out.commit();
+    }
+    return 0;
+}
+
+} // namespace
+
+Command add_bench_command(CLI::App& app) {
+    auto o = std::make_shared<BenchOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "bench", "Time a renderer over frames of a camera orbiting the scene's target");
+    sub->add_option("scene", o->scene, "Scene file (JSON)")->type_name("SCENE");
+    sub->add_flag("--demo", o->demo, "Use the built-in demo scene (no SCENE)");
+    sub->add_option("--renderer", o->renderer, "Renderer (default: the scene's)")
+        ->check(renderer_validator());
+    sub->add_option("--frames", o->frames, "Timed frames")
+        ->check(CLI::Range(1, 100000))
+        ->capture_default_str();
+    sub->add_option("--size", o->size, "Image size (default: the scene's)")
+        ->check(size_validator());
+    sub->add_option("--orbit", o->orbit_deg, "Total orbit over the timed frames, degrees")
+        ->type_name("DEG")
+        ->capture_default_str();
+    sub->add_option("--warmup", o->warmup, "Untimed frames rendered first")
+        ->check(CLI::Range(0, 100000))
+        ->capture_default_str();
+    sub->add_option("--json", o->json, "Write the results as JSON")->type_name("JSON");
+    sub->add_option("--save-first", o->save_first, "Write the first timed frame as a PNG")
+        ->type_name("PNG");
+    return {sub, [o] { return run_bench(*o); }};
+}
+
+} // namespace volfuse::cli

@@ -1,0 +1,79 @@
+// volfuse render: one frame of a scene (or the demo) to a PNG, with optional statistics JSON.
+// Nothing is written unless the whole frame succeeded: the statistics are prepared beside their
+// target first, the PNG is written atomically, then the statistics are renamed into place.
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include <volfuse/image.hpp>
+#include <volfuse/renderer.hpp>
+
+#include "commands.hpp"
+
+namespace volfuse::cli {
+
+namespace {
+
+struct RenderOptions {
+    std::string scene;
+    std::string output;
+    std::string renderer;
+    std::string size;
+    std::string stats;
+    bool demo = false;
+};
+
+int run_render(const RenderOptions& o) {
+    double load_ms = 0.0;
+    const Scene scene = load_cli_scene(o.scene, o.demo, o.renderer, o.size, load_ms);
+    std::unique_ptr<Renderer> renderer = make_renderer(scene.render.renderer);
+    const auto setup_start = std::chrono::steady_clock::now();
+    renderer->set_scene(scene);
+    const double setup_ms = elapsed_ms(setup_start);
+    const Frame frame = renderer->render(scene.camera);
+    const RenderStats& st = frame.stats;
+
+    std::unique_ptr<PendingTextFile> stats;
+    if (!o.stats.empty()) {
+        const nlohmann::ordered_json j = {
+            {"scene", scene.source},
+            {"renderer", std::string(renderer->name())},
+            {"width", scene.width},
+            {"height", scene.height},
+            {"gpu_ms", st.gpu_ms},
+            {"wall_ms", st.wall_ms},
+            {"rays", st.rays},
+            {"samples", st.samples},
+            {"programs_compiled", st.programs_compiled},
+            {"load_ms", load_ms},
+            {"setup_ms", setup_ms},
+        };
+        stats = std::make_unique<PendingTextFile>(o.stats, j.dump(2) + "\n");
+    }
+    write_png(o.output, frame.image);
+    if (stats)
+        stats->commit();
+    std::cout << o.output << ": " << scene.width << "x" << scene.height << ", " << renderer->name()
+              << ", " << st.wall_ms << " ms wall, " << st.gpu_ms << " ms GPU, " << st.samples
+              << " samples\n";
+    return 0;
+}
+
+} // namespace
+
+Command add_render_command(CLI::App& app) {
+    auto o = std::make_shared<RenderOptions>();
+    CLI::App* sub = app.add_subcommand("render", "Render one frame of a scene to a PNG");
+    sub->add_option("scene", o->scene, "Scene file (JSON, docs/scene-format.md)")
+        ->type_name("SCENE");
+    sub->add_option("-o,--output", o->output, "Output PNG")->required()->type_name("PNG");
+    sub->add_option("--renderer", o->renderer, "Renderer (default: the scene's)")
+        ->check(renderer_validator());
+    sub->add_option("--size", o->size, "Image size (default: the scene's)")
+        ->check(size_validator());
+    sub->add_option("--stats", o->stats, "Write frame statistics as JSON")->type_name("JSON");
+    sub->add_flag("--demo", o->demo, "Render the built-in demo scene (no SCENE)");
+    return {sub, [o] { return run_render(*o); }};
+}
+
+} // namespace volfuse::cli

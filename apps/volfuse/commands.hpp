@@ -1,0 +1,72 @@
+// The volfuse subcommands and what they share. Each cmd_*.cpp adds one subcommand to the CLI11
+// app and returns the action main() runs once parsing succeeded. Actions report failures by
+// throwing: volfuse::InputError and std::invalid_argument (exit 1), UsageError (exit 2),
+// volfuse::GlError (exit 3); main() turns them into "volfuse: ..." on stderr.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <volfuse/scene.hpp>
+
+namespace volfuse::cli {
+
+// A command line that parsed but does not make sense (exit 2), e.g. neither SCENE nor --demo.
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct Command {
+    CLI::App* app;            // the subcommand, owned by the parent app
+    std::function<int()> run; // returns the exit code
+};
+
+Command add_render_command(CLI::App& app);
+Command add_info_command(CLI::App& app);
+Command add_diff_command(CLI::App& app);
+Command add_bench_command(CLI::App& app);
+
+// --- shared helpers (cli_common.cpp) ---
+
+struct ImageSize {
+    int width = 0;
+    int height = 0;
+};
+// "WxH" with both in 1..16384; nullopt otherwise.
+std::optional<ImageSize> parse_size(const std::string& text);
+// A CLI11 check for WxH options.
+CLI::Validator size_validator();
+// A CLI11 check that accepts the names of renderer_names().
+CLI::Validator renderer_validator();
+
+// The scene from SCENE or, with `demo`, demo_scene(); exactly one must be given (UsageError).
+// Applies --renderer and --size overrides (empty / nullopt keep the scene's), and checks the
+// scene's renderer name. `load_ms` gets the wall time of loading.
+Scene load_cli_scene(const std::string& scene_path, bool demo, const std::string& renderer,
+                     const std::string& size, double& load_ms);
+
+double elapsed_ms(std::chrono::steady_clock::time_point since);
+
+// A text file written to a temporary file beside `path` at construction and renamed over
+// `path` by commit(); removed if never committed. Throws InputError naming the file.
+class PendingTextFile {
+public:
+    PendingTextFile(std::filesystem::path path, const std::string& text);
+    ~PendingTextFile();
+    PendingTextFile(const PendingTextFile&) = delete;
+    PendingTextFile& operator=(const PendingTextFile&) = delete;
+    void commit();
+
+private:
+    std::filesystem::path path_;
+    std::filesystem::path temp_;
+    bool committed_ = false;
+};
+
+} // namespace volfuse::cli

@@ -1,0 +1,48 @@
+// volfuse: the command-line tool. Subcommands render, info, diff and bench live in cmd_*.cpp.
+// Exit codes: 0 ok, 1 bad input (a file, scene or value the user gave), 2 usage (the command
+// line itself), 3 OpenGL failure. Every message on stderr begins with "volfuse: ".
+#include <iostream>
+#include <vector>
+
+#include <volfuse/error.hpp>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+    using namespace volfuse::cli;
+    CLI::App app{"volfuse: fused rendering of many overlapping volumes on OpenGL 4.5", "volfuse"};
+    app.require_subcommand(1);
+    const std::vector<Command> commands = {add_render_command(app), add_info_command(app),
+                                           add_diff_command(app), add_bench_command(app)};
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == 0)
+            return app.exit(e); // --help: prints the (sub)command's help on stdout
+        std::cerr << "volfuse: " << e.what()
+                  << "\nRun 'volfuse --help' or 'volfuse COMMAND "
+                     "--help' for usage.\n";
+        return 2;
+    }
+    try {
+        for (const Command& c : commands)
+            if (c.app->parsed())
+                return c.run();
+        return 2; // unreachable: require_subcommand(1)
+    } catch (const UsageError& e) {
+        std::cerr << "volfuse: " << e.what() << "\n";
+        return 2;
+    } catch (const volfuse::InputError& e) {
+        std::cerr << "volfuse: " << e.what() << "\n";
+        return 1;
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "volfuse: " << e.what() << "\n";
+        return 1;
+    } catch (const volfuse::GlError& e) {
+        std::cerr << "volfuse: OpenGL: " << e.what() << "\n";
+        return 3;
+    } catch (const std::exception& e) {
+        std::cerr << "volfuse: error: " << e.what() << "\n";
+        return 1;
+    }
+}

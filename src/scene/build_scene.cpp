@@ -1,0 +1,141 @@
+// SceneDesc -> Scene: loads the volumes (each distinct file or procedural spec once), bakes the
+// transfer functions and applies the defaults that depend on the data: the value window (the
+// data range) and the camera (framing the union of the volumes' world boxes), as
+// docs/scene-format.md states them.
+#include <limits>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include <volfuse/error.hpp>
+#include <volfuse/io.hpp>
+
+#include "scene_desc.hpp"
+
+namespace volfuse::scene {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The loaded volumes of one scene by file (canonical path) or procedural spec.
+class VolumeCache {
+public:
+    VolumeCache(const SceneDesc& desc, fs::path base_dir)
+        : desc_(desc), base_dir_(std::move(base_dir)) {}
+
+    std::shared_ptr<const Volume> get(const VolumeDesc& v, const Progress& progress) {
+        if (v.procedural) {
+            const std::string key = procedural_key(*v.procedural);
+            auto& slot = volumes_[key];
+            if (!slot)
+                slot = std::make_shared<const Volume>(make_procedural(*v.procedural));
+            return slot;
+        }
+        const fs::path file =
+            fs::path(v.file).is_absolute() ? fs::path(v.file) : base_dir_ / v.file;
+        std::error_code ec;
+        if (!fs::exists(file, ec))
+            throw InputError(desc_.source,
+                             v.path + ".file: no such file or directory: " + file.string());
+        fs::path key = fs::weakly_canonical(file, ec);
+        if (ec)
+            key = file.lexically_normal();
+        auto& slot = volumes_[key.string()];
+        if (!slot) {
+            try {
+                slot = std::make_shared<const Volume>(load_volume(file, progress));
+            } catch (const InputError& e) {
+                throw InputError(desc_.source, v.path + ".file: " + e.what());
+            }
+        }
+        return slot;
+    }
+
+private:
+    const SceneDesc& desc_;
+    fs::path base_dir_;
+    std::map<std::string, std::shared_ptr<const Volume>> volumes_;
+};
+
+TransferFunction make_transfer(const TransferDesc& t, const std::string& source) {
+    try {
+        if (t.points.empty())
+            return TransferFunction::preset(t.preset, t.opacity_unit);
+        return TransferFunction(t.points, t.opacity_unit);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(source,
+                         t.path + (t.points.empty() ? ".preset: " : ".points: ") + e.what());
+    }
+}
+
+// The data range, or [v - 1, v] for a volume holding the single value v (so s = 1 there).
+glm::dvec2 default_window(const Volume& volume) {
+    const double lo = volume.min_value, hi = volume.max_value;
+    return hi > lo ? glm::dvec2(lo, hi) : glm::dvec2(hi - 1.0, hi);
+}
+
+Box3 union_box(const std::vector<SceneVolume>& volumes) {
+    Box3 box{glm::dvec3(std::numeric_limits<double>::infinity()),
+             glm::dvec3(-std::numeric_limits<double>::infinity())};
+    for (const SceneVolume& v : volumes) {
+        const Box3 b = world_bounds(v.world_from_index(), v.volume->dims);
+        box.lo = glm::min(box.lo, b.lo);
+        box.hi = glm::max(box.hi, b.hi);
+    }
+    return box;
+}
+
+Camera make_camera(const CameraDesc& c, const Box3& box, const std::string& source) {
+    const double diagonal = glm::length(box.hi - box.lo);
+    Camera camera;
+    camera.projection = c.projection;
+    camera.target = c.target.value_or(0.5 * (box.lo + box.hi));
+    camera.eye = c.eye.value_or(camera.target + glm::dvec3(0.0, -2.5 * diagonal, 0.0));
+    camera.up = c.up;
+    camera.fov_y_deg = c.fov_y_deg;
+    camera.height = c.height.value_or(diagonal);
+    if (camera.eye == camera.target)
+        throw InputError(source, c.path + ": eye and target are the same point");
+    const glm::dvec3 forward = glm::normalize(camera.target - camera.eye);
+    if (glm::length(glm::cross(forward, glm::normalize(camera.up))) < 1e-6)
+        throw InputError(source, c.path + ".up: parallel to the view direction (from eye to "
+                                          "target); give another up or eye");
+    return camera;
+}
+
+} // namespace
+
+Scene build_scene(const SceneDesc& desc, const fs::path& base_dir, const Progress& progress) {
+    Scene scene;
+    scene.source = desc.source;
+    scene.width = desc.width;
+    scene.height = desc.height;
+    scene.background = desc.background;
+    scene.render = desc.render;
+
+    VolumeCache cache(desc, base_dir);
+    const double count = double(desc.volumes.size());
+    for (std::size_t i = 0; i < desc.volumes.size(); ++i) {
+        const VolumeDesc& d = desc.volumes[i];
+        Progress part;
+        if (progress)
+            part = [&progress, i, count](double f) { progress((double(i) + f) / count); };
+        SceneVolume v;
+        v.name = d.name;
+        v.volume = cache.get(d, part);
+        v.transform = d.transform;
+        const glm::dvec2 window = d.window.value_or(default_window(*v.volume));
+        v.window_lo = window.x;
+        v.window_hi = window.y;
+        v.tf = make_transfer(d.transfer, desc.source);
+        v.shading = d.shading;
+        scene.volumes.push_back(std::move(v));
+    }
+    if (progress)
+        progress(1.0);
+    scene.camera = make_camera(desc.camera, union_box(scene.volumes), desc.source);
+    return scene;
+}
+
+} // namespace volfuse::scene

@@ -1,0 +1,270 @@
+// Scene JSON -> SceneDesc: every key, type and range of docs/scene-format.md is checked here;
+// nothing is loaded. Defaults that need the data (window, camera placement) are left to
+// build_scene().
+#include <cmath>
+#include <filesystem>
+#include <glm/gtc/matrix_transform.hpp>
+#include <limits>
+
+#include <volfuse/io.hpp>
+
+#include "json_reader.hpp"
+#include "scene_desc.hpp"
+
+namespace volfuse::scene {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+glm::dvec3 non_zero_vec3(const JsonValue& v) {
+    const glm::dvec3 x = v.vec3();
+    if (glm::length(x) == 0.0)
+        v.fail("expected a non-zero vector");
+    return x;
+}
+
+glm::dvec4 colour(const JsonValue& v) {
+    const std::string what = "[r, g, b] or [r, g, b, a] in [0, 1]";
+    if (!v.json().is_array())
+        v.fail_expected(what);
+    const std::vector<JsonValue> e = v.elements();
+    if (e.size() != 3 && e.size() != 4)
+        v.fail("expected " + what + ", got " + std::to_string(e.size()) + " elements");
+    glm::dvec4 c(1.0);
+    for (std::size_t i = 0; i < e.size(); ++i)
+        c[int(i)] = e[i].number_in(0.0, 1.0);
+    return c;
+}
+
+CameraDesc parse_camera(const JsonValue& v) {
+    const JsonObject o(v, {"projection", "eye", "target", "up", "fov", "height"});
+    CameraDesc c;
+    c.path = v.path();
+    if (auto p = o.get("projection")) {
+        const std::string s = p->string();
+        if (s == "perspective")
+            c.projection = Projection::Perspective;
+        else if (s == "orthographic")
+            c.projection = Projection::Orthographic;
+        else
+            p->fail("expected \"perspective\" or \"orthographic\", got \"" + s + "\"");
+    }
+    if (auto p = o.get("eye"))
+        c.eye = p->vec3();
+    if (auto p = o.get("target"))
+        c.target = p->vec3();
+    if (auto p = o.get("up"))
+        c.up = non_zero_vec3(*p);
+    if (auto p = o.get("fov"))
+        c.fov_y_deg = p->number_in(0.0, 180.0, true, true);
+    if (auto p = o.get("height"))
+        c.height = p->number_in(0.0, kInf, true);
+    if (c.eye && c.target && *c.eye == *c.target)
+        v.fail("eye and target are the same point");
+    return c;
+}
+
+void parse_image(const JsonValue& v, SceneDesc& desc) {
+    const JsonObject o(v, {"size", "background"});
+    if (auto p = o.get("size")) {
+        const std::vector<JsonValue> e = p->elements();
+        if (e.size() != 2)
+            p->numbers(2, "[width, height]"); // fails with the count
+        desc.width = int(e[0].integer_in(1, kMaxImageSize));
+        desc.height = int(e[1].integer_in(1, kMaxImageSize));
+    }
+    if (auto p = o.get("background"))
+        desc.background = colour(*p);
+}
+
+glm::dmat4 parse_transform(const JsonValue& v) {
+    if (v.json().is_array()) {
+        const std::vector<double> m = v.numbers(16, "(a column-major 4x4 matrix)");
+        glm::dmat4 t;
+        for (int col = 0; col < 4; ++col)
+            for (int row = 0; row < 4; ++row)
+                t[col][row] = m[std::size_t(col * 4 + row)];
+        if (t[0][3] != 0.0 || t[1][3] != 0.0 || t[2][3] != 0.0 || t[3][3] != 1.0)
+            v.fail("expected an affine matrix (bottom row 0, 0, 0, 1; elements 3, 7, 11, 15 "
+                   "of the column-major list)");
+        if (std::abs(glm::determinant(glm::dmat3(t))) < 1e-12)
+            v.fail("the matrix is singular");
+        return t;
+    }
+    if (!v.json().is_object())
+        v.fail_expected("an object {translate, rotate, scale} or 16 numbers");
+    const JsonObject o(v, {"translate", "rotate", "scale"});
+    glm::dmat4 t(1.0), r(1.0), s(1.0);
+    if (auto p = o.get("translate"))
+        t = glm::translate(glm::dmat4(1.0), p->vec3());
+    if (auto p = o.get("rotate")) {
+        const JsonObject rot(*p, {"axis", "angle"});
+        const glm::dvec3 axis = non_zero_vec3(rot.require("axis"));
+        const double angle = rot.require("angle").number();
+        r = glm::rotate(glm::dmat4(1.0), glm::radians(angle), glm::normalize(axis));
+    }
+    if (auto p = o.get("scale")) {
+        const glm::dvec3 k = p->vec3();
+        if (k.x == 0.0 || k.y == 0.0 || k.z == 0.0)
+            p->fail("expected non-zero scale factors");
+        s = glm::scale(glm::dmat4(1.0), k);
+    }
+    return t * r * s;
+}
+
+ProceduralSpec parse_procedural(const JsonValue& v) {
+    const JsonObject o(v, {"kind", "size", "spacing", "value", "seed"});
+    ProceduralSpec spec;
+    const JsonValue kind = o.require("kind");
+    const std::string name = kind.string();
+    const std::optional<ProceduralKind> k = procedural_kind_from_name(name);
+    if (!k)
+        kind.fail("expected \"sphere\", \"ramp\", \"constant\" or \"blobs\", got \"" + name + "\"");
+    spec.kind = *k;
+    if (auto p = o.get("size")) {
+        const std::vector<JsonValue> e = p->elements();
+        if (e.size() != 3)
+            p->numbers(3, "[nx, ny, nz]");
+        for (int a = 0; a < 3; ++a)
+            spec.size[a] = int(e[std::size_t(a)].integer_in(1, kMaxProceduralSize));
+        const double count = double(spec.size.x) * spec.size.y * spec.size.z;
+        if (count > double(kMaxVoxelCount))
+            p->fail("too many voxels (at most " + std::to_string(kMaxVoxelCount) + ")");
+    }
+    if (auto p = o.get("spacing")) {
+        const std::vector<JsonValue> e = p->elements();
+        if (e.size() != 3)
+            p->numbers(3, "[sx, sy, sz]");
+        for (int a = 0; a < 3; ++a)
+            spec.spacing[a] = e[std::size_t(a)].number_in(0.0, kInf, true);
+    }
+    if (auto p = o.get("value")) // stored as float32
+        spec.value =
+            p->number_in(-std::numeric_limits<float>::max(), std::numeric_limits<float>::max());
+    if (auto p = o.get("seed"))
+        spec.seed = std::uint64_t(p->integer_in(0, std::numeric_limits<long long>::max()));
+    return spec;
+}
+
+TransferDesc parse_transfer(const JsonValue& v) {
+    const JsonObject o(v, {"preset", "points", "opacity_unit"});
+    TransferDesc t;
+    t.path = v.path();
+    if (o.has("preset") && o.has("points"))
+        v.fail("give either \"preset\" or \"points\", not both");
+    if (auto p = o.get("preset"))
+        t.preset = p->non_empty_string(); // checked against the presets by build_scene()
+    if (auto p = o.get("points")) {
+        const std::vector<JsonValue> points = p->elements();
+        if (points.empty())
+            p->fail("expected at least one point [s, r, g, b, a]");
+        for (const JsonValue& point : points) {
+            point.numbers(5, "[s, r, g, b, a]"); // the count and the types
+            const std::vector<JsonValue> e = point.elements();
+            ControlPoint cp;
+            cp.s = e[0].number_in(0.0, 1.0);
+            for (int c = 0; c < 4; ++c)
+                cp.rgba[c] = e[std::size_t(c + 1)].number_in(0.0, 1.0);
+            t.points.push_back(cp);
+        }
+    }
+    if (auto p = o.get("opacity_unit"))
+        t.opacity_unit = p->number_in(0.0, kInf, true);
+    return t;
+}
+
+Shading parse_shading(const JsonValue& v) {
+    const JsonObject o(v, {"enabled", "ambient", "diffuse", "specular", "shininess"});
+    Shading s;
+    if (auto p = o.get("enabled"))
+        s.enabled = p->boolean();
+    if (auto p = o.get("ambient"))
+        s.ambient = p->number_in(0.0, kInf);
+    if (auto p = o.get("diffuse"))
+        s.diffuse = p->number_in(0.0, kInf);
+    if (auto p = o.get("specular"))
+        s.specular = p->number_in(0.0, kInf);
+    if (auto p = o.get("shininess"))
+        s.shininess = p->number_in(0.0, kInf, true);
+    return s;
+}
+
+// "ch2" for "../data/ch2.nii.gz", "series" for "dicom/series/".
+std::string default_name(const std::string& file) {
+    std::filesystem::path p(file);
+    if (p.filename().empty())
+        p = p.parent_path();
+    std::filesystem::path name = p.filename();
+    if (name.extension() == ".gz")
+        name = name.stem();
+    const std::string stem = name.stem().string();
+    return stem.empty() ? file : stem;
+}
+
+VolumeDesc parse_volume(const JsonValue& v) {
+    const JsonObject o(
+        v, {"name", "file", "procedural", "transform", "window", "transfer_function", "shading"});
+    VolumeDesc d;
+    d.path = v.path();
+    d.transfer.path = json_child_path(v.path(), "transfer_function");
+    d.file = o.require("file").non_empty_string();
+    if (d.file == "procedural") {
+        d.procedural = parse_procedural(o.require("procedural"));
+    } else if (auto p = o.get("procedural")) {
+        p->fail("only allowed with \"file\": \"procedural\"");
+    }
+    if (auto p = o.get("name"))
+        d.name = p->non_empty_string();
+    else
+        d.name = d.procedural ? procedural_kind_name(d.procedural->kind) : default_name(d.file);
+    if (auto p = o.get("transform"))
+        d.transform = parse_transform(*p);
+    if (auto p = o.get("window")) {
+        const std::vector<double> w = p->numbers(2, "[lo, hi]");
+        if (!(w[1] > w[0]))
+            p->fail("expected hi > lo in [lo, hi]");
+        d.window = glm::dvec2(w[0], w[1]);
+    }
+    if (auto p = o.get("transfer_function"))
+        d.transfer = parse_transfer(*p);
+    if (auto p = o.get("shading"))
+        d.shading = parse_shading(*p);
+    return d;
+}
+
+RenderSettings parse_render(const JsonValue& v) {
+    const JsonObject o(v, {"renderer", "step", "early_termination"});
+    RenderSettings r;
+    if (auto p = o.get("renderer"))
+        r.renderer = p->non_empty_string(); // the renderer names live in volfuse_render
+    if (auto p = o.get("step"))
+        r.step = p->number_in(0.0, kInf, true);
+    if (auto p = o.get("early_termination"))
+        r.early_termination = p->boolean();
+    return r;
+}
+
+} // namespace
+
+SceneDesc parse_scene_desc(const nlohmann::json& document, const std::string& source) {
+    const JsonValue root(document, "", source);
+    const JsonObject o(root, {"camera", "image", "volumes", "render"});
+    SceneDesc desc;
+    desc.source = source;
+    if (auto p = o.get("camera"))
+        desc.camera = parse_camera(*p);
+    if (auto p = o.get("image"))
+        parse_image(*p, desc);
+    const JsonValue volumes = o.require("volumes");
+    const std::vector<JsonValue> entries = volumes.elements();
+    if (entries.empty())
+        volumes.fail("expected at least one volume");
+    for (const JsonValue& e : entries)
+        desc.volumes.push_back(parse_volume(e));
+    if (auto p = o.get("render"))
+        desc.render = parse_render(*p);
+    return desc;
+}
+
+} // namespace volfuse::scene

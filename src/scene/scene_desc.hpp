@@ -1,0 +1,76 @@
+// SceneDesc: a scene file as plain, validated structs, before any volume is loaded.
+//
+// parse_scene_desc() checks every key, type and range of docs/scene-format.md and fills these;
+// build_scene() then loads the files, applies the defaults that depend on the data (window,
+// camera) and makes the Scene. Each part remembers its JSON path so that errors found while
+// building (a missing file, a preset that does not exist) still name where they came from.
+#pragma once
+
+#include <filesystem>
+#include <glm/glm.hpp>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <volfuse/camera.hpp>
+#include <volfuse/progress.hpp>
+#include <volfuse/scene.hpp>
+#include <volfuse/transfer_function.hpp>
+
+#include "procedural.hpp"
+
+namespace volfuse::scene {
+
+struct CameraDesc {
+    std::string path = "camera";
+    Projection projection = Projection::Perspective;
+    std::optional<glm::dvec3> eye;    // default: from the volumes' union box (build_scene)
+    std::optional<glm::dvec3> target; // default: the centre of that box
+    glm::dvec3 up{0.0, 0.0, 1.0};     // non-zero
+    double fov_y_deg = 30.0;          // in (0, 180)
+    std::optional<double> height;     // > 0; default: the box diagonal
+};
+
+struct TransferDesc {
+    std::string path;                 // "volumes[i].transfer_function"
+    std::string preset = "grayscale"; // used when `points` is empty
+    std::vector<ControlPoint> points; // validated: s and rgba in [0, 1], in file order
+    double opacity_unit = 1.0;        // > 0, world units
+};
+
+struct VolumeDesc {
+    std::string path;                         // "volumes[i]"
+    std::string name;                         // never empty (default applied by the parser)
+    std::string file;                         // as written; "procedural" for procedural ones
+    std::optional<ProceduralSpec> procedural; // set exactly when file == "procedural"
+    glm::dmat4 transform{1.0};                // world_from_file, affine and invertible
+    std::optional<glm::dvec2> window;         // (lo, hi), hi > lo; default: the data range
+    TransferDesc transfer;
+    Shading shading;
+};
+
+struct SceneDesc {
+    std::string source; // the scene file name (or the name given to parse_scene)
+    CameraDesc camera;
+    int width = 512; // 1..kMaxImageSize
+    int height = 512;
+    glm::dvec4 background{0.0, 0.0, 0.0, 1.0};
+    std::vector<VolumeDesc> volumes; // at least one
+    RenderSettings render;
+};
+
+inline constexpr int kMaxImageSize = 16384;
+inline constexpr int kMaxProceduralSize = 2048; // per axis (llvmpipe's 3D texture limit)
+
+// Validates the parsed JSON document; throws InputError naming `source`, the JSON path and what
+// was expected.
+SceneDesc parse_scene_desc(const nlohmann::json& document, const std::string& source);
+
+// Loads every volume (files relative to `base_dir`, each distinct file once, shared between
+// the entries that name it), applies the data-dependent defaults and returns the Scene.
+// `progress` goes from 0 to 1 over the loading. Throws InputError naming source and path.
+Scene build_scene(const SceneDesc& desc, const std::filesystem::path& base_dir,
+                  const Progress& progress);
+
+} // namespace volfuse::scene

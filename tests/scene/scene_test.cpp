@@ -1,0 +1,396 @@
+// The scene loader against docs/scene-format.md: a full scene parses to the values it states,
+// defaults apply, every kind of error names the file and JSON path, files resolve relative to
+// the scene and load once, the procedural kinds have their documented values, and the demo
+// scene shows two overlapping, differently oriented volumes.
+#include <cmath>
+#include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <volfuse/error.hpp>
+#include <volfuse/scene_loader.hpp>
+
+#include "procedural.hpp"
+#include "testing.hpp"
+
+namespace fs = std::filesystem;
+using volfuse::InputError;
+using volfuse::Scene;
+
+namespace {
+
+Scene parse(const std::string& json, const fs::path& base = {}) {
+    return volfuse::parse_scene(json, base, "t.json");
+}
+
+// The InputError message parsing `json` throws ("" when it does not throw).
+std::string error_of(const std::string& json, const fs::path& base = {}) {
+    try {
+        parse(json, base);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+// A scene with one small procedural volume whose entry gets `volume_extra` and whose top level
+// gets `top_extra` (both JSON members with a leading comma, or empty).
+std::string one_volume(const std::string& volume_extra, const std::string& top_extra = "") {
+    return R"({"volumes": [{"file": "procedural", "procedural": {"kind": "constant", "size": [4, 4, 4]})" +
+           volume_extra + "}]" + top_extra + "}";
+}
+
+fs::path scratch_dir(const std::string& name) {
+    fs::path dir = volfuse::testing::output_dir() / ("scene_test-" + name);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+// A 3x2x2 uint8 NRRD with values 0..11 and 2 mm spacing along every axis.
+void write_tiny_nrrd(const fs::path& path) {
+    std::ofstream out(path, std::ios::binary);
+    out << "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 3 2 2\nspacings: 2 2 2\nencoding: raw\n\n";
+    for (char v = 0; v < 12; ++v)
+        out.put(v);
+}
+
+} // namespace
+
+TEST(SceneLoader, FullSceneParsesToTheValuesItStates) {
+    const Scene s = parse(R"({
+      "camera": {"projection": "orthographic", "eye": [1, -300, 2], "target": [1, 0, 2],
+                 "up": [0, 0, 1], "fov": 45, "height": 120},
+      "image": {"size": [320, 200], "background": [0.1, 0.2, 0.3]},
+      "volumes": [
+        {"name": "ball", "file": "procedural",
+         "procedural": {"kind": "sphere", "size": [9, 7, 5], "spacing": [1, 2, 3], "value": 10},
+         "transform": {"translate": [5, 6, 7], "rotate": {"axis": [0, 0, 2], "angle": 90},
+                       "scale": [2, 2, 2]},
+         "window": [1, 9],
+         "transfer_function": {"points": [[1, 1, 0, 0, 0.5], [0, 0, 0, 1, 0]], "opacity_unit": 2},
+         "shading": {"enabled": true, "ambient": 0.1, "diffuse": 0.8, "specular": 0.5,
+                     "shininess": 16}},
+        {"file": "procedural", "procedural": {"kind": "ramp", "size": [5, 1, 1]},
+         "transform": [1,0,0,0, 0,1,0,0, 0,0,1,0, 10,20,30,1],
+         "transfer_function": {"preset": "viridis"}}
+      ],
+      "render": {"renderer": "reference", "step": 0.25, "early_termination": false}
+    })");
+    EXPECT_EQ(s.source, "t.json");
+    EXPECT_EQ(s.camera.projection, volfuse::Projection::Orthographic);
+    EXPECT_EQ(s.camera.eye, glm::dvec3(1, -300, 2));
+    EXPECT_EQ(s.camera.target, glm::dvec3(1, 0, 2));
+    EXPECT_EQ(s.camera.up, glm::dvec3(0, 0, 1));
+    EXPECT_EQ(s.camera.fov_y_deg, 45.0);
+    EXPECT_EQ(s.camera.height, 120.0);
+    EXPECT_EQ(s.width, 320);
+    EXPECT_EQ(s.height, 200);
+    EXPECT_EQ(s.background, glm::dvec4(0.1, 0.2, 0.3, 1.0)); // alpha defaults to 1
+    ASSERT_EQ(s.volumes.size(), 2u);
+
+    const volfuse::SceneVolume& ball = s.volumes[0];
+    EXPECT_EQ(ball.name, "ball");
+    EXPECT_EQ(ball.volume->dims, glm::ivec3(9, 7, 5));
+    const glm::dmat4 expected =
+        glm::translate(glm::dmat4(1.0), glm::dvec3(5, 6, 7)) *
+        glm::rotate(glm::dmat4(1.0), glm::radians(90.0), glm::dvec3(0, 0, 1)) *
+        glm::scale(glm::dmat4(1.0), glm::dvec3(2.0));
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            EXPECT_NEAR(ball.transform[c][r], expected[c][r], 1e-12) << c << "," << r;
+    EXPECT_EQ(ball.window_lo, 1.0);
+    EXPECT_EQ(ball.window_hi, 9.0);
+    ASSERT_EQ(ball.tf.points().size(), 2u); // sorted by s
+    EXPECT_EQ(ball.tf.points()[0].s, 0.0);
+    EXPECT_EQ(ball.tf.points()[1].rgba, glm::dvec4(1, 0, 0, 0.5));
+    EXPECT_EQ(ball.tf.opacity_unit(), 2.0);
+    EXPECT_TRUE(ball.shading.enabled);
+    EXPECT_EQ(ball.shading.ambient, 0.1);
+    EXPECT_EQ(ball.shading.diffuse, 0.8);
+    EXPECT_EQ(ball.shading.specular, 0.5);
+    EXPECT_EQ(ball.shading.shininess, 16.0);
+
+    const volfuse::SceneVolume& ramp = s.volumes[1];
+    EXPECT_EQ(ramp.name, "ramp"); // procedural volumes are named after their kind
+    EXPECT_EQ(ramp.transform[3], glm::dvec4(10, 20, 30, 1));
+    EXPECT_EQ(ramp.window_lo, 0.0); // the data range
+    EXPECT_EQ(ramp.window_hi, 1.0);
+    EXPECT_EQ(ramp.tf.points().size(),
+              volfuse::TransferFunction::preset("viridis").points().size());
+    EXPECT_FALSE(ramp.shading.enabled);
+
+    EXPECT_EQ(s.render.renderer, "reference");
+    EXPECT_EQ(s.render.step, 0.25);
+    EXPECT_FALSE(s.render.early_termination);
+}
+
+TEST(SceneLoader, DefaultsFrameTheUnionOfTheVolumes) {
+    // A 10x20x30 box centred on the origin, shifted by (100, 0, 0).
+    const Scene s = parse(R"({"volumes": [{"file": "procedural",
+        "procedural": {"kind": "constant", "size": [10, 20, 30], "value": 4},
+        "transform": {"translate": [100, 0, 0]}}]})");
+    const double diagonal = std::sqrt(10.0 * 10 + 20 * 20 + 30 * 30);
+    EXPECT_EQ(s.width, 512);
+    EXPECT_EQ(s.height, 512);
+    EXPECT_EQ(s.background, glm::dvec4(0, 0, 0, 1));
+    EXPECT_EQ(s.camera.projection, volfuse::Projection::Perspective);
+    EXPECT_EQ(s.camera.fov_y_deg, 30.0);
+    EXPECT_EQ(s.camera.up, glm::dvec3(0, 0, 1));
+    EXPECT_NEAR(glm::length(s.camera.target - glm::dvec3(100, 0, 0)), 0.0, 1e-9);
+    EXPECT_NEAR(glm::length(s.camera.eye - glm::dvec3(100, -2.5 * diagonal, 0)), 0.0, 1e-9);
+    EXPECT_NEAR(s.camera.height, diagonal, 1e-9);
+    const volfuse::SceneVolume& v = s.volumes[0];
+    EXPECT_EQ(v.name, "constant");
+    EXPECT_EQ(v.window_lo, 3.0); // a single value v gets the window [v - 1, v]
+    EXPECT_EQ(v.window_hi, 4.0);
+    EXPECT_EQ(v.tf.points().size(), volfuse::TransferFunction::preset("grayscale").points().size());
+    EXPECT_EQ(v.tf.opacity_unit(), 1.0);
+    EXPECT_EQ(s.render.renderer, "raycast");
+    EXPECT_EQ(s.render.step, 0.5);
+    EXPECT_TRUE(s.render.early_termination);
+}
+
+TEST(SceneLoader, UnknownKeysAreErrorsNamingTheirPath) {
+    EXPECT_EQ(error_of(one_volume("", R"(, "camra": {})")).rfind("t.json: camra: unknown key", 0),
+              0u);
+    EXPECT_NE(
+        error_of(one_volume(R"(, "shading": {"enable": true})"))
+            .find("t.json: volumes[0].shading.enable: unknown key (expected one of: enabled,"),
+        std::string::npos);
+    EXPECT_NE(error_of(one_volume(R"(, "transform": {"rotate": {"axis": [0, 0, 1], "angel": 3}})"))
+                  .find("volumes[0].transform.rotate.angel: unknown key"),
+              std::string::npos);
+}
+
+TEST(SceneLoader, WrongTypesAndRangesNameTheirPath) {
+    const struct {
+        std::string json, message;
+    } cases[] = {
+        {one_volume("", R"(, "camera": {"fov": "30"})"),
+         "t.json: camera.fov: expected a number, got string"},
+        {one_volume("", R"(, "camera": {"fov": 180})"),
+         "t.json: camera.fov: expected a number in (0, 180), got 180"},
+        {one_volume("", R"(, "camera": {"projection": "fisheye"})"),
+         "t.json: camera.projection: expected \"perspective\" or \"orthographic\""},
+        {one_volume("", R"(, "camera": {"eye": [0, 0]})"),
+         "t.json: camera.eye: expected 3 numbers [x, y, z], got 2 elements"},
+        {one_volume("", R"(, "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]})"),
+         "t.json: camera.up: parallel to the view direction"},
+        {one_volume("", R"(, "image": {"size": [512, 0]})"),
+         "t.json: image.size[1]: expected an integer in [1, 16384], got 0"},
+        {one_volume("", R"(, "image": {"size": [512.5, 10]})"),
+         "t.json: image.size[0]: expected an integer, got 512.5"},
+        {one_volume("", R"(, "image": {"background": [0, 0, 2]})"),
+         "t.json: image.background[2]: expected a number in [0, 1], got 2"},
+        {one_volume(R"(, "window": [5, 5])"), "t.json: volumes[0].window: expected hi > lo"},
+        {one_volume("", R"(, "render": {"step": 0})"),
+         "t.json: render.step: expected a number > 0, got 0"},
+        {one_volume("", R"(, "render": {"early_termination": 1})"),
+         "t.json: render.early_termination: expected true or false, got number"},
+        {one_volume(R"(, "shading": {"shininess": -1})"),
+         "t.json: volumes[0].shading.shininess: expected a number > 0, got -1"},
+        {one_volume(R"(, "transform": [1, 0, 0])"),
+         "t.json: volumes[0].transform: expected 16 numbers"},
+        {one_volume(R"(, "transform": {"scale": [1, 0, 1]})"),
+         "t.json: volumes[0].transform.scale: expected non-zero scale factors"},
+        {R"({"volumes": []})", "t.json: volumes: expected at least one volume"},
+        {R"({"volumes": {}})", "t.json: volumes: expected an array, got object"},
+        {R"({"camera": {}})", "t.json: top level: missing required key \"volumes\""},
+        {R"([1, 2])", "t.json: top level: expected an object, got array"},
+        {R"({"volumes": [{"name": "x"}]})", "t.json: volumes[0]: missing required key \"file\""},
+        {R"({"volumes": [{"file": "procedural"}]})",
+         "t.json: volumes[0]: missing required key \"procedural\""},
+        {R"({"volumes": [{"file": "procedural", "procedural": {"kind": "cube"}}]})",
+         "t.json: volumes[0].procedural.kind: expected \"sphere\", \"ramp\", \"constant\" or "
+         "\"blobs\", got \"cube\""},
+        {R"({"volumes": [{"file": "procedural", "procedural": {"kind": "ramp", "size": [4, 4, 4096]}}]})",
+         "t.json: volumes[0].procedural.size[2]: expected an integer in [1, 2048], got 4096"},
+        {R"({"volumes": [{"file": "a.nrrd", "procedural": {"kind": "ramp"}}]})",
+         "t.json: volumes[0].procedural: only allowed with \"file\": \"procedural\""},
+    };
+    for (const auto& c : cases) {
+        const std::string message = error_of(c.json);
+        EXPECT_EQ(message.rfind(c.message, 0), 0u) << "json: " << c.json << "\ngot: " << message;
+    }
+}
+
+TEST(SceneLoader, BadTransferFunctionPointsNameThePoint) {
+    const std::string tf =
+        R"(, "transfer_function": {"points": [[0, 0, 0, 0, 0], [0.5, 1, 1, 1, 0.5], )";
+    EXPECT_EQ(error_of(one_volume(tf + "[1, 1, 1, 1]]}")),
+              "t.json: volumes[0].transfer_function.points[2]: expected 5 numbers [s, r, g, b, a], "
+              "got 4 elements");
+    EXPECT_EQ(error_of(one_volume(tf + "[1.5, 1, 1, 1, 1]]}")),
+              "t.json: volumes[0].transfer_function.points[2][0]: expected a number in [0, 1], "
+              "got 1.5");
+    EXPECT_EQ(error_of(one_volume(tf + "[1, 1, 1, \"x\", 1]]}")),
+              "t.json: volumes[0].transfer_function.points[2][3]: expected a number, got string");
+    EXPECT_EQ(
+        error_of(one_volume(R"(, "transfer_function": {"points": []})")),
+        "t.json: volumes[0].transfer_function.points: expected at least one point [s, r, g, b, a]");
+    EXPECT_EQ(
+        error_of(one_volume(
+            R"(, "transfer_function": {"preset": "viridis", "points": [[0, 0, 0, 0, 0]]})")),
+        "t.json: volumes[0].transfer_function: give either \"preset\" or \"points\", not both");
+    const std::string preset =
+        error_of(one_volume(R"(, "transfer_function": {"preset": "rainbow"})"));
+    EXPECT_EQ(preset.rfind("t.json: volumes[0].transfer_function.preset: ", 0), 0u) << preset;
+    EXPECT_NE(preset.find("rainbow"), std::string::npos) << preset;
+}
+
+TEST(SceneLoader, JsonSyntaxErrorsNameLineAndColumn) {
+    const std::string message = error_of("{\n  \"volumes\": [\n    {\"file\": \"x\",, }\n  ]\n}");
+    EXPECT_EQ(message.rfind("t.json:3:18: invalid JSON: ", 0), 0u) << message;
+}
+
+TEST(SceneLoader, DuplicateKeysAreErrorsNamingTheirPath) {
+    EXPECT_EQ(error_of(one_volume("", R"(, "camera": {"fov": 20, "fov": 30})")),
+              "t.json: camera.fov: duplicate key");
+    EXPECT_EQ(error_of(R"({"volumes": [{"file": "a"}, {"file": "b", "name": "x", "name": "y"}]})"),
+              "t.json: volumes[1].name: duplicate key");
+}
+
+TEST(SceneLoader, MissingFileNamesThePathAndTheResolvedFile) {
+    const fs::path dir = scratch_dir("missing");
+    const std::string message = error_of(
+        R"({"volumes": [{"file": "procedural", "procedural": {"kind": "ramp"}}, {"file": "nope.nrrd"}]})",
+        dir);
+    EXPECT_EQ(message.rfind("t.json: volumes[1].file: no such file or directory: ", 0), 0u)
+        << message;
+    EXPECT_NE(message.find((dir / "nope.nrrd").string()), std::string::npos) << message;
+    // A reader's error follows the JSON path of the file that caused it.
+    std::ofstream(dir / "broken.nrrd") << "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 3 2\n\n";
+    const std::string broken = error_of(R"({"volumes": [{"file": "broken.nrrd"}]})", dir);
+    EXPECT_EQ(broken.rfind("t.json: volumes[0].file: " + (dir / "broken.nrrd").string(), 0), 0u)
+        << broken;
+    const fs::path missing_scene = dir / "absent.json";
+    try {
+        volfuse::load_scene(missing_scene);
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(missing_scene.string() + ": cannot open", 0), 0u)
+            << e.what();
+    }
+}
+
+TEST(SceneLoader, FilesAreRelativeToTheSceneAndLoadedOnce) {
+    const fs::path dir = scratch_dir("relative");
+    fs::create_directories(dir / "scenes");
+    fs::create_directories(dir / "volumes");
+    write_tiny_nrrd(dir / "volumes" / "tiny.nrrd");
+    std::ofstream(dir / "scenes" / "s.json") << R"({"volumes": [
+        {"file": "../volumes/tiny.nrrd"},
+        {"file": "../volumes/./tiny.nrrd", "name": "again", "window": [0, 100]},
+        {"file": "procedural", "procedural": {"kind": "blobs", "size": [8, 8, 8]}},
+        {"file": "procedural", "procedural": {"kind": "blobs", "size": [8, 8, 8]}},
+        {"file": "procedural", "procedural": {"kind": "blobs", "size": [8, 8, 8], "seed": 2}}]})";
+    const Scene s = volfuse::load_scene(dir / "scenes" / "s.json");
+    ASSERT_EQ(s.volumes.size(), 5u);
+    EXPECT_EQ(s.source, (dir / "scenes" / "s.json").string());
+    EXPECT_EQ(s.volumes[0].name, "tiny");
+    EXPECT_EQ(s.volumes[0].volume->dims, glm::ivec3(3, 2, 2));
+    EXPECT_EQ(s.volumes[0].volume->at(2, 1, 1), 11.0f);
+    EXPECT_EQ(s.volumes[0].window_lo, 0.0);
+    EXPECT_EQ(s.volumes[0].window_hi, 11.0);
+    EXPECT_EQ(s.volumes[1].window_hi, 100.0);
+    EXPECT_EQ(s.volumes[0].volume.get(), s.volumes[1].volume.get()); // one file, loaded once
+    EXPECT_EQ(s.volumes[2].volume.get(), s.volumes[3].volume.get()); // equal specs, made once
+    EXPECT_NE(s.volumes[2].volume.get(), s.volumes[4].volume.get());
+    EXPECT_EQ(s.volumes[0].volume.use_count(), 2); // held by the two entries; the loader keeps none
+}
+
+TEST(SceneLoader, RealVolumeGetsItsDataRangeAndStem) {
+    const fs::path ch2 = volfuse::testing::data_path("mricron/ch2.nii.gz");
+    VOLFUSE_REQUIRE_DATA(ch2);
+    const Scene s = parse(R"({"volumes": [{"file": ")" + fs::absolute(ch2).string() + R"("}]})");
+    EXPECT_EQ(s.volumes[0].name, "ch2");
+    EXPECT_EQ(s.volumes[0].volume->dims, glm::ivec3(181, 217, 181));
+    EXPECT_EQ(s.volumes[0].window_lo, s.volumes[0].volume->min_value);
+    EXPECT_EQ(s.volumes[0].window_hi, s.volumes[0].volume->max_value);
+}
+
+TEST(Procedural, KindsHaveTheirDocumentedValues) {
+    using volfuse::scene::ProceduralKind;
+    volfuse::scene::ProceduralSpec spec;
+    spec.size = glm::ivec3(5, 5, 5);
+    spec.spacing = glm::dvec3(2.0);
+    spec.value = 10.0;
+
+    spec.kind = ProceduralKind::Sphere;
+    volfuse::Volume sphere = volfuse::scene::make_procedural(spec);
+    EXPECT_FLOAT_EQ(sphere.at(2, 2, 2), 10.0f);              // the centre: r = 0
+    EXPECT_FLOAT_EQ(sphere.at(4, 2, 2), 10.0f * (1 - 0.8f)); // r = 4 / 5 of the half extent
+    EXPECT_FLOAT_EQ(sphere.at(0, 0, 0), 0.0f);               // outside the inscribed ball
+    const volfuse::Box3 box = volfuse::world_bounds(sphere.world_from_index, sphere.dims);
+    EXPECT_EQ(box.lo, glm::dvec3(-5.0)); // centred on the origin, 5 voxels of 2 units
+    EXPECT_EQ(box.hi, glm::dvec3(5.0));
+    EXPECT_EQ(sphere.spacing(), glm::dvec3(2.0));
+
+    spec.kind = ProceduralKind::Ramp;
+    volfuse::Volume ramp = volfuse::scene::make_procedural(spec);
+    EXPECT_FLOAT_EQ(ramp.at(0, 3, 1), 0.0f);
+    EXPECT_FLOAT_EQ(ramp.at(1, 0, 4), 2.5f);
+    EXPECT_FLOAT_EQ(ramp.at(4, 4, 4), 10.0f);
+    EXPECT_EQ(ramp.min_value, 0.0f);
+    EXPECT_EQ(ramp.max_value, 10.0f);
+
+    spec.kind = ProceduralKind::Constant;
+    volfuse::Volume constant = volfuse::scene::make_procedural(spec);
+    EXPECT_EQ(constant.min_value, 10.0f);
+    EXPECT_EQ(constant.max_value, 10.0f);
+
+    spec.kind = ProceduralKind::Blobs;
+    spec.size = glm::ivec3(24);
+    const volfuse::Volume a = volfuse::scene::make_procedural(spec);
+    const volfuse::Volume b = volfuse::scene::make_procedural(spec);
+    spec.seed = 2;
+    const volfuse::Volume c = volfuse::scene::make_procedural(spec);
+    EXPECT_EQ(a.values, b.values); // deterministic
+    EXPECT_NE(a.values, c.values); // the seed moves the blobs
+    EXPECT_GE(a.min_value, 0.0f);
+    EXPECT_LE(a.max_value, 10.0f);
+    EXPECT_GT(a.max_value, 5.0f); // a blob's peak (amplitude >= 0.5) lies inside the box
+    EXPECT_EQ(a.source, "procedural:blobs 24x24x24");
+}
+
+TEST(DemoScene, TwoOverlappingDifferentlyOrientedVolumesInView) {
+    const Scene s = volfuse::demo_scene();
+    EXPECT_EQ(s.source, "demo");
+    ASSERT_GE(s.volumes.size(), 2u);
+    const volfuse::SceneVolume& a = s.volumes[0];
+    const volfuse::SceneVolume& b = s.volumes[1];
+    EXPECT_NE(a.volume->dims, b.volume->dims);
+    // Different orientation: some index axis of b is not parallel to any axis of a.
+    const glm::dmat3 la(a.world_from_index()), lb(b.world_from_index());
+    double best = 0.0;
+    for (int i = 0; i < 3; ++i)
+        best = std::max(best, std::abs(glm::dot(glm::normalize(la[i]), glm::normalize(lb[0]))));
+    EXPECT_LT(best, 0.99);
+    // Overlap: the centre of b's box lies inside a's box, and both are non-empty there.
+    const glm::dvec3 centre_b(b.world_from_index() *
+                              glm::dvec4(glm::dvec3(b.volume->dims - 1) * 0.5, 1));
+    const glm::dvec3 in_a =
+        glm::dvec3(glm::inverse(a.world_from_index()) * glm::dvec4(centre_b, 1));
+    for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_GT(in_a[axis], -0.5);
+        EXPECT_LT(in_a[axis], a.volume->dims[axis] - 0.5);
+    }
+    EXPECT_GT(
+        b.normalize(volfuse::sample_trilinear(*b.volume, glm::dvec3(b.volume->dims - 1) * 0.5)),
+        0.9);
+    // In view: both box centres project into the middle 60% of the 512x512 image.
+    EXPECT_EQ(s.width, 512);
+    EXPECT_EQ(s.height, 512);
+    const glm::dmat4 clip_from_world =
+        volfuse::projection_matrix(s.camera, s.width, s.height, 1.0, 1e4) *
+        volfuse::view_matrix(s.camera);
+    for (const volfuse::SceneVolume* v : {&a, &b}) {
+        const glm::dvec3 centre(v->world_from_index() *
+                                glm::dvec4(glm::dvec3(v->volume->dims - 1) * 0.5, 1));
+        const glm::dvec4 clip = clip_from_world * glm::dvec4(centre, 1);
+        EXPECT_LT(std::abs(clip.x / clip.w), 0.6) << v->name;
+        EXPECT_LT(std::abs(clip.y / clip.w), 0.6) << v->name;
+    }
+    EXPECT_GT(s.render.step, 0.0);
+}
