@@ -15,6 +15,16 @@ std::string defines_text(const std::vector<std::string>& defines) {
     return s.empty() ? "none" : s;
 }
 
+// The info log of a shader or program object (GetIv/GetLog: the shader or program pair).
+template <class GetIv, class GetLog>
+std::string info_log(GLuint object, GetIv get_iv, GetLog get_log) {
+    GLint length = 0;
+    get_iv(object, GL_INFO_LOG_LENGTH, &length);
+    std::string log(std::size_t(length > 0 ? length : 1), '\0');
+    get_log(object, length, nullptr, log.data());
+    return log.c_str();
+}
+
 GLuint compile(GLenum stage, const std::string& name, const std::vector<std::string>& defines) {
     const AssembledShader src = assemble_shader(name, defines);
     GLuint shader = glCreateShader(stage);
@@ -24,13 +34,10 @@ GLuint compile(GLenum stage, const std::string& name, const std::vector<std::str
     GLint ok = GL_FALSE;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
-        GLint length = 0;
-        glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-        std::string log(std::size_t(length > 0 ? length : 1), '\0');
-        glGetShaderInfoLog(shader, length, nullptr, log.data());
+        const std::string log = info_log(shader, glGetShaderiv, glGetShaderInfoLog);
         glDeleteShader(shader);
         throw GlError("compiling shader " + name + " (defines: " + defines_text(defines) + "):\n" +
-                      src.describe_log(log.c_str()));
+                      src.describe_log(log));
     }
     return shader;
 }
@@ -61,13 +68,10 @@ GLuint ProgramCache::get(const ProgramKey& key) {
     GLint ok = GL_FALSE;
     glGetProgramiv(program, GL_LINK_STATUS, &ok);
     if (!ok) {
-        GLint length = 0;
-        glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-        std::string log(std::size_t(length > 0 ? length : 1), '\0');
-        glGetProgramInfoLog(program, length, nullptr, log.data());
+        const std::string log = info_log(program, glGetProgramiv, glGetProgramInfoLog);
         glDeleteProgram(program);
         throw GlError("linking " + key.vertex + " + " + key.fragment +
-                      " (defines: " + defines_text(key.defines) + "):\n" + log.c_str());
+                      " (defines: " + defines_text(key.defines) + "):\n" + log);
     }
     ++compiled_;
     programs_.emplace(key, program);
