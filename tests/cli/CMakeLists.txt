@@ -1,4 +1,10 @@
 # Tests of the volfuse CLI: run the built binary (its path is a compile definition).
-volfuse_test(cli_test LABEL cpu SOURCES cli_test.cpp LIBS volfuse_core nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_test PRIVATE VOLFUSE_CLI="$<TARGET_FILE:volfuse>")
-add_dependencies(cli_test volfuse)
+add_library(volfuse_run_cli STATIC run_cli.cpp)
+target_link_libraries(volfuse_run_cli PUBLIC volfuse_testing)
+target_compile_definitions(volfuse_run_cli PRIVATE VOLFUSE_CLI="$<TARGET_FILE:volfuse>")
+
+volfuse_test(cli_test LABEL cpu SOURCES cli_test.cpp
+             LIBS volfuse_run_cli volfuse_core nlohmann_json::nlohmann_json)
+volfuse_test(cli_gltest LABEL gl SOURCES cli_gltest.cpp
+             LIBS volfuse_run_cli volfuse_core nlohmann_json::nlohmann_json)
+add_dependencies(volfuse_run_cli volfuse)

@@ -10,52 +10,20 @@
 
 #include <volfuse/image.hpp>
 
+#include "run_cli.hpp"
 #include "testing.hpp"
 
 namespace fs = std::filesystem;
-
-namespace {
-
-struct Result {
-    int exit_code = -1;
-    std::string output; // stdout and stderr together
-};
-
-// Runs `volfuse ARGS` through the shell (arguments are not quoted: tests pass plain paths).
-Result run_cli(const std::string& args) {
-    const std::string command = std::string(VOLFUSE_CLI) + " " + args + " 2>&1";
-    Result r;
-    std::FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe)
-        return r;
-    std::array<char, 4096> buffer;
-    std::size_t n;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-        r.output.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
-
-fs::path scratch_dir(const std::string& name) {
-    fs::path dir = fs::absolute(volfuse::testing::output_dir() / ("cli_test-" + name));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
-}
-
-} // namespace
+using volfuse::testing::contains;
+using volfuse::testing::run_cli;
+using volfuse::testing::scratch_dir;
 
 TEST(Cli, HelpExitsZeroOnEveryCommand) {
-    const Result top = run_cli("--help");
+    const volfuse::testing::CliResult top = run_cli("--help");
     EXPECT_EQ(top.exit_code, 0) << top.output;
     for (const char* command : {"render", "info", "diff", "bench"}) {
         EXPECT_TRUE(contains(top.output, command)) << top.output;
-        const Result r = run_cli(std::string(command) + " --help");
+        const volfuse::testing::CliResult r = run_cli(std::string(command) + " --help");
         EXPECT_EQ(r.exit_code, 0) << command << ": " << r.output;
         EXPECT_TRUE(contains(r.output, "Usage")) << command << ": " << r.output;
     }
@@ -67,7 +35,7 @@ TEST(Cli, UsageErrorsExitTwo) {
          {"", "frobnicate", "render --bogus -o x.png", "render -o",
           "render --demo -o x.png --size 12", "diff a.png",
           "render --demo -o x.png --renderer warp", "render -o x.png", "bench --demo --frames 0"}) {
-        const Result r = run_cli(args);
+        const volfuse::testing::CliResult r = run_cli(args);
         EXPECT_EQ(r.exit_code, 2) << "volfuse " << args << "\n" << r.output;
         EXPECT_EQ(r.output.rfind("volfuse: ", 0), 0u) << "volfuse " << args << "\n" << r.output;
     }
@@ -75,14 +43,14 @@ TEST(Cli, UsageErrorsExitTwo) {
 
 TEST(Cli, BadInputExitsOneAndWritesNothing) {
     const fs::path dir = scratch_dir("bad-input");
-    const Result missing = run_cli("info " + (dir / "absent.nii").string());
+    const volfuse::testing::CliResult missing = run_cli("info " + (dir / "absent.nii").string());
     EXPECT_EQ(missing.exit_code, 1) << missing.output;
     EXPECT_EQ(missing.output.rfind("volfuse: ", 0), 0u) << missing.output;
     EXPECT_TRUE(contains(missing.output, "absent.nii")) << missing.output;
 
     std::ofstream(dir / "bad.json") << R"({"volumes": [{"file": "procedural",
         "procedural": {"kind": "ramp"}, "shading": {"enable": true}}]})";
-    const Result bad =
+    const volfuse::testing::CliResult bad =
         run_cli("render " + (dir / "bad.json").string() + " -o " + (dir / "out.png").string());
     EXPECT_EQ(bad.exit_code, 1) << bad.output;
     EXPECT_TRUE(contains(bad.output, "volumes[0].shading.enable: unknown key")) << bad.output;
@@ -90,7 +58,7 @@ TEST(Cli, BadInputExitsOneAndWritesNothing) {
 
     std::ofstream(dir / "bad-tf.json") << R"({"volumes": [{"file": "procedural",
         "procedural": {"kind": "ramp"}, "transfer_function": {"preset": "nope"}}]})";
-    const Result tf =
+    const volfuse::testing::CliResult tf =
         run_cli("render " + (dir / "bad-tf.json").string() + " -o " + (dir / "out.png").string());
     EXPECT_EQ(tf.exit_code, 1) << tf.output;
     EXPECT_TRUE(contains(tf.output, "volumes[0].transfer_function.preset")) << tf.output;
@@ -98,8 +66,8 @@ TEST(Cli, BadInputExitsOneAndWritesNothing) {
 
     std::ofstream(dir / "bad-renderer.json") << R"({"volumes": [{"file": "procedural",
         "procedural": {"kind": "ramp"}}], "render": {"renderer": "warp"}})";
-    const Result renderer = run_cli("render " + (dir / "bad-renderer.json").string() + " -o " +
-                                    (dir / "out.png").string());
+    const volfuse::testing::CliResult renderer = run_cli(
+        "render " + (dir / "bad-renderer.json").string() + " -o " + (dir / "out.png").string());
     EXPECT_EQ(renderer.exit_code, 1) << renderer.output;
     EXPECT_TRUE(contains(renderer.output, "render.renderer: unknown renderer 'warp'"))
         << renderer.output;
@@ -109,7 +77,7 @@ TEST(Cli, BadInputExitsOneAndWritesNothing) {
 TEST(Cli, InfoPrintsTheDimensionsOfColin27) {
     const fs::path ch2 = fs::absolute(volfuse::testing::data_path("mricron/ch2.nii.gz"));
     VOLFUSE_REQUIRE_DATA(ch2);
-    const Result r = run_cli("info " + ch2.string());
+    const volfuse::testing::CliResult r = run_cli("info " + ch2.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_TRUE(contains(r.output, "181 x 217 x 181")) << r.output;
     EXPECT_TRUE(contains(r.output, "uint8")) << r.output;
@@ -120,8 +88,9 @@ TEST(Cli, DiffPrintsKnownRmseAndPsnrAndWritesTheScaledDifference) {
     const fs::path dir = scratch_dir("diff");
     volfuse::write_png(dir / "a.png", volfuse::Image(8, 4, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));
     volfuse::write_png(dir / "b.png", volfuse::Image(8, 4, glm::vec4(0.2f, 0.2f, 0.2f, 1.0f)));
-    const Result r = run_cli("diff " + (dir / "a.png").string() + " " + (dir / "b.png").string() +
-                             " --diff-image " + (dir / "d.png").string() + " --scale 2");
+    const volfuse::testing::CliResult r =
+        run_cli("diff " + (dir / "a.png").string() + " " + (dir / "b.png").string() +
+                " --diff-image " + (dir / "d.png").string() + " --scale 2");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     // Every channel is off by 51/255 = 0.2: RMSE 0.2, PSNR 20 log10(1 / 0.2) = 13.98 dB.
     EXPECT_TRUE(contains(r.output, "rmse:       0.200000")) << r.output;
@@ -130,15 +99,15 @@ TEST(Cli, DiffPrintsKnownRmseAndPsnrAndWritesTheScaledDifference) {
     const volfuse::Image d = volfuse::read_png(dir / "d.png");
     EXPECT_EQ(d.at(3, 2), glm::vec4(102, 102, 102, 255) / 255.0f); // 0.2 x 2
 
-    const Result same =
+    const volfuse::testing::CliResult same =
         run_cli("diff " + (dir / "a.png").string() + " " + (dir / "a.png").string());
     EXPECT_TRUE(contains(same.output, "psnr:       inf dB")) << same.output;
-    const Result loose = run_cli("diff " + (dir / "a.png").string() + " " +
-                                 (dir / "b.png").string() + " --threshold 60");
+    const volfuse::testing::CliResult loose = run_cli("diff " + (dir / "a.png").string() + " " +
+                                                      (dir / "b.png").string() + " --threshold 60");
     EXPECT_TRUE(contains(loose.output, "0.0000% of pixels (0 of 32)")) << loose.output;
 
     volfuse::write_png(dir / "c.png", volfuse::Image(4, 4));
-    const Result size =
+    const volfuse::testing::CliResult size =
         run_cli("diff " + (dir / "a.png").string() + " " + (dir / "c.png").string());
     EXPECT_EQ(size.exit_code, 1) << size.output;
     EXPECT_TRUE(contains(size.output, "differs")) << size.output;
@@ -146,7 +115,7 @@ TEST(Cli, DiffPrintsKnownRmseAndPsnrAndWritesTheScaledDifference) {
 
 TEST(Cli, RenderDemoWithTheReferenceWritesPngAndStats) {
     const fs::path dir = scratch_dir("render");
-    const Result r =
+    const volfuse::testing::CliResult r =
         run_cli("render --demo --renderer reference --size 32x32 -o " +
                 (dir / "demo.png").string() + " --stats " + (dir / "stats.json").string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -171,7 +140,7 @@ TEST(Cli, RenderDemoWithTheReferenceWritesPngAndStats) {
 
 TEST(Cli, FailedStatsLeaveNoImage) {
     const fs::path dir = scratch_dir("render-fail");
-    const Result r =
+    const volfuse::testing::CliResult r =
         run_cli("render --demo --renderer reference --size 8x8 -o " + (dir / "demo.png").string() +
                 " --stats " + (dir / "missing" / "stats.json").string());
     EXPECT_EQ(r.exit_code, 1) << r.output;

@@ -1,0 +1,50 @@
+// The volfuse binary with the GL raycaster: `render --demo` matches the CPU reference
+// (through `diff`), `bench` reports timings, and the stats carry GPU time and samples.
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <volfuse/image.hpp>
+
+#include "run_cli.hpp"
+#include "testing.hpp"
+
+namespace volfuse::testing {
+namespace {
+
+TEST(CliGl, DemoRaycastMatchesTheReference) {
+    const auto dir = scratch_dir("demo-gl");
+    const CliResult gl = run_cli("render --demo --size 64x64 -o " + (dir / "gl.png").string() +
+                                 " --stats " + (dir / "gl.json").string());
+    ASSERT_EQ(gl.exit_code, 0) << gl.output;
+    const CliResult ref =
+        run_cli("render --demo --renderer reference --size 64x64 -o " + (dir / "ref.png").string());
+    ASSERT_EQ(ref.exit_code, 0) << ref.output;
+    // 8-bit PNGs of two renderers that agree to ~1e-4 in float: rounding leaves at most
+    // 1/255 per channel, so 40 dB (the bar) is met with a wide margin.
+    EXPECT_TRUE(images_match("cli-demo", read_png(dir / "gl.png"), read_png(dir / "ref.png"),
+                             {40.0, 0.01, 2.0 / 255.0}));
+    const auto stats = nlohmann::json::parse(std::ifstream(dir / "gl.json"));
+    EXPECT_EQ(stats.at("renderer"), "raycast");
+    EXPECT_GT(stats.at("gpu_ms").get<double>(), 0.0);
+    // GPU time is part of the wall time of a synchronous frame.
+    EXPECT_LE(stats.at("gpu_ms").get<double>(), stats.at("wall_ms").get<double>() * 1.05);
+    EXPECT_GT(stats.at("samples").get<double>(), 0.0);
+}
+
+TEST(CliGl, BenchPrintsMedianMinMax) {
+    const auto dir = scratch_dir("bench-gl");
+    const CliResult r =
+        run_cli("bench --demo --renderer raycast --frames 3 --warmup 1 --size 48x48 "
+                "--json " +
+                (dir / "bench.json").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "median")) << r.output;
+    const auto j = nlohmann::json::parse(std::ifstream(dir / "bench.json"));
+    EXPECT_EQ(j.at("frames"), 3);
+    EXPECT_LE(j.at("gpu_ms").at("min").get<double>(), j.at("gpu_ms").at("median").get<double>());
+    EXPECT_LE(j.at("gpu_ms").at("median").get<double>(), j.at("gpu_ms").at("max").get<double>());
+}
+
+} // namespace
+} // namespace volfuse::testing

@@ -1,0 +1,34 @@
+// Running the built volfuse binary from tests (see run_cli.hpp).
+#include "run_cli.hpp"
+
+#include <array>
+#include <cstdio>
+#include <sys/wait.h>
+
+#include "testing.hpp"
+
+namespace volfuse::testing {
+
+CliResult run_cli(const std::string& args) {
+    const std::string command = std::string(VOLFUSE_CLI) + " " + args + " 2>&1";
+    CliResult r;
+    std::FILE* pipe = ::popen(command.c_str(), "r");
+    if (!pipe)
+        return r;
+    std::array<char, 4096> buffer;
+    std::size_t n;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+        r.output.append(buffer.data(), n);
+    const int status = ::pclose(pipe);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+std::filesystem::path scratch_dir(const std::string& name) {
+    std::filesystem::path dir = std::filesystem::absolute(output_dir() / ("cli_test-" + name));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+} // namespace volfuse::testing
