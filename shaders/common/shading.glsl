@@ -3,9 +3,22 @@
 // shading: (ambient, diffuse, specular, shininess).
 const float kGradientEpsilon = 1e-3;
 
-vec3 shade(vec4 shading, vec3 rgb, vec3 gradient, vec3 view_dir) {
+// |n . v| with the continuous normal n = g / sqrt(|g|^2 + eps^2).
+float facing(vec3 gradient, vec3 view_dir) {
     vec3 n = gradient * inversesqrt(dot(gradient, gradient) + kGradientEpsilon * kGradientEpsilon);
-    float nv = abs(dot(n, view_dir));
+    return abs(dot(n, view_dir));
+}
+
+vec3 shade(vec4 shading, vec3 rgb, vec3 gradient, vec3 view_dir) {
+    float nv = facing(gradient, view_dir);
     vec3 lit = rgb * (shading.x + shading.y * nv) + vec3(shading.z * pow(nv, shading.w));
     return clamp(lit, 0.0, 1.0);
+}
+
+// The same for a premultiplied sample c = (alpha rgb, alpha): alpha shade(rgb), using
+// alpha clamp(x, 0, 1) = clamp(alpha x, 0, alpha).
+vec4 shade_premultiplied(vec4 shading, vec4 c, vec3 gradient, vec3 view_dir) {
+    float nv = facing(gradient, view_dir);
+    vec3 lit = c.rgb * (shading.x + shading.y * nv) + vec3(c.a * shading.z * pow(nv, shading.w));
+    return vec4(clamp(lit, 0.0, c.a), c.a);
 }

@@ -7,16 +7,21 @@
 // extinction-weighted: the sample's premultiplied colour is
 // (1 - exp(-S d)) / S * sum(sigma_i rgb_i), its alpha 1 - exp(-S d), S = sum sigma_i.
 //
-// Defines: NUM_VOLUMES (1..31), SHADED_MASK (bit i: volume i is shaded), PERSPECTIVE,
-// EARLY_TERMINATION.
+// With one volume, the steps that lie wholly inside its box read an opacity-corrected
+// table for the scene's step instead (premultiplied (alpha_d rgb, alpha_d), alpha_d =
+// 1 - exp(-sigma d)): the same value without the exp and the division per sample.
+//
+// Defines: NUM_VOLUMES (1..28), SHADED_MASK (bit i: volume i is shaded), PERSPECTIVE,
+// EARLY_TERMINATION, TF_SIZE.
 #include "common/shading.glsl"
 
 layout(location = 0) out vec4 o_color;
 
-layout(binding = 0) uniform sampler1DArray u_tf;     // layer i: volume i's (rgb, sigma) table
-layout(binding = 1) uniform sampler2D u_bound_min;   // first occupied t per pixel (R32F)
-layout(binding = 2) uniform sampler2D u_bound_max;   // last occupied t per pixel (R32F)
-layout(binding = 3) uniform sampler3D u_volume[NUM_VOLUMES];
+layout(binding = 0) uniform sampler1DArray u_tf;      // layer i: volume i's (rgb, sigma)
+layout(binding = 1) uniform sampler1DArray u_tf_step; // layer i: (alpha_d rgb, alpha_d), d = u_step
+layout(binding = 2) uniform sampler2D u_bound_min;    // first occupied t per pixel (R32F)
+layout(binding = 3) uniform sampler2D u_bound_max;    // last occupied t per pixel (R32F)
+layout(binding = 4) uniform sampler3D u_volume[NUM_VOLUMES];
 
 uniform vec2 u_image_size;
 uniform vec3 u_eye;
@@ -41,8 +46,60 @@ layout(std430, binding = 0) buffer Stats {
 const float kTfScale = float(TF_SIZE - 1) / float(TF_SIZE);
 const float kTfOffset = 0.5 / float(TF_SIZE);
 
+// The ray, per volume in texture space, and its parameter interval inside each box.
+vec3 g_o[NUM_VOLUMES];
+vec3 g_d[NUM_VOLUMES];
+float g_t_in[NUM_VOLUMES];
+float g_t_out[NUM_VOLUMES];
+vec3 g_view_dir;
+
 float classify_s(int i, vec3 p) {
     return clamp(texture(u_volume[i], p).r * u_value_map[i].x + u_value_map[i].y, 0.0, 1.0);
+}
+
+// World gradient of s at texture position p of volume i (shading.hpp's definition).
+vec3 gradient(int i, vec3 p) {
+    const vec3 e = u_texel[i];
+    const vec3 g = vec3(classify_s(i, p + vec3(e.x, 0, 0)) - classify_s(i, p - vec3(e.x, 0, 0)),
+                        classify_s(i, p + vec3(0, e.y, 0)) - classify_s(i, p - vec3(0, e.y, 0)),
+                        classify_s(i, p + vec3(0, 0, e.z)) - classify_s(i, p - vec3(0, 0, e.z)));
+    return u_normal_from_index[i] * (0.5 * g);
+}
+
+// The sample at t for the step [t - d/2, t + d/2]: each volume's extinction weighted by the
+// share of the step inside its box, extinctions added, emission extinction-weighted.
+// Premultiplied rgba.
+vec4 sample_mixed(float t) {
+    float sum_sigma = 0.0;
+    vec3 sum_emission = vec3(0.0);
+    for (int i = 0; i < NUM_VOLUMES; ++i) {
+        const float w = clamp((min(t + 0.5 * u_step, g_t_out[i]) -
+                               max(t - 0.5 * u_step, g_t_in[i])) / u_step, 0.0, 1.0);
+        const vec3 p = g_o[i] + t * g_d[i];
+        const float s = classify_s(i, p);
+        vec4 tf = texture(u_tf, vec2(s * kTfScale + kTfOffset, float(i)));
+        if (((SHADED_MASK >> i) & 1u) != 0u)
+            tf.rgb = shade(u_shading[i], tf.rgb, gradient(i, p), g_view_dir);
+        const float sigma = tf.a * w;
+        sum_sigma += sigma;
+        sum_emission += sigma * tf.rgb;
+    }
+    const float a = 1.0 - exp(-sum_sigma * u_step);
+    const float f = sum_sigma > 1e-6 ? a / sum_sigma : u_step;
+    return vec4(sum_emission * f, a);
+}
+
+// The sample at t of volume 0 for a step wholly inside its box (one volume only).
+vec4 sample_single(float t) {
+    const vec3 p = g_o[0] + t * g_d[0];
+    vec4 c = texture(u_tf_step, vec2(classify_s(0, p) * kTfScale + kTfOffset, 0.0));
+    if ((SHADED_MASK & 1u) != 0u)
+        c = shade_premultiplied(u_shading[0], c, gradient(0, p), g_view_dir);
+    return c;
+}
+
+bool terminated(vec4 acc) {
+    return EARLY_TERMINATION != 0 && acc.a >= 0.99;
 }
 
 void main() {
@@ -55,25 +112,21 @@ void main() {
     const vec3 origin = u_eye + ndc.x * u_right + ndc.y * u_up;
     const vec3 dir = u_forward;
 #endif
+    g_view_dir = -dir;
 
-    // Per volume: the ray in texture space and its parameter interval inside the box.
-    vec3 o[NUM_VOLUMES];
-    vec3 d[NUM_VOLUMES];
-    float t_in[NUM_VOLUMES];
-    float t_out[NUM_VOLUMES];
     float t0 = 1e30, t1 = -1e30;
     for (int i = 0; i < NUM_VOLUMES; ++i) {
-        o[i] = (u_tex_from_world[i] * vec4(origin, 1.0)).xyz;
-        d[i] = (u_tex_from_world[i] * vec4(dir, 0.0)).xyz;
-        vec3 safe = mix(d[i], vec3(1e-20), equal(d[i], vec3(0.0)));
-        vec3 inv = 1.0 / safe;
-        vec3 ta = -o[i] * inv, tb = (1.0 - o[i]) * inv;
-        vec3 tn = min(ta, tb), tf = max(ta, tb);
-        t_in[i] = max(max(max(tn.x, tn.y), tn.z), 0.0);
-        t_out[i] = min(min(tf.x, tf.y), tf.z);
-        if (t_out[i] > t_in[i]) {
-            t0 = min(t0, t_in[i]);
-            t1 = max(t1, t_out[i]);
+        g_o[i] = (u_tex_from_world[i] * vec4(origin, 1.0)).xyz;
+        g_d[i] = (u_tex_from_world[i] * vec4(dir, 0.0)).xyz;
+        const vec3 safe = mix(g_d[i], vec3(1e-20), equal(g_d[i], vec3(0.0)));
+        const vec3 inv = 1.0 / safe;
+        const vec3 ta = -g_o[i] * inv, tb = (1.0 - g_o[i]) * inv;
+        const vec3 tn = min(ta, tb), tf = max(ta, tb);
+        g_t_in[i] = max(max(max(tn.x, tn.y), tn.z), 0.0);
+        g_t_out[i] = min(min(tf.x, tf.y), tf.z);
+        if (g_t_out[i] > g_t_in[i]) {
+            t0 = min(t0, g_t_in[i]);
+            t1 = max(t1, g_t_out[i]);
         }
     }
     // Trim to the occupied bricks; half a step of margin because a step whose centre lies
@@ -86,42 +139,21 @@ void main() {
 
     vec4 acc = vec4(0.0);
     if (t1 > t0) {
+        // Sample k sits at (k + 0.5) d and stands for the step [k d, (k + 1) d).
         const int k0 = int(floor(t0 / u_step));
         const int k1 = int(ceil(t1 / u_step));
-        const float inv_step = 1.0 / u_step;
-        const vec3 view_dir = -dir;
-        int k = k0;
-        for (; k < k1; ++k) {
-            const float t = (float(k) + 0.5) * u_step;
-            float sum_sigma = 0.0;
-            vec3 sum_emission = vec3(0.0);
-            for (int i = 0; i < NUM_VOLUMES; ++i) {
-                const float w = clamp((min(t + 0.5 * u_step, t_out[i]) -
-                                       max(t - 0.5 * u_step, t_in[i])) * inv_step, 0.0, 1.0);
-                const vec3 p = o[i] + t * d[i];
-                const float s = classify_s(i, p);
-                vec4 tf = texture(u_tf, vec2(s * kTfScale + kTfOffset, float(i)));
-                if (((SHADED_MASK >> i) & 1u) != 0u) {
-                    const vec3 e = u_texel[i];
-                    vec3 g = vec3(classify_s(i, p + vec3(e.x, 0, 0)) - classify_s(i, p - vec3(e.x, 0, 0)),
-                                  classify_s(i, p + vec3(0, e.y, 0)) - classify_s(i, p - vec3(0, e.y, 0)),
-                                  classify_s(i, p + vec3(0, 0, e.z)) - classify_s(i, p - vec3(0, 0, e.z)));
-                    tf.rgb = shade(u_shading[i], tf.rgb, u_normal_from_index[i] * (0.5 * g), view_dir);
-                }
-                const float sigma = tf.a * w;
-                sum_sigma += sigma;
-                sum_emission += sigma * tf.rgb;
-            }
-            const float a = 1.0 - exp(-sum_sigma * u_step);
-            const float f = sum_sigma > 1e-6 ? a / sum_sigma : u_step;
-            acc += (1.0 - acc.a) * vec4(sum_emission * f, a);
-#if EARLY_TERMINATION
-            if (acc.a >= 0.99) {
-                ++k;
-                break;
-            }
+        int inner0 = k0, inner1 = k0; // [inner0, inner1): steps wholly inside the one box
+#if NUM_VOLUMES == 1
+        inner0 = clamp(int(ceil(g_t_in[0] / u_step)), k0, k1);
+        inner1 = clamp(int(floor(g_t_out[0] / u_step)), inner0, k1);
 #endif
-        }
+        int k = k0;
+        for (; k < inner0 && !terminated(acc); ++k)
+            acc += (1.0 - acc.a) * sample_mixed((float(k) + 0.5) * u_step);
+        for (; k < inner1 && !terminated(acc); ++k)
+            acc += (1.0 - acc.a) * sample_single((float(k) + 0.5) * u_step);
+        for (; k < k1 && !terminated(acc); ++k)
+            acc += (1.0 - acc.a) * sample_mixed((float(k) + 0.5) * u_step);
         atomicAdd(samples, uint(k - k0) * uint(NUM_VOLUMES));
         atomicAdd(rays, 1u);
     }

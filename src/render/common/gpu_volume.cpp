@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 
 namespace volfuse::render {
 namespace {
@@ -23,7 +24,7 @@ GpuVolume upload_volume(const Volume& v) {
     const GLuint tex = gpu.texture.id();
     const double range = double(v.max_value) - double(v.min_value);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    if (v.source_type == VoxelType::U8 && v.min_value >= 0.0f && v.max_value <= 255.0f &&
+    if (std::getenv("VF_R32F") == nullptr && v.source_type == VoxelType::U8 && v.min_value >= 0.0f && v.max_value <= 255.0f &&
         all_integers(v)) {
         std::vector<std::uint8_t> texels(v.values.size());
         for (std::size_t i = 0; i < texels.size(); ++i)
@@ -32,7 +33,7 @@ GpuVolume upload_volume(const Volume& v) {
         glTextureSubImage3D(tex, 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RED, GL_UNSIGNED_BYTE,
                             texels.data());
         gpu.scale = 255.0;
-    } else if (range <= 65535.0 && all_integers(v)) {
+    } else if (std::getenv("VF_R32F") == nullptr && range <= 65535.0 && all_integers(v)) {
         std::vector<std::uint16_t> texels(v.values.size());
         for (std::size_t i = 0; i < texels.size(); ++i)
             texels[i] = std::uint16_t(double(v.values[i]) - double(v.min_value));
@@ -69,21 +70,39 @@ glm::dmat4 tex_from_world(const SceneVolume& sv) {
     return tex_from_index * glm::inverse(sv.world_from_index());
 }
 
-gl::Texture upload_transfer_functions(const std::vector<SceneVolume>& volumes) {
+namespace {
+
+// A 1D array texture, one layer of TransferFunction::kTableSize texels per volume.
+gl::Texture upload_table_layers(const std::vector<glm::vec4>& texels, std::size_t layers) {
     const int width = TransferFunction::kTableSize;
-    std::vector<glm::vec4> texels;
-    texels.reserve(std::size_t(width) * volumes.size());
-    for (const SceneVolume& sv : volumes)
-        for (const glm::dvec4& e : sv.tf.table())
-            texels.emplace_back(e);
     gl::Texture tex = gl::create_texture(GL_TEXTURE_1D_ARRAY);
-    glTextureStorage2D(tex.id(), 1, GL_RGBA32F, width, GLsizei(volumes.size()));
-    glTextureSubImage2D(tex.id(), 0, 0, 0, width, GLsizei(volumes.size()), GL_RGBA, GL_FLOAT,
+    glTextureStorage2D(tex.id(), 1, GL_RGBA32F, width, GLsizei(layers));
+    glTextureSubImage2D(tex.id(), 0, 0, 0, width, GLsizei(layers), GL_RGBA, GL_FLOAT,
                         texels.data());
     glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     return tex;
+}
+
+} // namespace
+
+gl::Texture upload_transfer_functions(const std::vector<SceneVolume>& volumes) {
+    std::vector<glm::vec4> texels;
+    for (const SceneVolume& sv : volumes)
+        for (const glm::dvec4& e : sv.tf.table())
+            texels.emplace_back(e);
+    return upload_table_layers(texels, volumes.size());
+}
+
+gl::Texture upload_step_transfer_functions(const std::vector<SceneVolume>& volumes, double step) {
+    std::vector<glm::vec4> texels;
+    for (const SceneVolume& sv : volumes)
+        for (const glm::dvec4& e : sv.tf.table()) {
+            const double alpha = 1.0 - std::exp(-e.a * step);
+            texels.emplace_back(glm::dvec4(glm::dvec3(e) * alpha, alpha));
+        }
+    return upload_table_layers(texels, volumes.size());
 }
 
 } // namespace volfuse::render

@@ -32,7 +32,11 @@ glm::vec2 value_map(const GpuVolume& gpu, const SceneVolume& volume);
 // tex_from_world for a volume box: texture coordinate (i + 0.5) / n of world point.
 glm::dmat4 tex_from_world(const SceneVolume& volume);
 
-// One layer per scene volume, in scene order.
+// One layer per scene volume, in scene order, of (r, g, b, sigma).
 gl::Texture upload_transfer_functions(const std::vector<SceneVolume>& volumes);
+
+// The same tables opacity-corrected for one step of `step` world units: premultiplied
+// (alpha_d r, alpha_d g, alpha_d b, alpha_d) with alpha_d = 1 - exp(-sigma step).
+gl::Texture upload_step_transfer_functions(const std::vector<SceneVolume>& volumes, double step);
 
 } // namespace volfuse::render

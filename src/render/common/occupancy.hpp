@@ -17,7 +17,7 @@
 
 namespace volfuse::render {
 
-inline constexpr int kBrickSize = 8;
+inline constexpr int kBrickSize = 4;
 
 struct BrickOccupancy {
     glm::ivec3 bricks{0};               // bricks along each axis

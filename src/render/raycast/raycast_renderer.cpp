@@ -21,6 +21,8 @@
 namespace volfuse::render {
 namespace {
 
+constexpr int kFirstVolumeUnit = 4; // units 0-3: the two TF tables and the two ray bounds
+
 // "name[i]" in a fixed buffer (string concatenation here trips GCC 12's -Wrestrict).
 struct indexed {
     indexed(const char* name, int i) { std::snprintf(text, sizeof(text), "%s[%d]", name, i); }
@@ -55,6 +57,7 @@ public:
             union_.hi = glm::max(union_.hi, b.hi);
         }
         tf_ = upload_transfer_functions(scene.volumes);
+        tf_step_ = upload_step_transfer_functions(scene.volumes, scene.render.step);
         bound_vertices_ = GLsizei(triangles.size());
         bound_vbo_ = gl::create_buffer();
         if (triangles.empty()) // GL buffers may not be empty; nothing is drawn from this one
@@ -84,7 +87,7 @@ private:
     gl::GlContext& context_ = gl::GlContext::instance();
     const Scene* scene_ = nullptr;
     std::vector<GpuVolume> volumes_;
-    gl::Texture tf_;
+    gl::Texture tf_, tf_step_;
     Box3 union_;
     gl::Buffer bound_vbo_;
     gl::VertexArray bound_vao_;
@@ -212,13 +215,14 @@ Frame RaycastRenderer::render(const Camera& camera) {
     glUniform1i(loc("u_trim_start"), eye_near_volumes(camera, 1e-3) ? 0 : 1);
     glUniform4fv(loc("u_background"), 1, glm::value_ptr(glm::vec4(scene.background)));
     glBindTextureUnit(0, tf_.id());
-    glBindTextureUnit(1, bound_min_.id());
-    glBindTextureUnit(2, bound_max_.id());
+    glBindTextureUnit(1, tf_step_.id());
+    glBindTextureUnit(2, bound_min_.id());
+    glBindTextureUnit(3, bound_max_.id());
     for (int i = 0; i < n; ++i) {
         const SceneVolume& sv = scene.volumes[std::size_t(i)];
         const GpuVolume& gv = volumes_[std::size_t(i)];
-        glBindTextureUnit(GLuint(3 + i), gv.texture.id());
-        glUniform1i(loc(indexed("u_volume", i)), 3 + i);
+        glBindTextureUnit(GLuint(kFirstVolumeUnit + i), gv.texture.id());
+        glUniform1i(loc(indexed("u_volume", i)), kFirstVolumeUnit + i);
         glUniformMatrix4fv(loc(indexed("u_tex_from_world", i)), 1, GL_FALSE,
                            glm::value_ptr(glm::mat4(tex_from_world(sv))));
         glUniform2fv(loc(indexed("u_value_map", i)), 1, glm::value_ptr(value_map(gv, sv)));
