@@ -89,10 +89,13 @@ vec4 sample_mixed(float t) {
     return vec4(sum_emission * f, a);
 }
 
-// The sample at t of volume 0 for a step wholly inside its box (one volume only).
-vec4 sample_single(float t) {
-    const vec3 p = g_o[0] + t * g_d[0];
-    vec4 c = texture(u_tf_step, vec2(classify_s(0, p) * kTfScale + kTfOffset, 0.0));
+// The sample at texture position p of volume 0 for a step wholly inside its box (one
+// volume only). tf_map folds the value window and the TF texel-centre mapping into one
+// multiply-add: coordinate = clamp(texel * x + y, kTfOffset, 1 - kTfOffset).
+vec4 sample_single(vec3 p, vec2 tf_map) {
+    const float u = clamp(texture(u_volume[0], p).r * tf_map.x + tf_map.y, kTfOffset,
+                          1.0 - kTfOffset);
+    vec4 c = texture(u_tf_step, vec2(u, 0.0));
     if ((SHADED_MASK & 1u) != 0u)
         c = shade_premultiplied(u_shading[0], c, gradient(0, p), g_view_dir);
     return c;
@@ -150,8 +153,11 @@ void main() {
         int k = k0;
         for (; k < inner0 && !terminated(acc); ++k)
             acc += (1.0 - acc.a) * sample_mixed((float(k) + 0.5) * u_step);
-        for (; k < inner1 && !terminated(acc); ++k)
-            acc += (1.0 - acc.a) * sample_single((float(k) + 0.5) * u_step);
+        const vec2 tf_map = u_value_map[0] * kTfScale + vec2(0.0, kTfOffset);
+        vec3 p = g_o[0] + ((float(k) + 0.5) * u_step) * g_d[0];
+        const vec3 dp = u_step * g_d[0];
+        for (; k < inner1 && !terminated(acc); ++k, p += dp)
+            acc += (1.0 - acc.a) * sample_single(p, tf_map);
         for (; k < k1 && !terminated(acc); ++k)
             acc += (1.0 - acc.a) * sample_mixed((float(k) + 0.5) * u_step);
         atomicAdd(samples, uint(k - k0) * uint(NUM_VOLUMES));
