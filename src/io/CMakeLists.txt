@@ -1,1 +1,27 @@
-# Owned by the io work; lists only files that exist.
+# Volume readers (NIfTI, NRRD, MetaImage, raw + JSON sidecar, VTK, DICOM) and their shared
+# byte helpers; load_volume() dispatches by file name. Plain C++: no GL (DESIGN.md §3).
+# Lists only files that exist.
+add_library(volfuse_io STATIC
+    load_volume.cpp
+    raw_data.cpp
+    inflate_stream.cpp
+    voxel_payload.cpp
+    orientation.cpp
+    text_fields.cpp
+    nifti.cpp
+    nrrd.cpp
+    metaimage.cpp
+    raw_sidecar.cpp
+    vtk_legacy.cpp
+    vti.cpp
+    vtk_xml_array.cpp
+    xml_tokenizer.cpp
+    dicom_geometry.cpp
+    dicom_structure.cpp
+    dicom_header.cpp
+    dicom.cpp
+)
+target_include_directories(volfuse_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(volfuse_io PUBLIC volfuse_core ZLIB::ZLIB nlohmann_json::nlohmann_json)
+# DICOM decoding (every transfer syntax GDCM supports) for dicom*.cpp.
+target_link_libraries(volfuse_io PRIVATE gdcmMSFF)

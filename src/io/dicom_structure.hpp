@@ -1,0 +1,33 @@
+// A bounded walk over the element structure of a DICOM file, run before GDCM sees the file:
+// Debian's GDCM 3.0 is built with assertions and aborts the process (or allocates gigabytes) on
+// truncated or corrupted files, so every element header, length, sequence, item and pixel data
+// fragment is checked to fit in the file first. Values are not interpreted, except the transfer
+// syntax UID.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+
+namespace volfuse::io {
+
+struct DicomStructure {
+    bool has_magic = false;      // "DICM" after the 128-byte preamble
+    std::string transfer_syntax; // (0002,0010), empty when the file has no meta header
+    std::string series_uid;      // (0020,000E) when the walk got that far, even in a broken file
+    std::size_t content_end = 0; // end of the last element (trailing zero padding excluded)
+    std::string problem;         // empty: sound; else "where: not a well-formed DICOM file: ..."
+};
+
+// Walks the whole file. `problem` names the first element that does not fit, an unknown VR,
+// unbalanced sequence or item delimiters, nesting deeper than 32 levels, a file with the magic
+// but no meta header, or one without any element. The data set is walked in the declared
+// transfer syntax, or, without one, explicit little, implicit little and explicit big endian in
+// turn. The body of a deflated transfer syntax
+// (1.2.840.10008.1.2.1.99) is not walked. Zero bytes after the last element are allowed (some
+// files carry such padding). RLE Lossless frames also have their segment table checked.
+DicomStructure inspect_dicom_structure(std::span<const std::uint8_t> bytes,
+                                       const std::string& where);
+
+} // namespace volfuse::io

@@ -1,0 +1,200 @@
+// Implementation of the readers' shared byte helpers (raw_data.hpp): file reading with sizes
+// checked against the file, inflation with an output cap, voxel counts checked before any
+// allocation, and the bounds-checked ByteReader.
+#include "io/raw_data.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <climits>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <system_error>
+
+#include <volfuse/io.hpp>
+
+#include "io/inflate_stream.hpp"
+#include "io/voxel_payload.hpp"
+
+namespace volfuse::io {
+
+namespace {
+
+std::uint64_t file_size_or_throw(const std::filesystem::path& path) {
+    std::error_code ec;
+    auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status))
+        throw InputError(path.string(), "no such file");
+    if (std::filesystem::is_directory(status))
+        throw InputError(path.string(), "is a directory, expected a file");
+    std::uint64_t size = std::filesystem::file_size(path, ec);
+    if (ec)
+        throw InputError(path.string(), "cannot read file size: " + ec.message());
+    return size;
+}
+
+std::vector<std::uint8_t> read_bytes(const std::filesystem::path& path, std::uint64_t offset,
+                                     std::uint64_t count) {
+    if (count > std::numeric_limits<std::size_t>::max() ||
+        count > std::uint64_t(std::numeric_limits<std::streamsize>::max()))
+        throw InputError(path.string(), "file too large to read");
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw InputError(path.string(), "cannot open file");
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(count));
+    in.seekg(std::streamoff(offset));
+    in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(count));
+    if (std::uint64_t(in.gcount()) != count)
+        throw InputError(path.string(), "read error after " + std::to_string(in.gcount()) + " of " +
+                                            std::to_string(count) + " bytes at offset " +
+                                            std::to_string(offset));
+    return bytes;
+}
+
+} // namespace
+
+Endian native_endian() {
+    return std::endian::native == std::endian::big ? Endian::Big : Endian::Little;
+}
+
+std::vector<std::uint8_t> read_file(const std::filesystem::path& path) {
+    return read_bytes(path, 0, file_size_or_throw(path));
+}
+
+std::vector<std::uint8_t> read_file_range(const std::filesystem::path& path, std::uint64_t offset,
+                                          std::uint64_t max_bytes) {
+    std::uint64_t size = file_size_or_throw(path);
+    if (offset > size)
+        throw InputError(path.string(), "file is " + std::to_string(size) +
+                                            " bytes, shorter than the offset " +
+                                            std::to_string(offset) + " where data should start");
+    return read_bytes(path, offset, std::min(max_bytes, size - offset));
+}
+
+std::vector<std::uint8_t> inflate(std::span<const std::uint8_t> compressed, std::size_t max_output,
+                                  const std::string& where) {
+    InflateStream stream(compressed, where);
+    std::vector<std::uint8_t> out;
+    constexpr std::size_t kChunk = std::size_t(1) << 20;
+    while (true) {
+        std::size_t old_size = out.size();
+        // Grows by what arrives, so a lying header cannot make us allocate up front.
+        // One byte past the cap is asked for, to detect output beyond it.
+        std::size_t room = max_output - old_size; // old_size <= max_output, checked below
+        std::size_t want = room >= kChunk ? kChunk : room + 1;
+        out.resize(old_size + want);
+        std::size_t got = stream.read(std::span(out.data() + old_size, want));
+        out.resize(old_size + got);
+        if (out.size() > max_output)
+            throw InputError(where, "decompressed data exceeds the expected " +
+                                        std::to_string(max_output) + " bytes");
+        if (got < want)
+            break;
+    }
+    if (stream.truncated())
+        throw InputError(where, "compressed data is truncated (ends after " +
+                                    std::to_string(out.size()) + " decompressed bytes)");
+    return out;
+}
+
+bool looks_gzipped(std::span<const std::uint8_t> bytes) {
+    return bytes.size() >= 2 && bytes[0] == 0x1f && bytes[1] == 0x8b;
+}
+
+std::size_t checked_voxel_count(const glm::i64vec3& dims, std::size_t bytes_per_voxel,
+                                const std::string& where) {
+    auto dims_text = [&] {
+        return std::to_string(dims.x) + " x " + std::to_string(dims.y) + " x " +
+               std::to_string(dims.z);
+    };
+    for (int a = 0; a < 3; ++a) {
+        if (dims[a] < 1)
+            throw InputError(where, "dimensions " + dims_text() + ": every size must be >= 1");
+        if (dims[a] > std::int64_t(INT_MAX))
+            throw InputError(where, "dimensions " + dims_text() + ": a size exceeds " +
+                                        std::to_string(INT_MAX));
+    }
+    // Each factor is <= 2^31, so the products are checked before they can overflow 64 bits.
+    std::uint64_t count = std::uint64_t(dims.x) * std::uint64_t(dims.y);
+    if (count > kMaxVoxelCount || count * std::uint64_t(dims.z) > kMaxVoxelCount)
+        throw InputError(where, "dimensions " + dims_text() +
+                                    " exceed the limit of 2^31 voxels (8 GiB as float)");
+    count *= std::uint64_t(dims.z);
+    if (bytes_per_voxel != 0 && count > std::numeric_limits<std::size_t>::max() / bytes_per_voxel)
+        throw InputError(where, "dimensions " + dims_text() + " do not fit in memory");
+    return static_cast<std::size_t>(count);
+}
+
+std::vector<float> convert_voxels(std::span<const std::uint8_t> bytes, VoxelType type,
+                                  Endian byte_order, std::size_t count, const std::string& where,
+                                  double slope, double intercept) {
+    std::size_t size = voxel_type_size(type);
+    if (count > std::numeric_limits<std::size_t>::max() / size || bytes.size() < count * size)
+        throw InputError(where, "expected " + std::to_string(count) + " " + voxel_type_name(type) +
+                                    " voxels (" + std::to_string(count * size) + " bytes), found " +
+                                    std::to_string(bytes.size()) + " bytes");
+    std::vector<float> out(count);
+    convert_voxels_into(bytes.first(count * size), type, byte_order, out, where, slope, intercept);
+    return out;
+}
+
+void ByteReader::seek(std::size_t offset) {
+    if (offset > bytes_.size())
+        throw InputError(where_, "truncated: needs offset " + std::to_string(offset) +
+                                     " but has only " + std::to_string(bytes_.size()) + " bytes");
+    offset_ = offset;
+}
+
+void ByteReader::skip(std::size_t n) {
+    if (n > remaining())
+        throw InputError(where_, "truncated: expected " + std::to_string(n) +
+                                     " more bytes at offset " + std::to_string(offset_) +
+                                     ", only " + std::to_string(remaining()) + " remain");
+    offset_ += n;
+}
+
+std::span<const std::uint8_t> ByteReader::take(std::size_t n) {
+    std::size_t start = offset_;
+    skip(n);
+    return bytes_.subspan(start, n);
+}
+
+std::uint8_t ByteReader::u8() {
+    return take(1)[0];
+}
+
+std::uint16_t ByteReader::u16() {
+    auto b = take(2);
+    return order_ == Endian::Little ? std::uint16_t(b[0] | (b[1] << 8))
+                                    : std::uint16_t(b[1] | (b[0] << 8));
+}
+
+std::uint32_t ByteReader::u32() {
+    auto b = take(4);
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) {
+        int shift = order_ == Endian::Little ? 8 * i : 8 * (3 - i);
+        v |= std::uint32_t(b[i]) << shift;
+    }
+    return v;
+}
+
+std::uint64_t ByteReader::u64() {
+    auto b = take(8);
+    std::uint64_t v = 0;
+    for (int i = 0; i < 8; ++i) {
+        int shift = order_ == Endian::Little ? 8 * i : 8 * (7 - i);
+        v |= std::uint64_t(b[i]) << shift;
+    }
+    return v;
+}
+
+float ByteReader::f32() {
+    return std::bit_cast<float>(u32());
+}
+
+double ByteReader::f64() {
+    return std::bit_cast<double>(u64());
+}
+
+} // namespace volfuse::io

@@ -1,0 +1,195 @@
+// Tests of the readers' byte helpers: voxel-count limits, conversion with byte order and
+// scaling, bounded reading, inflation with caps, truncation and corruption.
+#include <chrono>
+#include <cmath>
+#include <gtest/gtest.h>
+#include <limits>
+
+#include <volfuse/error.hpp>
+#include <volfuse/io.hpp>
+
+#include "io/inflate_stream.hpp"
+#include "io/raw_data.hpp"
+#include "io/voxel_payload.hpp"
+#include "io_test_files.hpp"
+
+namespace volfuse::io {
+namespace {
+
+using testing::Bytes;
+
+// Runs `f`, expects InputError, and returns its message.
+template <class F> std::string input_error(F&& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "expected an InputError";
+    return {};
+}
+
+TEST(CheckedVoxelCount, CountsAndRefusesBeforeAllocating) {
+    EXPECT_EQ(checked_voxel_count({181, 217, 181}, 1, "f"), std::size_t(181) * 217 * 181);
+    EXPECT_EQ(checked_voxel_count({1, 1, 1}, 8, "f"), 1u);
+    // The limit itself (2^31 voxels) is allowed, one more is not.
+    EXPECT_EQ(checked_voxel_count({1 << 20, 1 << 11, 1}, 4, "f"), kMaxVoxelCount);
+    EXPECT_NE(input_error([] {
+                  checked_voxel_count({(1 << 20) + 1, 1 << 11, 1}, 4, "f");
+              }).find("exceed"),
+              std::string::npos);
+    auto message = input_error([] { checked_voxel_count({100000, 100000, 100000}, 2, "big.nii"); });
+    EXPECT_NE(message.find("big.nii"), std::string::npos) << message;
+    EXPECT_NE(message.find("100000 x 100000 x 100000"), std::string::npos) << message;
+    EXPECT_NE(input_error([] {
+                  checked_voxel_count({0, 5, 5}, 1, "f");
+              }).find(">= 1"),
+              std::string::npos);
+    input_error([] { checked_voxel_count({-3, 5, 5}, 1, "f"); });
+    // A product that would wrap 64 bits must not slip through.
+    input_error([] {
+        checked_voxel_count({std::int64_t(1) << 31, std::int64_t(1) << 31, std::int64_t(1) << 31},
+                            1, "f");
+    });
+}
+
+TEST(ConvertVoxels, ByteOrderTypesAndScaling) {
+    const Bytes bytes = {0x01, 0x02, 0xff, 0xfe};
+    auto be = convert_voxels(bytes, VoxelType::U16, Endian::Big, 2, "f");
+    EXPECT_EQ(be[0], 258.0f);
+    EXPECT_EQ(be[1], 65534.0f);
+    auto le = convert_voxels(bytes, VoxelType::I16, Endian::Little, 2, "f");
+    EXPECT_EQ(le[0], 513.0f);
+    EXPECT_EQ(le[1], -257.0f);
+    auto i8 = convert_voxels(bytes, VoxelType::I8, Endian::Little, 4, "f");
+    EXPECT_EQ(i8[3], -2.0f);
+    // value = raw * slope + intercept
+    auto scaled = convert_voxels(bytes, VoxelType::U8, Endian::Little, 2, "f", 0.5, 10.0);
+    EXPECT_EQ(scaled[0], 10.5f);
+    EXPECT_EQ(scaled[1], 11.0f);
+
+    Bytes f32, f64, u32;
+    testing::put(f32, 1.5f, Endian::Big);
+    testing::put(f64, -2.25, Endian::Little);
+    testing::put(u32, std::uint32_t(4000000000u), Endian::Big);
+    EXPECT_EQ(convert_voxels(f32, VoxelType::F32, Endian::Big, 1, "f")[0], 1.5f);
+    EXPECT_EQ(convert_voxels(f64, VoxelType::F64, Endian::Little, 1, "f")[0], -2.25f);
+    EXPECT_EQ(convert_voxels(u32, VoxelType::U32, Endian::Big, 1, "f")[0], 4.0e9f);
+}
+
+TEST(ConvertVoxels, RefusesShortBuffersAndNonFiniteValues) {
+    const Bytes three(3, 0);
+    auto message =
+        input_error([&] { convert_voxels(three, VoxelType::I16, Endian::Little, 2, "x.raw"); });
+    EXPECT_NE(message.find("x.raw"), std::string::npos);
+    EXPECT_NE(message.find("expected 2 int16 voxels (4 bytes), found 3 bytes"), std::string::npos)
+        << message;
+    Bytes nan;
+    testing::put(nan, 1.0f, Endian::Little);
+    testing::put(nan, std::numeric_limits<float>::quiet_NaN(), Endian::Little);
+    EXPECT_NE(input_error([&] {
+                  convert_voxels(nan, VoxelType::F32, Endian::Little, 2, "n");
+              }).find("voxel 1"),
+              std::string::npos);
+}
+
+TEST(ByteReader, ReadsBothOrdersAndNeverPastTheEnd) {
+    const Bytes bytes = {0x5c, 0x01, 0x00, 0x00, 0x00, 0x00, 0x01, 0x5c};
+    ByteReader little(bytes, "h", Endian::Little);
+    EXPECT_EQ(little.u32(), 348u);
+    EXPECT_EQ(little.remaining(), 4u);
+    ByteReader big(bytes, "h", Endian::Big);
+    big.seek(4);
+    EXPECT_EQ(big.i32(), 348);
+    EXPECT_EQ(big.remaining(), 0u);
+    auto message = input_error([&] { big.u8(); });
+    EXPECT_NE(message.find("truncated"), std::string::npos) << message;
+    input_error([&] { big.seek(9); });
+    ByteReader r(bytes, "h", Endian::Little);
+    r.skip(6);
+    input_error([&] { r.u32(); });
+    EXPECT_EQ(r.offset(), 6u); // a failed read consumes nothing
+}
+
+TEST(Inflate, GzipAndZlibRoundTripWithCaps) {
+    Bytes data(100000);
+    for (std::size_t i = 0; i < data.size(); ++i)
+        data[i] = std::uint8_t((i * 7) % 251);
+    const Bytes gz = testing::gzip_bytes(data);
+    const Bytes zl = testing::zlib_bytes(data);
+    EXPECT_TRUE(looks_gzipped(gz));
+    EXPECT_FALSE(looks_gzipped(zl));
+    EXPECT_EQ(inflate(gz, data.size(), "a.gz"), data);
+    EXPECT_EQ(inflate(zl, data.size(), "a.z"), data);
+    // One byte under the size: refused, not silently cut.
+    EXPECT_NE(input_error([&] { inflate(gz, data.size() - 1, "a.gz"); }).find("exceeds"),
+              std::string::npos);
+    // A cut-off stream and a damaged one.
+    Bytes cut(gz.begin(), gz.begin() + std::ptrdiff_t(gz.size() / 2));
+    EXPECT_NE(input_error([&] { inflate(cut, data.size(), "cut.gz"); }).find("truncated"),
+              std::string::npos);
+    Bytes damaged = zl;
+    for (std::size_t i = 10; i < 60; ++i)
+        damaged[i] ^= 0x5a;
+    EXPECT_NE(input_error([&] { inflate(damaged, data.size(), "bad.z"); }).find("corrupt"),
+              std::string::npos);
+}
+
+TEST(Inflate, ReadsConcatenatedGzipMembers) {
+    const Bytes a = testing::to_bytes("first member, ");
+    const Bytes b = testing::to_bytes("second member");
+    const Bytes both = testing::concat(testing::gzip_bytes(a), testing::gzip_bytes(b));
+    EXPECT_EQ(inflate(both, 1000, "two.gz"), testing::concat(a, b));
+}
+
+TEST(ReadFileRange, ChecksTheOffsetAgainstTheFile) {
+    testing::TempDir dir;
+    testing::write_text(dir / "ten", "0123456789");
+    EXPECT_EQ(read_file_range(dir / "ten", 7, 100), testing::to_bytes("789"));
+    EXPECT_EQ(read_file_range(dir / "ten", 10, 100).size(), 0u);
+    EXPECT_NE(input_error([&] { read_file_range(dir / "ten", 11, 1); }).find("shorter"),
+              std::string::npos);
+    EXPECT_NE(input_error([&] { read_file(dir / "missing"); }).find("no such file"),
+              std::string::npos);
+    EXPECT_EQ(read_file(dir / "ten").size(), 10u);
+}
+
+TEST(ReadPayload, RefusesLyingHeadersBeforeAllocating) {
+    testing::TempDir dir;
+    testing::write_bytes(dir / "small.gz", testing::gzip_bytes(Bytes(1000, 7)));
+    testing::write_bytes(dir / "small.raw", Bytes(1000, 7));
+    const auto start = std::chrono::steady_clock::now();
+    // 2^31 float voxels would be 8 GiB of input and 8 GiB of output: refused from the sizes.
+    Payload gz{dir / "small.gz", 0, PayloadEncoding::Compressed, 0, false};
+    auto message =
+        input_error([&] { read_payload(gz, kMaxVoxelCount, VoxelType::F32, Endian::Little, {}); });
+    EXPECT_NE(message.find("can hold"), std::string::npos) << message;
+    Payload raw{dir / "small.raw", 0, PayloadEncoding::Raw, 0, false};
+    message =
+        input_error([&] { read_payload(raw, kMaxVoxelCount, VoxelType::U8, Endian::Little, {}); });
+    EXPECT_NE(message.find("but the file is only 1000 bytes"), std::string::npos) << message;
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(seconds, 1.0); // nothing near 8 GiB was touched
+    // What is there reads fine, from the end too.
+    Payload tail{dir / "small.raw", 0, PayloadEncoding::Raw, 0, true};
+    EXPECT_EQ(read_payload(tail, 10, VoxelType::U8, Endian::Little, {})[9], 7.0f);
+}
+
+TEST(ReadPayload, ReportsProgressFromZeroToOne) {
+    testing::TempDir dir;
+    const std::size_t count = (std::size_t(1) << 20) * 3 + 5; // three full chunks and a bit
+    testing::write_bytes(dir / "v.raw", Bytes(count, 3));
+    std::vector<double> calls;
+    Payload raw{dir / "v.raw", 0, PayloadEncoding::Raw, 0, false};
+    auto values = read_payload(raw, count, VoxelType::U8, Endian::Little,
+                               [&](double f) { calls.push_back(f); });
+    EXPECT_EQ(values.size(), count);
+    ASSERT_GE(calls.size(), 4u);
+    EXPECT_EQ(calls.front(), 0.0);
+    EXPECT_EQ(calls.back(), 1.0);
+    EXPECT_TRUE(std::is_sorted(calls.begin(), calls.end()));
+}
+
+} // namespace
+} // namespace volfuse::io
