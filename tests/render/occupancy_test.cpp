@@ -13,7 +13,7 @@ TEST(Occupancy, EmptyBricksHaveNoExtinctionAnywhere) {
     auto v = blob_volume({37, 29, 21}, {1.0, 1.0, 1.0}, 11);
     SceneVolume sv = centred_volume(v, {0, 0, 1}, 0.0, {1, 1, 1}, 0.5);
     const render::BrickOccupancy occ = render::compute_occupancy(sv);
-    EXPECT_EQ(occ.bricks, glm::ivec3(5, 4, 3));
+    EXPECT_EQ(occ.bricks, (v->dims + render::kBrickSize - 1) / render::kBrickSize);
     EXPECT_GT(occ.occupied_count, 0u);
     EXPECT_LT(occ.occupied_count, occ.occupied.size()); // blobs leave empty corners
     std::mt19937 rng(1);
@@ -32,9 +32,10 @@ TEST(Occupancy, EmptyBricksHaveNoExtinctionAnywhere) {
 }
 
 TEST(Occupancy, BoundaryOfOneBrickIsACube) {
+    constexpr int n = render::kBrickSize;
     auto v = std::make_shared<Volume>();
-    v->dims = {8, 8, 8};
-    v->values.assign(512, 1.0f);
+    v->dims = {n, n, n};
+    v->values.assign(std::size_t(n * n * n), 1.0f);
     v->compute_range();
     SceneVolume sv;
     sv.volume = v;
@@ -47,7 +48,32 @@ TEST(Occupancy, BoundaryOfOneBrickIsACube) {
     ASSERT_EQ(tris.size(), 36u); // 6 faces x 2 triangles
     for (const glm::vec3& p : tris)
         for (int a = 0; a < 3; ++a)
-            EXPECT_TRUE(p[a] == -0.5f || p[a] == 7.5f);
+            EXPECT_TRUE(p[a] == -0.5f || p[a] == float(n) - 0.5f);
+}
+
+} // namespace
+} // namespace volfuse::testing
+
+namespace volfuse::testing {
+namespace {
+
+TEST(Occupancy, CavitiesAreFilledButOpenPocketsAreNot) {
+    // A hollow cube of bricks (shell one brick thick) around an enclosed empty brick, and a
+    // second empty brick connected to the outside through a hole in the shell.
+    render::BrickOccupancy occ;
+    occ.bricks = {5, 3, 3};
+    occ.occupied.assign(45, 1);
+    auto at = [&](int x, int y, int z) {
+        return (std::size_t(z) * 3 + std::size_t(y)) * 5 + std::size_t(x);
+    };
+    occ.occupied[at(1, 1, 1)] = 0; // enclosed
+    occ.occupied[at(3, 1, 1)] = 0; // open: its +x neighbour is a hole to the outside
+    occ.occupied[at(4, 1, 1)] = 0;
+    const std::vector<std::uint8_t> solid = render::fill_cavities(occ);
+    EXPECT_EQ(solid[at(1, 1, 1)], 1);
+    EXPECT_EQ(solid[at(3, 1, 1)], 0);
+    EXPECT_EQ(solid[at(4, 1, 1)], 0);
+    EXPECT_EQ(solid[at(0, 0, 0)], 1);
 }
 
 } // namespace

@@ -37,13 +37,55 @@ BrickOccupancy compute_occupancy(const SceneVolume& sv) {
     return occ;
 }
 
+std::vector<std::uint8_t> fill_cavities(const BrickOccupancy& occ) {
+    const glm::ivec3 n = occ.bricks;
+    auto index = [&](glm::ivec3 b) {
+        return (std::size_t(b.z) * std::size_t(n.y) + std::size_t(b.y)) * std::size_t(n.x) +
+               std::size_t(b.x);
+    };
+    // Flood the empty bricks reachable from outside the grid (6-connected); every brick left
+    // unreached is occupied or a cavity.
+    std::vector<std::uint8_t> outside(occ.occupied.size(), 0);
+    std::vector<glm::ivec3> stack;
+    auto visit = [&](glm::ivec3 b) {
+        const std::size_t i = index(b);
+        if (!occ.occupied[i] && !outside[i]) {
+            outside[i] = 1;
+            stack.push_back(b);
+        }
+    };
+    for (int z = 0; z < n.z; ++z)
+        for (int y = 0; y < n.y; ++y)
+            for (int x = 0; x < n.x; ++x)
+                if (x == 0 || y == 0 || z == 0 || x == n.x - 1 || y == n.y - 1 || z == n.z - 1)
+                    visit({x, y, z});
+    while (!stack.empty()) {
+        const glm::ivec3 b = stack.back();
+        stack.pop_back();
+        for (int axis = 0; axis < 3; ++axis)
+            for (int side = -1; side <= 1; side += 2) {
+                glm::ivec3 nb = b;
+                nb[axis] += side;
+                if (nb[axis] >= 0 && nb[axis] < n[axis])
+                    visit(nb);
+            }
+    }
+    std::vector<std::uint8_t> solid(outside.size());
+    for (std::size_t i = 0; i < solid.size(); ++i)
+        solid[i] = !outside[i];
+    return solid;
+}
+
 void append_occupancy_boundary(const SceneVolume& sv, const BrickOccupancy& occ,
                                std::vector<glm::vec3>& triangles) {
     const glm::dmat4 m = sv.world_from_index();
     const glm::ivec3 dims = sv.volume->dims;
+    const std::vector<std::uint8_t> solid = fill_cavities(occ);
     auto occupied = [&](glm::ivec3 b) {
         return glm::all(glm::greaterThanEqual(b, glm::ivec3(0))) &&
-               glm::all(glm::lessThan(b, occ.bricks)) && occ.at(b.x, b.y, b.z);
+               glm::all(glm::lessThan(b, occ.bricks)) &&
+               solid[(std::size_t(b.z) * occ.bricks.y + std::size_t(b.y)) * occ.bricks.x +
+                     std::size_t(b.x)];
     };
     // Index-space corner of a brick grid point, clamped to the volume box.
     auto corner = [&](glm::ivec3 g) {
@@ -54,7 +96,7 @@ void append_occupancy_boundary(const SceneVolume& sv, const BrickOccupancy& occ,
         for (int by = 0; by < occ.bricks.y; ++by)
             for (int bx = 0; bx < occ.bricks.x; ++bx) {
                 const glm::ivec3 b(bx, by, bz);
-                if (!occ.at(bx, by, bz))
+                if (!occupied(b))
                     continue;
                 for (int axis = 0; axis < 3; ++axis)
                     for (int side = 0; side < 2; ++side) {

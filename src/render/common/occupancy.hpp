@@ -32,9 +32,14 @@ struct BrickOccupancy {
 
 BrickOccupancy compute_occupancy(const SceneVolume& volume);
 
-// Triangles (3 world-space vertices each) of the faces between occupied bricks and
-// empty bricks or the outside, in world space (SceneVolume::world_from_index()).
-// Appends to `triangles`.
+// The occupied bricks with every cavity filled: 1 for bricks that are occupied or not
+// reachable from outside the grid through empty bricks (6-connected), x fastest.
+std::vector<std::uint8_t> fill_cavities(const BrickOccupancy& occupancy);
+
+// Triangles (3 world-space vertices each) of the outer boundary of the occupied bricks with
+// their cavities filled, in world space (SceneVolume::world_from_index()). A ray from
+// outside meets its first and last occupied brick on this surface, so the cavity faces,
+// which could never be first or last, are left out. Appends to `triangles`.
 void append_occupancy_boundary(const SceneVolume& volume, const BrickOccupancy& occupancy,
                                std::vector<glm::vec3>& triangles);
 
