@@ -46,9 +46,11 @@ TEST(Occupancy, BoundaryOfOneBrickIsACube) {
     std::vector<glm::vec3> tris;
     render::append_occupancy_boundary(sv, occ, tris);
     ASSERT_EQ(tris.size(), 36u); // 6 faces x 2 triangles
+    // Each face lies on the box and overlaps its neighbours by 0.01 voxel within its plane.
     for (const glm::vec3& p : tris)
         for (int a = 0; a < 3; ++a)
-            EXPECT_TRUE(p[a] == -0.5f || p[a] == float(n) - 0.5f);
+            EXPECT_TRUE(std::abs(p[a] + 0.5f) < 0.011f || std::abs(p[a] - (n - 0.5f)) < 0.011f)
+                << p[a];
 }
 
 } // namespace
@@ -56,6 +58,22 @@ TEST(Occupancy, BoundaryOfOneBrickIsACube) {
 
 namespace volfuse::testing {
 namespace {
+
+TEST(Occupancy, CoplanarFacesAreMerged) {
+    // A full 3x2x1 slab of bricks: its six sides merge into one rectangle each.
+    constexpr int n = render::kBrickSize;
+    auto v = std::make_shared<Volume>();
+    v->dims = {3 * n, 2 * n, n};
+    v->values.assign(v->voxel_count(), 1.0f);
+    v->compute_range();
+    SceneVolume sv;
+    sv.volume = v;
+    sv.window_lo = 0.0;
+    sv.window_hi = 2.0;
+    std::vector<glm::vec3> tris;
+    render::append_occupancy_boundary(sv, render::compute_occupancy(sv), tris);
+    EXPECT_EQ(tris.size(), 36u);
+}
 
 TEST(Occupancy, CavitiesAreFilledButOpenPocketsAreNot) {
     // A hollow cube of bricks (shell one brick thick) around an enclosed empty brick, and a

@@ -87,37 +87,74 @@ void append_occupancy_boundary(const SceneVolume& sv, const BrickOccupancy& occ,
                solid[(std::size_t(b.z) * occ.bricks.y + std::size_t(b.y)) * occ.bricks.x +
                      std::size_t(b.x)];
     };
-    // Index-space corner of a brick grid point, clamped to the volume box.
-    auto corner = [&](glm::ivec3 g) {
-        const glm::dvec3 idx = glm::min(glm::dvec3(g * kBrickSize), glm::dvec3(dims)) - 0.5;
-        return glm::vec3(m * glm::dvec4(idx, 1.0));
+    // Index-space position of a brick grid point, clamped to the volume box.
+    auto grid_point = [&](glm::ivec3 g) {
+        return glm::min(glm::dvec3(g * kBrickSize), glm::dvec3(dims)) - 0.5;
     };
-    for (int bz = 0; bz < occ.bricks.z; ++bz)
-        for (int by = 0; by < occ.bricks.y; ++by)
-            for (int bx = 0; bx < occ.bricks.x; ++bx) {
-                const glm::ivec3 b(bx, by, bz);
-                if (!occupied(b))
-                    continue;
-                for (int axis = 0; axis < 3; ++axis)
-                    for (int side = 0; side < 2; ++side) {
+    // Per axis and side, per slice of bricks, the faces to emit form a 2D mask over the other
+    // two axes (u, w), merged greedily into rectangles: far fewer triangles to rasterize.
+    // Merged rectangles meet in T-junctions, where rasterization may leave a pixel between
+    // them uncovered; each rectangle therefore grows by kOverlap voxels within its plane. The
+    // grown strips lie just outside occupied bricks, which can only widen a ray's bounds.
+    constexpr double kOverlap = 0.01;
+    for (int axis = 0; axis < 3; ++axis) {
+        const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+        const int nu = occ.bricks[u], nw = occ.bricks[w];
+        std::vector<std::uint8_t> mask(std::size_t(nu) * std::size_t(nw));
+        auto cell = [&](int i, int j) -> std::uint8_t& { return mask[std::size_t(j) * nu + i]; };
+        for (int side = 0; side < 2; ++side)
+            for (int slice = 0; slice < occ.bricks[axis]; ++slice) {
+                for (int j = 0; j < nw; ++j)
+                    for (int i = 0; i < nu; ++i) {
+                        glm::ivec3 b(0);
+                        b[axis] = slice;
+                        b[u] = i;
+                        b[w] = j;
                         glm::ivec3 n = b;
                         n[axis] += side ? 1 : -1;
-                        if (occupied(n))
+                        cell(i, j) = occupied(b) && !occupied(n);
+                    }
+                for (int j = 0; j < nw; ++j)
+                    for (int i = 0; i < nu; ++i) {
+                        if (!cell(i, j))
                             continue;
-                        // The face lies on grid plane b[axis] + side, spanning the other two axes.
-                        const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-                        glm::ivec3 g = b;
-                        g[axis] += side;
-                        glm::ivec3 g1 = g, g2 = g, g3 = g;
-                        g1[u] += 1;
-                        g2[u] += 1;
-                        g2[w] += 1;
-                        g3[w] += 1;
-                        const glm::vec3 p0 = corner(g), p1 = corner(g1), p2 = corner(g2),
-                                        p3 = corner(g3);
-                        triangles.insert(triangles.end(), {p0, p1, p2, p0, p2, p3});
+                        int width = 1, height = 1;
+                        while (i + width < nu && cell(i + width, j))
+                            ++width;
+                        auto row_full = [&](int row) {
+                            for (int x = i; x < i + width; ++x)
+                                if (!cell(x, row))
+                                    return false;
+                            return true;
+                        };
+                        while (j + height < nw && row_full(j + height))
+                            ++height;
+                        for (int y = j; y < j + height; ++y)
+                            for (int x = i; x < i + width; ++x)
+                                cell(x, y) = 0;
+                        // The rectangle lies on grid plane slice + side.
+                        glm::ivec3 g0(0);
+                        g0[axis] = slice + side;
+                        g0[u] = i;
+                        g0[w] = j;
+                        glm::ivec3 g1 = g0;
+                        g1[u] += width;
+                        g1[w] += height;
+                        glm::dvec3 lo = grid_point(g0), hi = grid_point(g1);
+                        lo[u] -= kOverlap;
+                        lo[w] -= kOverlap;
+                        hi[u] += kOverlap;
+                        hi[w] += kOverlap;
+                        glm::dvec3 c[4] = {lo, lo, hi, hi};
+                        c[1][u] = hi[u];
+                        c[3][u] = lo[u];
+                        glm::vec3 p[4];
+                        for (int k = 0; k < 4; ++k)
+                            p[k] = glm::vec3(m * glm::dvec4(c[k], 1.0));
+                        triangles.insert(triangles.end(), {p[0], p[1], p[2], p[0], p[2], p[3]});
                     }
             }
+    }
 }
 
 } // namespace volfuse::render

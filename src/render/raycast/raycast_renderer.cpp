@@ -21,7 +21,7 @@
 namespace volfuse::render {
 namespace {
 
-constexpr int kFirstVolumeUnit = 4; // units 0-3: the two TF tables and the two ray bounds
+constexpr int kFirstVolumeUnit = 3; // units 0-2: the two TF tables and the ray bounds
 
 // "name[i]" in a fixed buffer (string concatenation here trips GCC 12's -Wrestrict).
 struct indexed {
@@ -95,7 +95,7 @@ private:
     gl::Buffer stats_;
     gl::VertexArray empty_vao_;
     int width_ = 0, height_ = 0;
-    gl::Texture color_, bound_min_, bound_max_;
+    gl::Texture color_, bounds_;
     gl::Framebuffer color_fbo_, bound_fbo_;
     gl::ProgramCache programs_;
     gl::GpuTimer timer_;
@@ -112,15 +112,11 @@ void RaycastRenderer::make_targets(int width, int height) {
         return t;
     };
     color_ = target(GL_RGBA32F);
-    bound_min_ = target(GL_R32F);
-    bound_max_ = target(GL_R32F);
+    bounds_ = target(GL_RG32F);
     color_fbo_ = gl::create_framebuffer();
     glNamedFramebufferTexture(color_fbo_.id(), GL_COLOR_ATTACHMENT0, color_.id(), 0);
     bound_fbo_ = gl::create_framebuffer();
-    glNamedFramebufferTexture(bound_fbo_.id(), GL_COLOR_ATTACHMENT0, bound_min_.id(), 0);
-    glNamedFramebufferTexture(bound_fbo_.id(), GL_COLOR_ATTACHMENT1, bound_max_.id(), 0);
-    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    glNamedFramebufferDrawBuffers(bound_fbo_.id(), 2, buffers);
+    glNamedFramebufferTexture(bound_fbo_.id(), GL_COLOR_ATTACHMENT0, bounds_.id(), 0);
     for (GLuint fbo : {color_fbo_.id(), bound_fbo_.id()})
         if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
             throw GlError("raycast: render targets are incomplete (float colour buffers needed)");
@@ -155,13 +151,10 @@ void RaycastRenderer::draw_ray_bounds(const Camera& camera, bool perspective) {
     programs_.use(program);
     glBindFramebuffer(GL_FRAMEBUFFER, bound_fbo_.id());
     const float far_t = std::numeric_limits<float>::max();
-    const float clear_min[] = {far_t, 0, 0, 0};
-    const float clear_max[] = {-far_t, 0, 0, 0};
-    glClearBufferfv(GL_COLOR, 0, clear_min);
-    glClearBufferfv(GL_COLOR, 1, clear_max);
+    const float clear[] = {far_t, far_t, 0, 0}; // no face: first t = +inf, last t = -inf
+    glClearBufferfv(GL_COLOR, 0, clear);
     glEnable(GL_BLEND);
-    glBlendEquationi(0, GL_MIN);
-    glBlendEquationi(1, GL_MAX);
+    glBlendEquation(GL_MIN);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glUniformMatrix4fv(glGetUniformLocation(program, "u_view_proj"), 1, GL_FALSE,
@@ -216,8 +209,7 @@ Frame RaycastRenderer::render(const Camera& camera) {
     glUniform4fv(loc("u_background"), 1, glm::value_ptr(glm::vec4(scene.background)));
     glBindTextureUnit(0, tf_.id());
     glBindTextureUnit(1, tf_step_.id());
-    glBindTextureUnit(2, bound_min_.id());
-    glBindTextureUnit(3, bound_max_.id());
+    glBindTextureUnit(2, bounds_.id());
     for (int i = 0; i < n; ++i) {
         const SceneVolume& sv = scene.volumes[std::size_t(i)];
         const GpuVolume& gv = volumes_[std::size_t(i)];
