@@ -1,0 +1,1 @@
+# Owned by the fusion work; lists only files that exist.
