@@ -1,11 +1,10 @@
-// Writes the ray parameter t of each occupied-brick face; attachment 0 is blended with
-// MIN (first occupied t), attachment 1 with MAX (last occupied t).
+// Writes (t, -t) for the ray parameter t of each occupied-brick face into one RG32F target
+// blended with MIN: red ends as the first occupied t, green as minus the last.
 // PERSPECTIVE: t is the distance from the eye; otherwise the distance from the eye plane.
 in vec3 v_world;
 uniform vec3 u_eye;
 uniform vec3 u_forward;
-layout(location = 0) out float o_t_min;
-layout(location = 1) out float o_t_max;
+layout(location = 0) out vec2 o_bounds;
 
 void main() {
 #if PERSPECTIVE
@@ -13,6 +12,5 @@ void main() {
 #else
     float t = dot(v_world - u_eye, u_forward);
 #endif
-    o_t_min = t;
-    o_t_max = t;
+    o_bounds = vec2(t, -t);
 }

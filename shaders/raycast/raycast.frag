@@ -11,7 +11,7 @@
 // table for the scene's step instead (premultiplied (alpha_d rgb, alpha_d), alpha_d =
 // 1 - exp(-sigma d)): the same value without the exp and the division per sample.
 //
-// Defines: NUM_VOLUMES (1..28), SHADED_MASK (bit i: volume i is shaded), PERSPECTIVE,
+// Defines: NUM_VOLUMES (1..29), SHADED_MASK (bit i: volume i is shaded), PERSPECTIVE,
 // EARLY_TERMINATION, TF_SIZE.
 #include "common/shading.glsl"
 
@@ -19,24 +19,23 @@ layout(location = 0) out vec4 o_color;
 
 layout(binding = 0) uniform sampler1DArray u_tf;      // layer i: volume i's (rgb, sigma)
 layout(binding = 1) uniform sampler1DArray u_tf_step; // layer i: (alpha_d rgb, alpha_d), d = u_step
-layout(binding = 2) uniform sampler2D u_bound_min;    // first occupied t per pixel (R32F)
-layout(binding = 3) uniform sampler2D u_bound_max;    // last occupied t per pixel (R32F)
-layout(binding = 4) uniform sampler3D u_volume[NUM_VOLUMES];
+layout(binding = 2) uniform sampler2D u_bounds; // (first occupied t, -last occupied t) per pixel
+layout(binding = 3) uniform sampler3D u_volume[NUM_VOLUMES];
 
 uniform vec2 u_image_size;
 uniform vec3 u_eye;
-uniform vec3 u_right;     // scaled by the half-width of the image plane at distance 1 (or
-uniform vec3 u_up;        // at the eye plane for orthographic), so ndc maps straight to rays
+uniform vec3 u_right; // scaled by the half-width of the image plane at distance 1 (or
+uniform vec3 u_up;    // at the eye plane for orthographic), so ndc maps straight to rays
 uniform vec3 u_forward;
 uniform float u_step;
 uniform bool u_trim_start; // false when the eye is inside the occupied region's bounds
 uniform vec4 u_background;
 
 uniform mat4 u_tex_from_world[NUM_VOLUMES];
-uniform vec2 u_value_map[NUM_VOLUMES];   // s = clamp(texel * x + y, 0, 1)
+uniform vec2 u_value_map[NUM_VOLUMES];         // s = clamp(texel * x + y, 0, 1)
 uniform mat3 u_normal_from_index[NUM_VOLUMES]; // world gradient from index-space differences
-uniform vec3 u_texel[NUM_VOLUMES];       // one voxel in texture coordinates
-uniform vec4 u_shading[NUM_VOLUMES];     // ambient, diffuse, specular, shininess
+uniform vec3 u_texel[NUM_VOLUMES];             // one voxel in texture coordinates
+uniform vec4 u_shading[NUM_VOLUMES];           // ambient, diffuse, specular, shininess
 
 layout(std430, binding = 0) buffer Stats {
     uint samples;
@@ -73,8 +72,9 @@ vec4 sample_mixed(float t) {
     float sum_sigma = 0.0;
     vec3 sum_emission = vec3(0.0);
     for (int i = 0; i < NUM_VOLUMES; ++i) {
-        const float w = clamp((min(t + 0.5 * u_step, g_t_out[i]) -
-                               max(t - 0.5 * u_step, g_t_in[i])) / u_step, 0.0, 1.0);
+        const float w =
+            clamp((min(t + 0.5 * u_step, g_t_out[i]) - max(t - 0.5 * u_step, g_t_in[i])) / u_step,
+                  0.0, 1.0);
         const vec3 p = g_o[i] + t * g_d[i];
         const float s = classify_s(i, p);
         vec4 tf = texture(u_tf, vec2(s * kTfScale + kTfOffset, float(i)));
@@ -93,8 +93,8 @@ vec4 sample_mixed(float t) {
 // volume only). tf_map folds the value window and the TF texel-centre mapping into one
 // multiply-add: coordinate = clamp(texel * x + y, kTfOffset, 1 - kTfOffset).
 vec4 sample_single(vec3 p, vec2 tf_map) {
-    const float u = clamp(texture(u_volume[0], p).r * tf_map.x + tf_map.y, kTfOffset,
-                          1.0 - kTfOffset);
+    const float u =
+        clamp(texture(u_volume[0], p).r * tf_map.x + tf_map.y, kTfOffset, 1.0 - kTfOffset);
     vec4 c = texture(u_tf_step, vec2(u, 0.0));
     if ((SHADED_MASK & 1u) != 0u)
         c = shade_premultiplied(u_shading[0], c, gradient(0, p), g_view_dir);
@@ -134,8 +134,8 @@ void main() {
     }
     // Trim to the occupied bricks; half a step of margin because a step whose centre lies
     // just outside a box still samples the box's (clamped) edge.
-    const float b_min = texelFetch(u_bound_min, pixel, 0).r;
-    const float b_max = texelFetch(u_bound_max, pixel, 0).r;
+    const vec2 bounds = texelFetch(u_bounds, pixel, 0).rg;
+    const float b_min = bounds.r, b_max = -bounds.g;
     if (u_trim_start)
         t0 = max(t0, b_min - 0.5 * u_step);
     t1 = min(t1, b_max + 0.5 * u_step);
@@ -163,6 +163,6 @@ void main() {
         atomicAdd(samples, uint(k - k0) * uint(NUM_VOLUMES));
         atomicAdd(rays, 1u);
     }
-    o_color = vec4(acc.rgb + (1.0 - acc.a) * u_background.rgb,
-                   acc.a + (1.0 - acc.a) * u_background.a);
+    o_color =
+        vec4(acc.rgb + (1.0 - acc.a) * u_background.rgb, acc.a + (1.0 - acc.a) * u_background.a);
 }

@@ -3,15 +3,15 @@
 // Nothing here trusts its input: every size is checked before it is used.
 #pragma once
 
-#include <volfuse/error.hpp>
-#include <volfuse/volume.hpp>
-
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
+
+#include <volfuse/error.hpp>
+#include <volfuse/volume.hpp>
 
 namespace volfuse::io {
 

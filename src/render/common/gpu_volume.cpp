@@ -24,8 +24,8 @@ GpuVolume upload_volume(const Volume& v) {
     const GLuint tex = gpu.texture.id();
     const double range = double(v.max_value) - double(v.min_value);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    if (std::getenv("VF_R32F") == nullptr && v.source_type == VoxelType::U8 && v.min_value >= 0.0f && v.max_value <= 255.0f &&
-        all_integers(v)) {
+    if (std::getenv("VF_R32F") == nullptr && v.source_type == VoxelType::U8 &&
+        v.min_value >= 0.0f && v.max_value <= 255.0f && all_integers(v)) {
         std::vector<std::uint8_t> texels(v.values.size());
         for (std::size_t i = 0; i < texels.size(); ++i)
             texels[i] = std::uint8_t(v.values[i]);
