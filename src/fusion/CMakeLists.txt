@@ -1,1 +1,5 @@
-# Owned by the fusion work; lists only files that exist.
+# BSP fusion (seed 002): convex polyhedra, plane splitting, the BSP tree and its
+# front-to-back render queue. Plain C++, no GL.
+add_library(volfuse_fusion STATIC convex_polyhedron.cpp split.cpp bsp.cpp render_queue.cpp)
+target_include_directories(volfuse_fusion PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(volfuse_fusion PUBLIC volfuse_core)
