@@ -1,5 +1,6 @@
 // Helpers the volfuse subcommands share: image-size parsing, the renderer-name check, loading the
-// scene (or the demo) with the command-line overrides, and atomically written text files.
+// scene (or the demo) with the command-line overrides and setting up its renderer, the statistics
+// JSON, and atomically written text files.
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
@@ -89,6 +90,30 @@ Scene load_cli_scene(const std::string& scene_path, bool demo, const std::string
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
         .count();
+}
+
+PreparedScene prepare_scene(const std::string& scene_path, bool demo, const std::string& renderer,
+                            const std::string& size) {
+    PreparedScene p;
+    p.scene = load_cli_scene(scene_path, demo, renderer, size, p.load_ms);
+    p.renderer = make_renderer(p.scene.render.renderer);
+    const auto setup_start = std::chrono::steady_clock::now();
+    p.renderer->set_scene(p.scene);
+    p.setup_ms = elapsed_ms(setup_start);
+    return p;
+}
+
+nlohmann::ordered_json run_stats_json(const Scene& scene, const Renderer& renderer,
+                                      const nlohmann::ordered_json& rest) {
+    nlohmann::ordered_json j = {
+        {"scene", scene.source},
+        {"renderer", std::string(renderer.name())},
+        {"width", scene.width},
+        {"height", scene.height},
+    };
+    for (const auto& [key, value] : rest.items())
+        j[key] = value;
+    return j;
 }
 
 PendingTextFile::PendingTextFile(std::filesystem::path path, const std::string& text)

@@ -44,12 +44,10 @@ nlohmann::ordered_json to_json(const Summary& s) {
 }
 
 int run_bench(const BenchOptions& o) {
-    double load_ms = 0.0;
-    const Scene scene = load_cli_scene(o.scene, o.demo, o.renderer, o.size, load_ms);
-    std::unique_ptr<Renderer> renderer = make_renderer(scene.render.renderer);
-    const auto setup_start = std::chrono::steady_clock::now();
-    renderer->set_scene(scene);
-    const double setup_ms = elapsed_ms(setup_start);
+    const PreparedScene prepared = prepare_scene(o.scene, o.demo, o.renderer, o.size);
+    const Scene& scene = prepared.scene;
+    Renderer* const renderer = prepared.renderer.get();
+    const double load_ms = prepared.load_ms, setup_ms = prepared.setup_ms;
     for (int i = 0; i < o.warmup; ++i)
         renderer->render(scene.camera);
 
@@ -81,25 +79,23 @@ int run_bench(const BenchOptions& o) {
     std::fflush(stdout);
 
     if (!o.json.empty()) {
-        const nlohmann::ordered_json j = {
-            {"scene", scene.source},
-            {"renderer", std::string(renderer->name())},
-            {"width", scene.width},
-            {"height", scene.height},
-            {"frames", o.frames},
-            {"warmup", o.warmup},
-            {"orbit_deg", o.orbit_deg},
-            {"gpu_ms", to_json(gpu)},
-            {"wall_ms", to_json(wall)},
-            {"samples_per_frame", mean_samples},
-            {"rays_per_frame", double(total_rays) / double(o.frames)},
-            {"programs_compiled", programs},
-            {"load_ms", load_ms},
-            {"setup_ms", setup_ms},
-            {"frame_gpu_ms", gpu_ms},
-            {"frame_wall_ms", wall_ms},
-            {"frame_samples", samples},
-        };
+        const nlohmann::ordered_json j =
+            run_stats_json(scene, *renderer,
+                           {
+                               {"frames", o.frames},
+                               {"warmup", o.warmup},
+                               {"orbit_deg", o.orbit_deg},
+                               {"gpu_ms", to_json(gpu)},
+                               {"wall_ms", to_json(wall)},
+                               {"samples_per_frame", mean_samples},
+                               {"rays_per_frame", double(total_rays) / double(o.frames)},
+                               {"programs_compiled", programs},
+                               {"load_ms", load_ms},
+                               {"setup_ms", setup_ms},
+                               {"frame_gpu_ms", gpu_ms},
+                               {"frame_wall_ms", wall_ms},
+                               {"frame_samples", samples},
+                           });
         PendingTextFile out(o.json, j.dump(2) + "\n");
         out.commit();
     }

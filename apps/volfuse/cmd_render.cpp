@@ -24,30 +24,26 @@ struct RenderOptions {
 };
 
 int run_render(const RenderOptions& o) {
-    double load_ms = 0.0;
-    const Scene scene = load_cli_scene(o.scene, o.demo, o.renderer, o.size, load_ms);
-    std::unique_ptr<Renderer> renderer = make_renderer(scene.render.renderer);
-    const auto setup_start = std::chrono::steady_clock::now();
-    renderer->set_scene(scene);
-    const double setup_ms = elapsed_ms(setup_start);
+    const PreparedScene prepared = prepare_scene(o.scene, o.demo, o.renderer, o.size);
+    const Scene& scene = prepared.scene;
+    Renderer* const renderer = prepared.renderer.get();
+    const double load_ms = prepared.load_ms, setup_ms = prepared.setup_ms;
     const Frame frame = renderer->render(scene.camera);
     const RenderStats& st = frame.stats;
 
     std::unique_ptr<PendingTextFile> stats;
     if (!o.stats.empty()) {
-        const nlohmann::ordered_json j = {
-            {"scene", scene.source},
-            {"renderer", std::string(renderer->name())},
-            {"width", scene.width},
-            {"height", scene.height},
-            {"gpu_ms", st.gpu_ms},
-            {"wall_ms", st.wall_ms},
-            {"rays", st.rays},
-            {"samples", st.samples},
-            {"programs_compiled", st.programs_compiled},
-            {"load_ms", load_ms},
-            {"setup_ms", setup_ms},
-        };
+        const nlohmann::ordered_json j =
+            run_stats_json(scene, *renderer,
+                           {
+                               {"gpu_ms", st.gpu_ms},
+                               {"wall_ms", st.wall_ms},
+                               {"rays", st.rays},
+                               {"samples", st.samples},
+                               {"programs_compiled", st.programs_compiled},
+                               {"load_ms", load_ms},
+                               {"setup_ms", setup_ms},
+                           });
         stats = std::make_unique<PendingTextFile>(o.stats, j.dump(2) + "\n");
     }
     write_png(o.output, frame.image);

@@ -8,10 +8,13 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
+#include <volfuse/renderer.hpp>
 #include <volfuse/scene.hpp>
 
 namespace volfuse::cli {
@@ -52,6 +55,22 @@ Scene load_cli_scene(const std::string& scene_path, bool demo, const std::string
                      const std::string& size, double& load_ms);
 
 double elapsed_ms(std::chrono::steady_clock::time_point since);
+
+// A scene loaded as load_cli_scene() does and its renderer after set_scene(), with the wall
+// times (ms) of both steps.
+struct PreparedScene {
+    Scene scene;
+    std::unique_ptr<Renderer> renderer;
+    double load_ms = 0.0;
+    double setup_ms = 0.0;
+};
+PreparedScene prepare_scene(const std::string& scene_path, bool demo, const std::string& renderer,
+                            const std::string& size);
+
+// The statistics JSON of render and bench: "scene", "renderer", "width", "height", then the
+// members of `rest` (an object) in their order.
+nlohmann::ordered_json run_stats_json(const Scene& scene, const Renderer& renderer,
+                                      const nlohmann::ordered_json& rest);
 
 // A text file written to a temporary file beside `path` at construction and renamed over
 // `path` by commit(); removed if never committed. Throws InputError naming the file.

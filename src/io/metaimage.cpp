@@ -236,15 +236,8 @@ Volume read_metaimage(const std::filesystem::path& path, const Progress& progres
             payload.offset = std::uint64_t(h.header_size);
     }
 
-    Volume volume;
-    const std::size_t count = checked_voxel_count(h.dims, voxel_type_size(h.type), where);
-    volume.values = read_payload(payload, count, h.type, h.endian, progress);
-    volume.dims = glm::ivec3(h.dims);
-    volume.source_type = h.type;
-    volume.world_from_index = h.world_from_index;
-    volume.source = path.string();
-    volume.compute_range();
-    return volume;
+    return read_payload_volume(payload, h.dims, h.type, h.endian, h.world_from_index, path, where,
+                               progress);
 }
 
 } // namespace volfuse::io

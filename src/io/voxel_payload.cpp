@@ -214,6 +214,21 @@ std::vector<float> read_payload(const Payload& payload, std::size_t count, Voxel
     return {};
 }
 
+Volume read_payload_volume(const Payload& payload, const glm::i64vec3& dims, VoxelType type,
+                           Endian order, const glm::dmat4& world_from_index,
+                           const std::filesystem::path& path, const std::string& where,
+                           const Progress& progress) {
+    Volume volume;
+    const std::size_t count = checked_voxel_count(dims, voxel_type_size(type), where);
+    volume.values = read_payload(payload, count, type, order, progress);
+    volume.dims = glm::ivec3(dims);
+    volume.source_type = type;
+    volume.world_from_index = world_from_index;
+    volume.source = path.string();
+    volume.compute_range();
+    return volume;
+}
+
 void convert_voxels_into(std::span<const std::uint8_t> bytes, VoxelType type, Endian order,
                          std::span<float> out, const std::string& where, double slope,
                          double intercept, std::size_t first_index) {

@@ -40,6 +40,14 @@ std::vector<float> read_payload(const Payload& payload, std::size_t count, Voxel
                                 Endian order, const Progress& progress, double slope = 1.0,
                                 double intercept = 0.0);
 
+// The whole Volume of a parsed header: checks `dims` (checked_voxel_count, naming `where`),
+// reads the voxels of `payload` as read_payload() does (slope 1, intercept 0) and fills dims,
+// source_type, world_from_index (index -> RAS world, as given), source (`path`) and the range.
+Volume read_payload_volume(const Payload& payload, const glm::i64vec3& dims, VoxelType type,
+                           Endian order, const glm::dmat4& world_from_index,
+                           const std::filesystem::path& path, const std::string& where,
+                           const Progress& progress);
+
 // Converts out.size() voxels from `bytes` (which must hold out.size() * voxel_type_size(type)
 // bytes) into `out`, as convert_voxels() does. Throws InputError(where, "voxel N ...") when a
 // value is not finite (NaN or infinity, which no transfer function can classify); N counts

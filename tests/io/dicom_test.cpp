@@ -25,20 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-template <class F>
-::testing::AssertionResult throws_input_error(F&& load, const std::string& expected) {
-    try {
-        load();
-    } catch (const InputError& e) {
-        if (std::string(e.what()).find(expected) != std::string::npos)
-            return ::testing::AssertionSuccess();
-        return ::testing::AssertionFailure()
-               << "message '" << e.what() << "' lacks '" << expected << "'";
-    } catch (const std::exception& e) {
-        return ::testing::AssertionFailure() << "threw a non-InputError: " << e.what();
-    }
-    return ::testing::AssertionFailure() << "did not throw";
-}
+using testing::throws_input_error;
 
 void expect_near(const glm::dvec3& actual, const glm::dvec3& expected, double tolerance) {
     for (int a = 0; a < 3; ++a)

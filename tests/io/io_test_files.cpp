@@ -141,4 +141,49 @@ Bytes nifti_file(const NiftiSpec& s, std::span<const std::uint8_t> data) {
     return out;
 }
 
+std::filesystem::path vtk_sample(const std::string& name) {
+    return std::filesystem::path(VOLFUSE_IO_SAMPLES) / name;
+}
+
+void expect_vtk_sample_values(const Volume& v) {
+    ASSERT_EQ(v.dims, glm::ivec3(5, 4, 3));
+    for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 4; ++j)
+            for (int i = 0; i < 5; ++i)
+                ASSERT_EQ(v.at(i, j, k), float(i + 10 * j + 100 * k - 150));
+    EXPECT_EQ(v.min_value, -150.0f);
+    EXPECT_EQ(v.max_value, 84.0f);
+}
+
+void expect_vtk_sample_geometry(const Volume& v) {
+    EXPECT_EQ(v.world_from_index[0], glm::dvec4(0.5, 0, 0, 0));
+    EXPECT_EQ(v.world_from_index[1], glm::dvec4(0, 2, 0, 0));
+    EXPECT_EQ(v.world_from_index[2], glm::dvec4(0, 0, 3, 0));
+    EXPECT_EQ(v.world_from_index[3], glm::dvec4(10, 20, 30, 1));
+}
+
+void expect_vtk_heart(const Volume& v, const std::filesystem::path& path,
+                      const std::vector<double>& fractions) {
+    // Expected numbers from VTK 9.1 (python3-vtk9): vtkStructuredPointsReader (heart.vtk) and
+    // vtkXMLImageDataReader (heart.vti) on the same files,
+    // GetDimensions/GetSpacing/GetOrigin/GetScalarRange/GetScalarComponentAsDouble.
+    EXPECT_EQ(v.dims, glm::ivec3(32, 32, 12));
+    EXPECT_EQ(v.source_type, VoxelType::F32);
+    EXPECT_EQ(v.spacing(), glm::dvec3(1.0, 1.0, 4.0));
+    EXPECT_EQ(glm::dvec3(v.world_from_index[3]), glm::dvec3(0.0));
+    EXPECT_EQ(v.min_value, 0.0f);
+    EXPECT_EQ(v.max_value, 255.0f);
+    EXPECT_EQ(v.at(0, 0, 0), 16.0f);
+    EXPECT_EQ(v.at(1, 0, 0), 15.0f);
+    EXPECT_EQ(v.at(0, 1, 0), 18.0f);
+    EXPECT_EQ(v.at(31, 31, 11), 18.0f);
+    EXPECT_EQ(v.at(16, 16, 6), 85.0f);
+    EXPECT_EQ(v.at(10, 20, 5), 215.0f);
+    EXPECT_EQ(v.at(5, 3, 2), 5.0f);
+    EXPECT_EQ(v.source, path.string());
+    ASSERT_FALSE(fractions.empty());
+    EXPECT_EQ(fractions.front(), 0.0);
+    EXPECT_EQ(fractions.back(), 1.0);
+}
+
 } // namespace volfuse::testing

@@ -1,6 +1,7 @@
 // Helpers for the reader tests: a temporary folder that removes itself, writing bytes and text,
-// gzip/zlib compression, and a NIfTI-1/NIfTI-2 header writer for synthetic files. Only the
-// tests use these; real files come from data/ (testing.hpp).
+// gzip/zlib compression, a NIfTI-1/NIfTI-2 header writer for synthetic files, checks that a
+// call throws InputError, and the VTK samples (tests/io/samples) with their known contents.
+// Only the tests use these; real files come from data/ (testing.hpp).
 #pragma once
 
 #include <algorithm>
@@ -8,9 +9,13 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <gtest/gtest.h>
 #include <span>
 #include <string>
 #include <vector>
+
+#include <volfuse/error.hpp>
+#include <volfuse/volume.hpp>
 
 #include "io/raw_data.hpp"
 
@@ -66,5 +71,43 @@ struct NiftiSpec {
 
 // A whole .nii file: header, 4 zero extension bytes (padding up to vox_offset), then `data`.
 Bytes nifti_file(const NiftiSpec& spec, std::span<const std::uint8_t> data);
+
+// Runs `f`, expects it to throw InputError (a test failure otherwise) and returns the message.
+template <class F> std::string input_error(F&& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "expected an InputError";
+    return {};
+}
+
+// Runs `load` and checks it throws InputError whose message holds `expected`.
+template <class F>
+::testing::AssertionResult throws_input_error(F&& load, const std::string& expected) {
+    try {
+        load();
+    } catch (const InputError& e) {
+        if (std::string(e.what()).find(expected) != std::string::npos)
+            return ::testing::AssertionSuccess();
+        return ::testing::AssertionFailure()
+               << "message '" << e.what() << "' lacks '" << expected << "'";
+    } catch (const std::exception& e) {
+        return ::testing::AssertionFailure() << "threw a non-InputError: " << e.what();
+    }
+    return ::testing::AssertionFailure() << "did not throw";
+}
+
+// tests/io/samples/`name`: small files VTK itself wrote (samples/make_vtk_samples.py).
+std::filesystem::path vtk_sample(const std::string& name);
+// The samples hold v(i, j, k) = i + 10 j + 100 k - 150 on 5 x 4 x 3 voxels.
+void expect_vtk_sample_values(const Volume& v);
+// Origin (10, 20, 30), spacing (0.5, 2, 3), identity direction, extent from 0.
+void expect_vtk_sample_geometry(const Volume& v);
+// mayavi's heart.vtk / heart.vti (the same data) as read from `path`, with the progress
+// `fractions` reported while reading.
+void expect_vtk_heart(const Volume& v, const std::filesystem::path& path,
+                      const std::vector<double>& fractions);
 
 } // namespace volfuse::testing

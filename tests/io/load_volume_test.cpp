@@ -15,15 +15,7 @@ namespace {
 using testing::Bytes;
 using testing::data_path;
 
-template <class F> std::string input_error(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "expected an InputError";
-    return {};
-}
+using testing::input_error;
 
 TEST(LoadVolume, DispatchesByExtension) {
     const auto nii = data_path("mricron/ch2.nii.gz");

@@ -22,15 +22,7 @@ using testing::Bytes;
 using testing::data_path;
 using testing::NiftiSpec;
 
-template <class F> std::string input_error(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "expected an InputError";
-    return {};
-}
+using testing::input_error;
 
 // Compares the top three rows of `m` with `rows` (row-major, as nibabel prints an affine).
 void expect_affine(const glm::dmat4& m, const double (&rows)[3][4], double tolerance) {

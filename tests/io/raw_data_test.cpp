@@ -18,16 +18,7 @@ namespace {
 
 using testing::Bytes;
 
-// Runs `f`, expects InputError, and returns its message.
-template <class F> std::string input_error(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "expected an InputError";
-    return {};
-}
+using testing::input_error;
 
 TEST(CheckedVoxelCount, CountsAndRefusesBeforeAllocating) {
     EXPECT_EQ(checked_voxel_count({181, 217, 181}, 1, "f"), std::size_t(181) * 217 * 181);

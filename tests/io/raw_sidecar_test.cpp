@@ -13,15 +13,7 @@ namespace {
 
 using testing::Bytes;
 
-template <class F> std::string input_error(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "expected an InputError";
-    return {};
-}
+using testing::input_error;
 
 TEST(RawSidecar, BesideTheRawFileWithSpacingAndOrigin) {
     testing::TempDir dir;

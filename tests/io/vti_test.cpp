@@ -18,12 +18,10 @@
 namespace volfuse {
 namespace {
 
-std::filesystem::path sample(const std::string& name) {
-    return std::filesystem::path(VOLFUSE_IO_SAMPLES) / name;
-}
+using testing::vtk_sample;
 
 std::string sample_text(const std::string& name) {
-    const std::vector<std::uint8_t> bytes = io::read_file(sample(name));
+    const std::vector<std::uint8_t> bytes = io::read_file(vtk_sample(name));
     return {bytes.begin(), bytes.end()};
 }
 
@@ -40,64 +38,17 @@ std::string replaced(std::string text, const std::string& from, const std::strin
     return text;
 }
 
-template <class F>
-::testing::AssertionResult throws_input_error(F&& load, const std::string& expected) {
-    try {
-        load();
-    } catch (const InputError& e) {
-        if (std::string(e.what()).find(expected) != std::string::npos)
-            return ::testing::AssertionSuccess();
-        return ::testing::AssertionFailure()
-               << "message '" << e.what() << "' lacks '" << expected << "'";
-    } catch (const std::exception& e) {
-        return ::testing::AssertionFailure() << "threw a non-InputError: " << e.what();
-    }
-    return ::testing::AssertionFailure() << "did not throw";
-}
+using testing::throws_input_error;
 
-// The samples hold v(i, j, k) = i + 10 j + 100 k - 150 on 5 x 4 x 3 voxels.
-void expect_sample_values(const Volume& v) {
-    ASSERT_EQ(v.dims, glm::ivec3(5, 4, 3));
-    for (int k = 0; k < 3; ++k)
-        for (int j = 0; j < 4; ++j)
-            for (int i = 0; i < 5; ++i)
-                ASSERT_EQ(v.at(i, j, k), float(i + 10 * j + 100 * k - 150));
-    EXPECT_EQ(v.min_value, -150.0f);
-    EXPECT_EQ(v.max_value, 84.0f);
-}
-
-// Origin (10, 20, 30), spacing (0.5, 2, 3), identity direction, extent from 0.
-void expect_sample_geometry(const Volume& v) {
-    EXPECT_EQ(v.world_from_index[0], glm::dvec4(0.5, 0, 0, 0));
-    EXPECT_EQ(v.world_from_index[1], glm::dvec4(0, 2, 0, 0));
-    EXPECT_EQ(v.world_from_index[2], glm::dvec4(0, 0, 3, 0));
-    EXPECT_EQ(v.world_from_index[3], glm::dvec4(10, 20, 30, 1));
-}
+using testing::expect_vtk_sample_geometry;
+using testing::expect_vtk_sample_values;
 
 TEST(Vti, HeartMatchesVtk) {
     const auto path = testing::data_path("mayavi/heart.vti");
     VOLFUSE_REQUIRE_DATA(path);
     std::vector<double> fractions;
     const Volume v = io::read_vti(path, [&](double f) { fractions.push_back(f); });
-    // Expected numbers from VTK 9.1 (python3-vtk9): vtkXMLImageDataReader on the same file,
-    // GetDimensions/GetSpacing/GetOrigin/GetScalarRange/GetScalarComponentAsDouble.
-    EXPECT_EQ(v.dims, glm::ivec3(32, 32, 12));
-    EXPECT_EQ(v.source_type, VoxelType::F32);
-    EXPECT_EQ(v.spacing(), glm::dvec3(1.0, 1.0, 4.0));
-    EXPECT_EQ(glm::dvec3(v.world_from_index[3]), glm::dvec3(0.0));
-    EXPECT_EQ(v.min_value, 0.0f);
-    EXPECT_EQ(v.max_value, 255.0f);
-    EXPECT_EQ(v.at(0, 0, 0), 16.0f);
-    EXPECT_EQ(v.at(1, 0, 0), 15.0f);
-    EXPECT_EQ(v.at(0, 1, 0), 18.0f);
-    EXPECT_EQ(v.at(31, 31, 11), 18.0f);
-    EXPECT_EQ(v.at(16, 16, 6), 85.0f);
-    EXPECT_EQ(v.at(10, 20, 5), 215.0f);
-    EXPECT_EQ(v.at(5, 3, 2), 5.0f);
-    EXPECT_EQ(v.source, path.string());
-    ASSERT_FALSE(fractions.empty());
-    EXPECT_EQ(fractions.front(), 0.0);
-    EXPECT_EQ(fractions.back(), 1.0);
+    testing::expect_vtk_heart(v, path, fractions);
     EXPECT_EQ(load_volume(path).values, v.values);
 }
 
@@ -117,9 +68,9 @@ TEST(Vti, EveryEncodingVtkWrites) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.file);
-        const Volume v = io::read_vti(sample(c.file), {});
-        expect_sample_values(v);
-        expect_sample_geometry(v);
+        const Volume v = io::read_vti(vtk_sample(c.file), {});
+        expect_vtk_sample_values(v);
+        expect_vtk_sample_geometry(v);
         EXPECT_EQ(v.source_type, c.type);
     }
 }
@@ -128,8 +79,8 @@ TEST(Vti, ExtentStartAndDirectionPlaceTheGrid) {
     // WholeExtent="2 6 1 4 0 2", Direction a 90 degree turn about z. VTK's
     // TransformIndexToPhysicalPoint gives (8, 21, 30) for structured index (2, 1, 0), our (0, 0,
     // 0), and (2, 23, 36) for (6, 4, 2), our (4, 3, 2).
-    const Volume v = io::read_vti(sample("small_ascii.vti"), {});
-    expect_sample_values(v);
+    const Volume v = io::read_vti(vtk_sample("small_ascii.vti"), {});
+    expect_vtk_sample_values(v);
     const glm::dvec4 first = v.world_from_index * glm::dvec4(0, 0, 0, 1);
     const glm::dvec4 last = v.world_from_index * glm::dvec4(4, 3, 2, 1);
     EXPECT_EQ(glm::dvec3(first), glm::dvec3(8, 21, 30));
@@ -259,7 +210,7 @@ TEST(Vti, EveryTruncationIsAnInputError) {
     for (const char* name :
          {"small_appended_raw_zlib.vti", "small_binary_zlib.vti", "small_ascii.vti"}) {
         SCOPED_TRACE(name);
-        const std::vector<std::uint8_t> whole = io::read_file(sample(name));
+        const std::vector<std::uint8_t> whole = io::read_file(vtk_sample(name));
         const std::string text(whole.begin(), whole.end());
         // Past the appended data or </VTKFile> the file is complete enough to read.
         std::size_t complete = text.rfind("</AppendedData>");

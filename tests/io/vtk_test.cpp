@@ -11,14 +11,13 @@
 
 #include "io/raw_data.hpp"
 #include "io/vtk_legacy.hpp"
+#include "io_test_files.hpp"
 #include "testing.hpp"
 
 namespace volfuse {
 namespace {
 
-std::filesystem::path sample(const std::string& name) {
-    return std::filesystem::path(VOLFUSE_IO_SAMPLES) / name;
-}
+using testing::vtk_sample;
 
 std::vector<std::uint8_t> bytes_of(const std::string& s) {
     return {s.begin(), s.end()};
@@ -28,36 +27,13 @@ Volume parse(const std::string& text) {
     return io::read_vtk_legacy_bytes(bytes_of(text), "test.vtk", {});
 }
 
-// Runs `load` and checks it throws InputError whose message holds `expected`.
-template <class F>
-::testing::AssertionResult throws_input_error(F&& load, const std::string& expected) {
-    try {
-        load();
-    } catch (const InputError& e) {
-        if (std::string(e.what()).find(expected) != std::string::npos)
-            return ::testing::AssertionSuccess();
-        return ::testing::AssertionFailure()
-               << "message '" << e.what() << "' lacks '" << expected << "'";
-    } catch (const std::exception& e) {
-        return ::testing::AssertionFailure() << "threw a non-InputError: " << e.what();
-    }
-    return ::testing::AssertionFailure() << "did not throw";
-}
+using testing::throws_input_error;
 
 // v(i, j, k) = i + 10 j + 100 k - 150 on 5 x 4 x 3 voxels, origin (10, 20, 30), spacing
 // (0.5, 2, 3): the content of every sample make_vtk_samples.py writes.
 void expect_sample_grid(const Volume& v) {
-    ASSERT_EQ(v.dims, glm::ivec3(5, 4, 3));
-    for (int k = 0; k < 3; ++k)
-        for (int j = 0; j < 4; ++j)
-            for (int i = 0; i < 5; ++i)
-                ASSERT_EQ(v.at(i, j, k), float(i + 10 * j + 100 * k - 150));
-    EXPECT_EQ(v.min_value, -150.0f);
-    EXPECT_EQ(v.max_value, 84.0f);
-    EXPECT_EQ(v.world_from_index[0], glm::dvec4(0.5, 0, 0, 0));
-    EXPECT_EQ(v.world_from_index[1], glm::dvec4(0, 2, 0, 0));
-    EXPECT_EQ(v.world_from_index[2], glm::dvec4(0, 0, 3, 0));
-    EXPECT_EQ(v.world_from_index[3], glm::dvec4(10, 20, 30, 1));
+    testing::expect_vtk_sample_values(v);
+    testing::expect_vtk_sample_geometry(v);
 }
 
 TEST(VtkLegacy, HeartMatchesVtk) {
@@ -65,25 +41,7 @@ TEST(VtkLegacy, HeartMatchesVtk) {
     VOLFUSE_REQUIRE_DATA(path);
     std::vector<double> fractions;
     const Volume v = io::read_vtk_legacy(path, [&](double f) { fractions.push_back(f); });
-    // Expected numbers from VTK 9.1 (python3-vtk9): vtkStructuredPointsReader on the same file,
-    // GetDimensions/GetSpacing/GetOrigin/GetScalarRange/GetScalarComponentAsDouble.
-    EXPECT_EQ(v.dims, glm::ivec3(32, 32, 12));
-    EXPECT_EQ(v.source_type, VoxelType::F32);
-    EXPECT_EQ(v.spacing(), glm::dvec3(1.0, 1.0, 4.0));
-    EXPECT_EQ(glm::dvec3(v.world_from_index[3]), glm::dvec3(0.0));
-    EXPECT_EQ(v.min_value, 0.0f);
-    EXPECT_EQ(v.max_value, 255.0f);
-    EXPECT_EQ(v.at(0, 0, 0), 16.0f);
-    EXPECT_EQ(v.at(1, 0, 0), 15.0f);
-    EXPECT_EQ(v.at(0, 1, 0), 18.0f);
-    EXPECT_EQ(v.at(31, 31, 11), 18.0f);
-    EXPECT_EQ(v.at(16, 16, 6), 85.0f);
-    EXPECT_EQ(v.at(10, 20, 5), 215.0f);
-    EXPECT_EQ(v.at(5, 3, 2), 5.0f);
-    EXPECT_EQ(v.source, path.string());
-    ASSERT_FALSE(fractions.empty());
-    EXPECT_EQ(fractions.front(), 0.0);
-    EXPECT_EQ(fractions.back(), 1.0);
+    testing::expect_vtk_heart(v, path, fractions);
 }
 
 TEST(VtkLegacy, LoadVolumeDispatchesVtk) {
@@ -94,13 +52,13 @@ TEST(VtkLegacy, LoadVolumeDispatchesVtk) {
 
 TEST(VtkLegacy, VtkWrittenBinaryAndAscii) {
     // Written by VTK 9.1's vtkStructuredPointsWriter (file version 5.1).
-    const Volume s = io::read_vtk_legacy(sample("small_short_binary.vtk"), {});
+    const Volume s = io::read_vtk_legacy(vtk_sample("small_short_binary.vtk"), {});
     expect_sample_grid(s);
     EXPECT_EQ(s.source_type, VoxelType::I16);
-    const Volume f = io::read_vtk_legacy(sample("small_float_binary.vtk"), {});
+    const Volume f = io::read_vtk_legacy(vtk_sample("small_float_binary.vtk"), {});
     expect_sample_grid(f);
     EXPECT_EQ(f.source_type, VoxelType::F32);
-    const Volume d = io::read_vtk_legacy(sample("small_double_ascii.vtk"), {});
+    const Volume d = io::read_vtk_legacy(vtk_sample("small_double_ascii.vtk"), {});
     expect_sample_grid(d);
     EXPECT_EQ(d.source_type, VoxelType::F64);
 }
@@ -208,7 +166,7 @@ TEST(VtkLegacy, TruncatedDataSaysHowMuchWasExpected) {
 }
 
 TEST(VtkLegacy, EveryTruncationOfARealFileIsAnInputError) {
-    const std::vector<std::uint8_t> whole = io::read_file(sample("small_short_binary.vtk"));
+    const std::vector<std::uint8_t> whole = io::read_file(vtk_sample("small_short_binary.vtk"));
     ASSERT_EQ(whole.back(), '\n'); // VTK ends the file with a newline after the data
     for (std::size_t n = 0; n + 1 < whole.size(); ++n) {
         const std::span<const std::uint8_t> prefix(whole.data(), n);
