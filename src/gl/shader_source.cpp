@@ -3,7 +3,6 @@
 
 #include <cstdlib>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <utility>
 
@@ -31,18 +30,61 @@ std::string shader_source(std::string_view name) {
 
 namespace {
 
+// The file named by an `#include "name"` line, or empty for any other line.
+std::string included_file(const std::string& line) {
+    const std::size_t start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line.compare(start, 8, "#include") != 0)
+        return {};
+    const std::size_t open = line.find('"', start + 8);
+    const std::size_t close = open == std::string::npos ? open : line.find('"', open + 1);
+    return close == std::string::npos ? std::string() : line.substr(open + 1, close - open - 1);
+}
+
+// Digits at `pos`, advancing it; false when there are none.
+bool read_number(const std::string& text, std::size_t& pos, std::size_t& value) {
+    const std::size_t start = pos;
+    value = 0;
+    while (pos < text.size() && text[pos] >= '0' && text[pos] <= '9')
+        value = value * 10 + std::size_t(text[pos++] - '0');
+    return pos > start;
+}
+
+// The assembled line number of a log line that starts with a location, Mesa's
+// "0:12(3)" or NVIDIA's "0(12)", and where that location ends; false otherwise.
+bool log_location(const std::string& line, std::size_t& line_number, std::size_t& end) {
+    std::size_t pos = 0, source = 0, column = 0;
+    if (!read_number(line, pos, source) || pos >= line.size())
+        return false;
+    if (line[pos] == ':') { // Mesa
+        ++pos;
+        if (!read_number(line, pos, line_number) || pos >= line.size() || line[pos] != '(')
+            return false;
+        ++pos;
+        if (!read_number(line, pos, column) || pos >= line.size() || line[pos] != ')')
+            return false;
+    } else if (line[pos] == '(') { // NVIDIA
+        ++pos;
+        if (!read_number(line, pos, line_number) || pos >= line.size() || line[pos] != ')')
+            return false;
+        if (pos + 1 < line.size() && line[pos + 1] == ' ') // "0(12) : error"
+            ++pos;
+    } else {
+        return false;
+    }
+    end = pos + 1;
+    return true;
+}
+
 void expand(std::string_view name, AssembledShader& out, int depth) {
     if (depth > 8)
         throw GlError("shader '" + std::string(name) + "': #include nested too deeply");
     std::istringstream in(shader_source(name));
     std::string line;
     int number = 0;
-    static const std::regex include_re(R"(^\s*#include\s+"([^"]+)\"\s*$)");
-    std::smatch m;
     while (std::getline(in, line)) {
         ++number;
-        if (std::regex_match(line, m, include_re)) {
-            expand(m[1].str(), out, depth + 1);
+        if (const std::string file = included_file(line); !file.empty()) {
+            expand(file, out, depth + 1);
         } else {
             out.text += line + "\n";
             out.origins.push_back({std::string(name), number});
@@ -65,20 +107,16 @@ AssembledShader assemble_shader(std::string_view name, const std::vector<std::st
 }
 
 std::string AssembledShader::describe_log(const std::string& log) const {
-    // Mesa: "0:12(3): error: ..."; NVIDIA: "0(12) : error ...".
-    static const std::regex mesa(R"((\d+):(\d+)\(\d+\))");
-    static const std::regex nvidia(R"((\d+)\((\d+)\) )");
     std::istringstream in(log);
     std::string line, result;
-    std::smatch m;
     while (std::getline(in, line)) {
-        if (std::regex_search(line, m, mesa) || std::regex_search(line, m, nvidia)) {
-            const std::size_t assembled = std::stoul(m[2].str());
+        std::size_t assembled = 0, end = 0;
+        if (log_location(line, assembled, end)) {
             const std::string where = assembled >= 1 && assembled <= origins.size()
                                           ? origins[assembled - 1].file + ":" +
                                                 std::to_string(origins[assembled - 1].line)
-                                          : "line " + m[2].str();
-            line = m.prefix().str() + where + m.suffix().str();
+                                          : "line " + std::to_string(assembled);
+            line = where + line.substr(end);
         }
         result += line + "\n";
     }
