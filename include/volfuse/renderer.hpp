@@ -19,6 +19,8 @@ struct RenderStats {
     std::uint64_t rays = 0;    // rays (pixels) that were marched
     std::uint64_t samples = 0; // volume sample positions evaluated
     std::uint64_t programs_compiled = 0; // shader variants compiled for this frame (GL)
+    std::uint64_t program_switches = 0;  // glUseProgram calls that changed the program (GL)
+    std::uint64_t cells = 0;             // BSP cells drawn (cell renderers)
 };
 
 struct Frame {

@@ -1,7 +1,7 @@
 // The scene every renderer reads: world-space volumes with their transfer
-// functions, the camera, the image and the render settings. Built from a JSON
-// scene file by load_scene() (scene_loader.hpp) or procedurally (demo_scene()).
-// Renderers never see the JSON.
+// functions and clip planes, meshes, the camera, the image and the render settings. Built from a
+// JSON scene file by load_scene() (scene_loader.hpp) or procedurally (demo_scene()). Renderers
+// never see the JSON.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <volfuse/camera.hpp>
+#include <volfuse/mesh.hpp>
 #include <volfuse/transfer_function.hpp>
 #include <volfuse/volume.hpp>
 
@@ -24,6 +25,16 @@ struct Shading {
     double shininess = 32.0;
 };
 
+// A half-space that clips a volume: the points p with dot(p - point, normal) >= 0 are
+// kept (the normal points into the kept side). World space.
+struct ClipPlane {
+    glm::dvec3 point{0.0};
+    glm::dvec3 normal{0.0, 0.0, 1.0}; // unit length
+
+    // Signed distance of p, world units: >= 0 on the kept side.
+    double distance(const glm::dvec3& p) const { return glm::dot(p - point, normal); }
+};
+
 struct SceneVolume {
     std::string name;                     // for messages and statistics
     std::shared_ptr<const Volume> volume; // never null in a loaded scene
@@ -32,6 +43,9 @@ struct SceneVolume {
     double window_hi = 1.0;               // hi > lo
     TransferFunction tf;
     Shading shading;
+    // The volume contributes only where every one of these keeps the point (the scene
+    // file's top-level clip planes are folded in here, followed by the volume's own).
+    std::vector<ClipPlane> clip_planes;
 
     glm::dmat4 world_from_index() const { return transform * volume->world_from_index; }
     // s for a raw voxel value under the window.
@@ -41,10 +55,41 @@ struct SceneVolume {
     }
 };
 
+// A surface in the scene (DESIGN.md §1 "Geometry"): each crossing of a ray adds the
+// shaded colour with the material opacity at its depth. Shading uses the triangle's
+// flat (geometric) normal, two-sided, with the same headlight as volumes.
+struct SceneMesh {
+    std::string name;
+    std::shared_ptr<const TriangleMesh> mesh; // never null in a loaded scene
+    glm::dmat4 transform{1.0};                // world_from_model
+    glm::dvec3 color{1.0};                    // linear rgb in [0, 1]
+    double opacity = 1.0;                     // in [0, 1]; 1 is opaque and ends rays
+    Shading shading{true};
+
+    // World-space position of vertex v.
+    glm::dvec3 world_position(std::uint32_t v) const {
+        return glm::dvec3(transform * glm::dvec4(mesh->positions[v], 1.0));
+    }
+};
+
+// Plane selection of the BSP fusion tree (thesis 002 §3.1.3).
+enum class BspScheme {
+    Fast,              // the first open face that separates two fragments
+    MinimumComplexity, // the face plane splitting fewest and separating most fragments
+};
+
+// Shader instantiation of the cell renderers (thesis 002 §3.2.4).
+enum class ShaderScheme {
+    PerCount,       // one variant per number of volumes in a cell
+    PerCombination, // one variant per exact set of volumes
+};
+
 struct RenderSettings {
-    std::string renderer = "raycast"; // "raycast" or "reference"
+    std::string renderer = "raycast"; // a name make_renderer() knows
     double step = 0.5;                // sampling distance along rays, world units
     bool early_termination = true;    // stop a ray at accumulated opacity >= 0.99
+    BspScheme bsp = BspScheme::Fast;  // cell renderers only
+    ShaderScheme shaders = ShaderScheme::PerCombination; // cell renderers only
 };
 
 inline constexpr double kEarlyTerminationAlpha = 0.99;
@@ -55,6 +100,7 @@ struct Scene {
     int height = 512;
     glm::dvec4 background{0.0, 0.0, 0.0, 1.0}; // composited under the image at the end
     std::vector<SceneVolume> volumes;
+    std::vector<SceneMesh> meshes;
     RenderSettings render;
     std::string source; // scene file path or "demo"
 };

@@ -54,6 +54,12 @@ struct Volume {
 // (DESIGN.md §1, Reconstruction). Callers test the box themselves.
 double sample_trilinear(const Volume& volume, const glm::dvec3& index_pos);
 
+// The box average of blocks of f = min(factor, n) voxels per axis (n the axis length):
+// dims floor(n / f) (remainder voxels at the high end dropped). New index j lies at old
+// index f * j + (f - 1) / 2, so world_from_index becomes
+// old * translate((f - 1) / 2) * scale(f). factor >= 1; the source becomes "SOURCE/N".
+Volume downsample(const Volume& volume, int factor);
+
 // The world-space axis-aligned bounds of the box [-0.5, dims - 0.5] under `world_from_index`.
 Box3 world_bounds(const glm::dmat4& world_from_index, const glm::ivec3& dims);
 

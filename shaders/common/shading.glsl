@@ -9,10 +9,14 @@ float facing(vec3 gradient, vec3 view_dir) {
     return abs(dot(n, view_dir));
 }
 
-vec3 shade(vec4 shading, vec3 rgb, vec3 gradient, vec3 view_dir) {
-    float nv = facing(gradient, view_dir);
+// Blinn-Phong for a facing value nv = |n . v|.
+vec3 shade_facing(vec4 shading, vec3 rgb, float nv) {
     vec3 lit = rgb * (shading.x + shading.y * nv) + vec3(shading.z * pow(nv, shading.w));
     return clamp(lit, 0.0, 1.0);
+}
+
+vec3 shade(vec4 shading, vec3 rgb, vec3 gradient, vec3 view_dir) {
+    return shade_facing(shading, rgb, facing(gradient, view_dir));
 }
 
 // The same for a premultiplied sample c = (alpha rgb, alpha): alpha shade(rgb), using

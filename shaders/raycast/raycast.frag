@@ -11,8 +11,10 @@
 // table for the scene's step instead (premultiplied (alpha_d rgb, alpha_d), alpha_d =
 // 1 - exp(-sigma d)): the same value without the exp and the division per sample.
 //
+// Clip planes cut each volume's box interval [t_in, t_out] analytically once per ray.
+//
 // Defines: NUM_VOLUMES (1..29), SHADED_MASK (bit i: volume i is shaded), PERSPECTIVE,
-// EARLY_TERMINATION, TF_SIZE.
+// EARLY_TERMINATION, TF_SIZE, NUM_CLIPS (clip planes of all volumes together, 0..).
 #include "common/shading.glsl"
 
 layout(location = 0) out vec4 o_color;
@@ -36,6 +38,11 @@ uniform vec2 u_value_map[NUM_VOLUMES];         // s = clamp(texel * x + y, 0, 1)
 uniform mat3 u_normal_from_index[NUM_VOLUMES]; // world gradient from index-space differences
 uniform vec3 u_texel[NUM_VOLUMES];             // one voxel in texture coordinates
 uniform vec4 u_shading[NUM_VOLUMES];           // ambient, diffuse, specular, shininess
+
+#if NUM_CLIPS > 0
+uniform vec4 u_clip[NUM_CLIPS];       // world plane (n, w): kept where dot(n, p) + w >= 0
+uniform int u_clip_volume[NUM_CLIPS]; // the volume each one clips
+#endif
 
 layout(std430, binding = 0) buffer Stats {
     uint samples;
@@ -127,11 +134,24 @@ void main() {
         const vec3 tn = min(ta, tb), tf = max(ta, tb);
         g_t_in[i] = max(max(max(tn.x, tn.y), tn.z), 0.0);
         g_t_out[i] = min(min(tf.x, tf.y), tf.z);
+    }
+#if NUM_CLIPS > 0
+    for (int c = 0; c < NUM_CLIPS; ++c) {
+        const int i = u_clip_volume[c];
+        const float d0 = dot(u_clip[c].xyz, origin) + u_clip[c].w, dd = dot(u_clip[c].xyz, dir);
+        if (dd > 0.0)
+            g_t_in[i] = max(g_t_in[i], -d0 / dd);
+        else if (dd < 0.0)
+            g_t_out[i] = min(g_t_out[i], -d0 / dd);
+        else if (d0 < 0.0)
+            g_t_out[i] = -1e30;
+    }
+#endif
+    for (int i = 0; i < NUM_VOLUMES; ++i)
         if (g_t_out[i] > g_t_in[i]) {
             t0 = min(t0, g_t_in[i]);
             t1 = max(t1, g_t_out[i]);
         }
-    }
     // Trim to the occupied bricks; half a step of margin because a step whose centre lies
     // just outside a box still samples the box's (clamped) edge.
     const vec2 bounds = texelFetch(u_bounds, pixel, 0).rg;

@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include <volfuse/volume.hpp>
 
@@ -98,6 +99,37 @@ Box3 world_bounds(const glm::dmat4& world_from_index, const glm::ivec3& dims) {
         box.hi = glm::max(box.hi, p);
     }
     return box;
+}
+
+Volume downsample(const Volume& volume, int factor) {
+    assert(factor >= 1 && "downsample(): factor must be >= 1");
+    const glm::ivec3 f = glm::min(glm::ivec3(factor), volume.dims);
+    Volume out;
+    out.dims = volume.dims / f;
+    out.source_type = volume.source_type;
+    out.source = volume.source + "/" + std::to_string(factor);
+    glm::dmat4 shift(1.0);
+    shift[3] = glm::dvec4(0.5 * glm::dvec3(f - 1), 1.0);
+    glm::dmat4 scale(1.0);
+    for (int a = 0; a < 3; ++a)
+        scale[a][a] = double(f[a]);
+    out.world_from_index = volume.world_from_index * shift * scale;
+    out.values.assign(out.voxel_count(), 0.0f);
+    const double weight = 1.0 / (double(f.x) * f.y * f.z);
+    for (int k = 0; k < out.dims.z; ++k)
+        for (int j = 0; j < out.dims.y; ++j)
+            for (int i = 0; i < out.dims.x; ++i) {
+                double sum = 0.0;
+                for (int c = 0; c < f.z; ++c)
+                    for (int b = 0; b < f.y; ++b)
+                        for (int a = 0; a < f.x; ++a)
+                            sum += volume.at(f.x * i + a, f.y * j + b, f.z * k + c);
+                out.values[(std::size_t(k) * std::size_t(out.dims.y) + std::size_t(j)) *
+                               std::size_t(out.dims.x) +
+                           std::size_t(i)] = float(sum * weight);
+            }
+    out.compute_range();
+    return out;
 }
 
 } // namespace volfuse

@@ -8,4 +8,10 @@ volfuse_embed_shaders(volfuse_gl ${PROJECT_SOURCE_DIR}/shaders
     common/shading.glsl
     raycast/raycast.frag
     raycast/ray_bounds.vert
-    raycast/ray_bounds.frag)
+    raycast/ray_bounds.frag
+    common/pixel_ray.glsl
+    cells/cell_volumes.glsl
+    cells/mesh_surface.glsl
+    raycast/cell_face.vert
+    raycast/cell_exit.frag
+    raycast/cell_raycast.frag)

@@ -20,6 +20,14 @@ add_library(volfuse_io STATIC
     dicom_structure.cpp
     dicom_header.cpp
     dicom.cpp
+    mesh/load_mesh.cpp
+    mesh/mesh_common.cpp
+    mesh/ply_header.cpp
+    mesh/ply_values.cpp
+    mesh/ply.cpp
+    mesh/obj.cpp
+    mesh/stl.cpp
+    mesh/off.cpp
 )
 target_include_directories(volfuse_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(volfuse_io PUBLIC volfuse_core ZLIB::ZLIB nlohmann_json::nlohmann_json)

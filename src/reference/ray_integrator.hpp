@@ -2,9 +2,11 @@
 // evaluated directly in double precision. This is the definition the GL renderers are
 // tested against; the rules, in the order applied:
 //
-// 1. Intervals. The ray is split at every box entry and exit (ray_intervals.hpp); in each
-//    interval [t0, t1] the set of active volumes is fixed. An interval of length L is cut
-//    into n = ceil(L / max_step) equal sub-steps of length h = L / n.
+// 1. Intervals. The ray is split at every box entry and exit, each cut to the part the
+//    volume's clip planes keep (ray_intervals.hpp), and at every mesh crossing
+//    (surface_hits.hpp); in each interval [t0, t1] the set of active volumes is fixed. An
+//    interval of length L is cut into n = ceil(L / max_step) equal sub-steps of length
+//    h = L / n.
 // 2. Samples. At each sub-step's midpoint t, every active volume i gives
 //    s_i = normalize(sample_trilinear(index position)), (rgb_i, sigma_i) = tf_i.sample(s_i).
 // 3. Shading (when the volume's shading is enabled): rgb_i = shade(shading, rgb_i, g_i, -dir)
@@ -12,8 +14,9 @@
 //    the eye (the headlight; for orthographic rays, -forward).
 // 4. Mixing: S = sum sigma_i, E = sum sigma_i rgb_i; the sub-step's alpha is
 //    a = 1 - exp(-S h) and its premultiplied colour (a / S) E (h E when S = 0).
-// 5. Compositing front to back: C += (1 - A) c, A += (1 - A) a. With early termination the
-//    ray stops after the first sub-step that leaves A >= kEarlyTerminationAlpha.
+// 5. Compositing front to back: C += (1 - A) c, A += (1 - A) a, for sub-steps and mesh
+//    crossings alike in the order of t. With early termination the ray stops after the
+//    first sub-step or crossing that leaves A >= kEarlyTerminationAlpha.
 // The background is composited under by the caller.
 #pragma once
 
@@ -23,6 +26,8 @@
 
 #include <volfuse/camera.hpp>
 #include <volfuse/scene.hpp>
+
+#include "reference/surface_hits.hpp"
 
 namespace volfuse::reference {
 
@@ -59,6 +64,6 @@ struct RayResult {
 };
 
 RayResult integrate_ray(const Ray& ray, const std::vector<PreparedVolume>& volumes,
-                        const RaySettings& settings);
+                        const std::vector<PreparedMesh>& meshes, const RaySettings& settings);
 
 } // namespace volfuse::reference

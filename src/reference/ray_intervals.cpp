@@ -29,6 +29,26 @@ std::optional<BoxHit> intersect_box(const glm::dvec3& origin_index, const glm::d
     return BoxHit{t_enter, t_exit};
 }
 
+std::optional<BoxHit> clip_hit(const BoxHit& hit, const Ray& ray,
+                               const std::vector<ClipPlane>& planes) {
+    double t0 = hit.t_enter, t1 = hit.t_exit;
+    for (const ClipPlane& c : planes) {
+        // distance(origin + t dir) = d0 + t dd, kept where >= 0.
+        const double d0 = c.distance(ray.origin), dd = glm::dot(ray.dir, c.normal);
+        if (dd == 0.0) {
+            if (d0 < 0.0)
+                return std::nullopt;
+        } else if (dd > 0.0) {
+            t0 = std::max(t0, -d0 / dd);
+        } else {
+            t1 = std::min(t1, -d0 / dd);
+        }
+    }
+    if (!(t1 > t0))
+        return std::nullopt;
+    return BoxHit{t0, t1};
+}
+
 std::vector<RayInterval> split_into_intervals(const std::vector<std::optional<BoxHit>>& hits) {
     std::vector<double> events;
     for (const std::optional<BoxHit>& h : hits) {

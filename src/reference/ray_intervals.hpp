@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <volfuse/camera.hpp>
+#include <volfuse/scene.hpp>
 
 namespace volfuse::reference {
 
@@ -26,6 +27,10 @@ struct BoxHit {
 // behind the origin.
 std::optional<BoxHit> intersect_box(const glm::dvec3& origin_index, const glm::dvec3& dir_index,
                                     const glm::ivec3& dims);
+
+// `hit` (world t of `ray`) cut to the part every clip plane keeps; empty when none is left.
+std::optional<BoxHit> clip_hit(const BoxHit& hit, const Ray& ray,
+                               const std::vector<ClipPlane>& planes);
 
 struct RayInterval {
     double t0 = 0.0, t1 = 0.0;

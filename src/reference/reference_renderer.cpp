@@ -58,8 +58,12 @@ void ReferenceRenderer::set_scene(const Scene& scene) {
     if (!(step > 0.0) || !std::isfinite(step))
         throw InputError(scene.source, "render.step: must be a positive number, got " +
                                            std::to_string(scene.render.step));
+    std::vector<reference::PreparedMesh> meshes;
+    for (const SceneMesh& m : scene.meshes)
+        meshes.push_back(reference::prepare_mesh(m));
     scene_ = &scene;
     volumes_ = std::move(volumes);
+    meshes_ = std::move(meshes);
     max_step_ = step;
 }
 
@@ -83,7 +87,8 @@ Frame ReferenceRenderer::render(const Camera& camera) {
         for (int y = next_row++; y < height; y = next_row++) {
             for (int x = 0; x < width; ++x) {
                 const Ray ray = camera_ray(camera, width, height, x + 0.5, y + 0.5);
-                const reference::RayResult r = reference::integrate_ray(ray, volumes_, settings);
+                const reference::RayResult r =
+                    reference::integrate_ray(ray, volumes_, meshes_, settings);
                 local_samples += r.samples;
                 const glm::dvec3 rgb = glm::dvec3(r.rgba) + (1.0 - r.rgba.a) * glm::dvec3(bg);
                 const double a = r.rgba.a + (1.0 - r.rgba.a) * bg.a;

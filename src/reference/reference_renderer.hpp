@@ -14,7 +14,8 @@ namespace volfuse {
 
 namespace reference {
 struct PreparedVolume;
-}
+struct PreparedMesh;
+} // namespace reference
 
 struct ReferenceOptions {
     // Longest sub-step along a ray in world units; 0 picks default_max_step(scene).
@@ -62,6 +63,7 @@ private:
     ReferenceOptions options_;
     const Scene* scene_ = nullptr;
     std::vector<reference::PreparedVolume> volumes_;
+    std::vector<reference::PreparedMesh> meshes_;
     double max_step_ = 0.0;
 };
 

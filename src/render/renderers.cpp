@@ -2,18 +2,21 @@
 #include <volfuse/error.hpp>
 #include <volfuse/renderer.hpp>
 
+#include "raycast/cell_raycast_renderer.hpp"
 #include "raycast/raycast_renderer.hpp"
 #include "reference/reference_renderer.hpp"
 
 namespace volfuse {
 
 std::vector<std::string> renderer_names() {
-    return {"raycast", "reference"};
+    return {"raycast", "cell-raycast", "reference"};
 }
 
 std::unique_ptr<Renderer> make_renderer(std::string_view name) {
     if (name == "raycast")
         return render::make_raycast_renderer();
+    if (name == "cell-raycast")
+        return render::make_cell_raycast_renderer();
     if (name == "reference") // slow: draws a progress bar when stderr is a terminal
         return make_reference_renderer(
             {.max_step = 0.0, .threads = 0, .progress = terminal_progress("reference")});

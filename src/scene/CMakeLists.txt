@@ -8,5 +8,5 @@ add_library(volfuse_scene STATIC
     demo_scene.cpp)
 target_include_directories(volfuse_scene PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(volfuse_scene
-    PUBLIC volfuse_core volfuse_transfer volfuse_io
+    PUBLIC volfuse_core volfuse_transfer volfuse_io volfuse_geometry
     PRIVATE nlohmann_json::nlohmann_json)

@@ -9,7 +9,9 @@
 
 #include <volfuse/error.hpp>
 #include <volfuse/io.hpp>
+#include <volfuse/mesh.hpp>
 
+#include "geometry/shapes.hpp"
 #include "scene_desc.hpp"
 
 namespace volfuse::scene {
@@ -24,7 +26,19 @@ public:
     VolumeCache(const SceneDesc& desc, fs::path base_dir)
         : desc_(desc), base_dir_(std::move(base_dir)) {}
 
+    // The volume as the file (or procedural spec) holds it, then downsampled as asked.
     std::shared_ptr<const Volume> get(const VolumeDesc& v, const Progress& progress) {
+        std::shared_ptr<const Volume> full = get_full(v, progress);
+        if (v.downsample == 1)
+            return full;
+        auto& slot = downsampled_[{full.get(), v.downsample}];
+        if (!slot)
+            slot = std::make_shared<const Volume>(downsample(*full, v.downsample));
+        return slot;
+    }
+
+private:
+    std::shared_ptr<const Volume> get_full(const VolumeDesc& v, const Progress& progress) {
         if (v.procedural) {
             const std::string key = procedural_key(*v.procedural);
             auto& slot = volumes_[key];
@@ -52,11 +66,37 @@ public:
         return slot;
     }
 
-private:
     const SceneDesc& desc_;
     fs::path base_dir_;
     std::map<std::string, std::shared_ptr<const Volume>> volumes_;
+    std::map<std::pair<const Volume*, int>, std::shared_ptr<const Volume>> downsampled_;
 };
+
+std::shared_ptr<const TriangleMesh> make_mesh(const MeshDesc& m, const fs::path& base_dir,
+                                              const std::string& source) {
+    if (m.shape) {
+        const ShapeDesc& s = *m.shape;
+        switch (s.kind) {
+        case ShapeKind::Box:
+            return std::make_shared<const TriangleMesh>(geometry::make_box(s.size));
+        case ShapeKind::Cylinder:
+            return std::make_shared<const TriangleMesh>(
+                geometry::make_cylinder(s.radius, s.length, s.segments));
+        case ShapeKind::Sphere:
+            return std::make_shared<const TriangleMesh>(
+                geometry::make_sphere(s.radius, s.subdivisions));
+        }
+    }
+    const fs::path file = fs::path(*m.file).is_absolute() ? fs::path(*m.file) : base_dir / *m.file;
+    std::error_code ec;
+    if (!fs::exists(file, ec))
+        throw InputError(source, m.path + ".file: no such file: " + file.string());
+    try {
+        return std::make_shared<const TriangleMesh>(load_mesh(file));
+    } catch (const InputError& e) {
+        throw InputError(source, m.path + ".file: " + e.what());
+    }
+}
 
 TransferFunction make_transfer(const TransferDesc& t, const std::string& source) {
     try {
@@ -130,7 +170,21 @@ Scene build_scene(const SceneDesc& desc, const fs::path& base_dir, const Progres
         v.window_hi = window.y;
         v.tf = make_transfer(d.transfer, desc.source);
         v.shading = d.shading;
+        v.clip_planes = desc.clip_planes;
+        v.clip_planes.insert(v.clip_planes.end(), d.clip_planes.begin(), d.clip_planes.end());
         scene.volumes.push_back(std::move(v));
+    }
+    for (const MeshDesc& d : desc.meshes) {
+        SceneMesh m;
+        m.name = d.name;
+        m.mesh = make_mesh(d, base_dir, desc.source);
+        if (m.mesh->triangles.empty())
+            throw InputError(desc.source, d.path + ": the mesh has no triangles");
+        m.transform = d.transform;
+        m.color = d.color;
+        m.opacity = d.opacity;
+        m.shading = d.shading;
+        scene.meshes.push_back(std::move(m));
     }
     if (progress)
         progress(1.0);

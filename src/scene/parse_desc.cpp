@@ -1,6 +1,7 @@
 // Scene JSON -> SceneDesc: every key, type and range of docs/scene-format.md is checked here;
 // nothing is loaded. Defaults that need the data (window, camera placement) are left to
 // build_scene().
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
@@ -174,9 +175,9 @@ TransferDesc parse_transfer(const JsonValue& v) {
     return t;
 }
 
-Shading parse_shading(const JsonValue& v) {
+// Keys not given keep their value in `s`.
+Shading parse_shading(const JsonValue& v, Shading s = {}) {
     const JsonObject o(v, {"enabled", "ambient", "diffuse", "specular", "shininess"});
-    Shading s;
     if (auto p = o.get("enabled"))
         s.enabled = p->boolean();
     if (auto p = o.get("ambient"))
@@ -202,9 +203,24 @@ std::string default_name(const std::string& file) {
     return stem.empty() ? file : stem;
 }
 
+ClipPlane parse_clip_plane(const JsonValue& v) {
+    const JsonObject o(v, {"point", "normal"});
+    ClipPlane c;
+    c.point = o.require("point").vec3();
+    c.normal = glm::normalize(non_zero_vec3(o.require("normal")));
+    return c;
+}
+
+std::vector<ClipPlane> parse_clip_planes(const JsonValue& v) {
+    std::vector<ClipPlane> planes;
+    for (const JsonValue& e : v.elements())
+        planes.push_back(parse_clip_plane(e));
+    return planes;
+}
+
 VolumeDesc parse_volume(const JsonValue& v) {
-    const JsonObject o(
-        v, {"name", "file", "procedural", "transform", "window", "transfer_function", "shading"});
+    const JsonObject o(v, {"name", "file", "procedural", "transform", "window", "transfer_function",
+                           "shading", "downsample", "clip_planes"});
     VolumeDesc d;
     d.path = v.path();
     d.transfer.path = json_child_path(v.path(), "transfer_function");
@@ -230,12 +246,105 @@ VolumeDesc parse_volume(const JsonValue& v) {
         d.transfer = parse_transfer(*p);
     if (auto p = o.get("shading"))
         d.shading = parse_shading(*p);
+    if (auto p = o.get("downsample"))
+        d.downsample = int(p->integer_in(1, kMaxDownsample));
+    if (auto p = o.get("clip_planes"))
+        d.clip_planes = parse_clip_planes(*p);
+    return d;
+}
+
+ShapeDesc parse_shape(const JsonValue& v) {
+    const JsonObject o(v, {"kind", "size", "radius", "length", "segments", "subdivisions"});
+    ShapeDesc s;
+    const JsonValue kind = o.require("kind");
+    const std::string name = kind.string();
+    const std::initializer_list<const char*> box_keys = {"size"};
+    const std::initializer_list<const char*> cylinder_keys = {"radius", "length", "segments"};
+    const std::initializer_list<const char*> sphere_keys = {"radius", "subdivisions"};
+    std::initializer_list<const char*> allowed;
+    if (name == "box") {
+        s.kind = ShapeKind::Box;
+        allowed = box_keys;
+    } else if (name == "cylinder") {
+        s.kind = ShapeKind::Cylinder;
+        allowed = cylinder_keys;
+    } else if (name == "sphere") {
+        s.kind = ShapeKind::Sphere;
+        allowed = sphere_keys;
+    } else {
+        kind.fail("expected \"box\", \"cylinder\" or \"sphere\", got \"" + name + "\"");
+    }
+    for (const char* key : {"size", "radius", "length", "segments", "subdivisions"})
+        if (o.has(key) && std::find_if(allowed.begin(), allowed.end(), [&](const char* a) {
+                              return std::string(a) == key;
+                          }) == allowed.end())
+            o.require(key).fail("not a parameter of a " + name);
+    if (auto p = o.get("size")) {
+        s.size = p->vec3();
+        if (!(s.size.x > 0 && s.size.y > 0 && s.size.z > 0))
+            p->fail("expected three sizes > 0");
+    }
+    if (auto p = o.get("radius"))
+        s.radius = p->number_in(0.0, kInf, true);
+    if (auto p = o.get("length"))
+        s.length = p->number_in(0.0, kInf, true);
+    if (auto p = o.get("segments"))
+        s.segments = int(p->integer_in(3, 1024));
+    if (auto p = o.get("subdivisions"))
+        s.subdivisions = int(p->integer_in(0, 6));
+    return s;
+}
+
+MeshDesc parse_mesh(const JsonValue& v) {
+    const JsonObject o(v, {"name", "file", "shape", "transform", "color", "opacity", "shading"});
+    MeshDesc d;
+    d.path = v.path();
+    if (o.has("file") == o.has("shape"))
+        v.fail("give either \"file\" or \"shape\"");
+    if (auto p = o.get("file"))
+        d.file = p->non_empty_string();
+    if (auto p = o.get("shape"))
+        d.shape = parse_shape(*p);
+    if (auto p = o.get("name"))
+        d.name = p->non_empty_string();
+    else
+        d.name = d.file ? default_name(*d.file) : "shape";
+    if (auto p = o.get("transform"))
+        d.transform = parse_transform(*p);
+    if (auto p = o.get("color")) {
+        const glm::dvec4 c = colour(*p);
+        if (p->json().size() == 4)
+            p->fail("expected [r, g, b]; the opacity is the key \"opacity\"");
+        d.color = glm::dvec3(c);
+    }
+    if (auto p = o.get("opacity"))
+        d.opacity = p->number_in(0.0, 1.0);
+    if (auto p = o.get("shading"))
+        d.shading = parse_shading(*p, d.shading);
     return d;
 }
 
 RenderSettings parse_render(const JsonValue& v) {
-    const JsonObject o(v, {"renderer", "step", "early_termination"});
+    const JsonObject o(v, {"renderer", "step", "early_termination", "bsp", "shaders"});
     RenderSettings r;
+    if (auto p = o.get("bsp")) {
+        const std::string s = p->string();
+        if (s == "fast")
+            r.bsp = BspScheme::Fast;
+        else if (s == "minimum-complexity")
+            r.bsp = BspScheme::MinimumComplexity;
+        else
+            p->fail("expected \"fast\" or \"minimum-complexity\", got \"" + s + "\"");
+    }
+    if (auto p = o.get("shaders")) {
+        const std::string s = p->string();
+        if (s == "per-count")
+            r.shaders = ShaderScheme::PerCount;
+        else if (s == "per-combination")
+            r.shaders = ShaderScheme::PerCombination;
+        else
+            p->fail("expected \"per-count\" or \"per-combination\", got \"" + s + "\"");
+    }
     if (auto p = o.get("renderer"))
         r.renderer = p->non_empty_string(); // the renderer names live in volfuse_render
     if (auto p = o.get("step"))
@@ -249,7 +358,7 @@ RenderSettings parse_render(const JsonValue& v) {
 
 SceneDesc parse_scene_desc(const nlohmann::json& document, const std::string& source) {
     const JsonValue root(document, "", source);
-    const JsonObject o(root, {"camera", "image", "volumes", "render"});
+    const JsonObject o(root, {"camera", "image", "volumes", "clip_planes", "meshes", "render"});
     SceneDesc desc;
     desc.source = source;
     if (auto p = o.get("camera"))
@@ -262,6 +371,11 @@ SceneDesc parse_scene_desc(const nlohmann::json& document, const std::string& so
         volumes.fail("expected at least one volume");
     for (const JsonValue& e : entries)
         desc.volumes.push_back(parse_volume(e));
+    if (auto p = o.get("clip_planes"))
+        desc.clip_planes = parse_clip_planes(*p);
+    if (auto p = o.get("meshes"))
+        for (const JsonValue& e : p->elements())
+            desc.meshes.push_back(parse_mesh(e));
     if (auto p = o.get("render"))
         desc.render = parse_render(*p);
     return desc;

@@ -48,6 +48,30 @@ struct VolumeDesc {
     std::optional<glm::dvec2> window;         // (lo, hi), hi > lo; default: the data range
     TransferDesc transfer;
     Shading shading;
+    int downsample = 1;                 // box-average blocks of this many voxels per axis
+    std::vector<ClipPlane> clip_planes; // the volume's own (unit normals)
+};
+
+enum class ShapeKind { Box, Cylinder, Sphere };
+
+struct ShapeDesc {
+    ShapeKind kind = ShapeKind::Box;
+    glm::dvec3 size{1.0}; // box
+    double radius = 1.0;  // cylinder, sphere
+    double length = 1.0;  // cylinder
+    int segments = 32;    // cylinder: 3..1024
+    int subdivisions = 2; // sphere: 0..6
+};
+
+struct MeshDesc {
+    std::string path;                // "meshes[i]"
+    std::string name;                // never empty
+    std::optional<std::string> file; // a mesh file, or
+    std::optional<ShapeDesc> shape;  // a generated shape (exactly one of the two)
+    glm::dmat4 transform{1.0};
+    glm::dvec3 color{1.0};
+    double opacity = 1.0;
+    Shading shading{true};
 };
 
 struct SceneDesc {
@@ -56,12 +80,15 @@ struct SceneDesc {
     int width = 512; // 1..kMaxImageSize
     int height = 512;
     glm::dvec4 background{0.0, 0.0, 0.0, 1.0};
-    std::vector<VolumeDesc> volumes; // at least one
+    std::vector<VolumeDesc> volumes;    // at least one
+    std::vector<ClipPlane> clip_planes; // top level: clip every volume
+    std::vector<MeshDesc> meshes;
     RenderSettings render;
 };
 
 inline constexpr int kMaxImageSize = 16384;
 inline constexpr int kMaxProceduralSize = 2048; // per axis (llvmpipe's 3D texture limit)
+inline constexpr int kMaxDownsample = 64;
 
 // Validates the parsed JSON document; throws InputError naming `source`, the JSON path and what
 // was expected.

@@ -14,14 +14,12 @@
 #include <gtest/gtest.h>
 #include <limits>
 
+#include "fusion/random_scenes.hpp"
 #include "fusion/render_queue.hpp"
 #include "fusion/split.hpp"
-#include "random_scenes.hpp"
 
 namespace volfuse::fusion {
 namespace {
-
-using testing::Density;
 
 constexpr int kScenes = 1000;
 
@@ -102,7 +100,7 @@ struct Totals {
 
 void check_scene(const std::vector<ConvexPolyhedron>& shapes, PlaneScheme scheme,
                  std::mt19937_64& rng, Totals& totals) {
-    const std::vector<int> ids = testing::iota_ids(shapes.size());
+    const std::vector<int> ids = iota_ids(shapes.size());
     const BspTree tree = BspTree::build(shapes, ids, {scheme});
     const double eps = tree.epsilon();
 
@@ -215,9 +213,9 @@ void run_scenes(PlaneScheme scheme) {
     for (int s = 0; s < kScenes; ++s) {
         const int count = std::uniform_int_distribution<int>(2, 16)(rng);
         const Density density = (s % 3 == 2) ? Density::sparse : Density::dense;
-        const auto boxes = testing::random_boxes(rng, count, density, true);
+        const auto boxes = random_boxes(rng, count, density, true);
         SCOPED_TRACE("scene " + std::to_string(s) + ", " + std::to_string(count) + " boxes");
-        check_scene(testing::shapes_of(boxes), scheme, rng, totals);
+        check_scene(shapes_of(boxes), scheme, rng, totals);
         if (::testing::Test::HasFailure())
             break; // one scene's failures are enough to read
     }

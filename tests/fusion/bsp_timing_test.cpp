@@ -7,12 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "fusion/bsp.hpp"
-#include "random_scenes.hpp"
+#include "fusion/random_scenes.hpp"
 
 namespace volfuse::fusion {
 namespace {
-
-using testing::Density;
 
 constexpr int kRepeats = 5; // scenes averaged per table row
 
@@ -33,11 +31,10 @@ TEST(BspTiming, SixteenDenseBoxes) {
         double best = 1e300, sum = 0.0;
         long nodes = 0;
         for (int r = 0; r < kRepeats; ++r) {
-            const auto shapes =
-                testing::shapes_of(testing::random_boxes(rng, 16, Density::dense, false));
+            const auto shapes = shapes_of(random_boxes(rng, 16, Density::dense, false));
             double scene_best = 1e300; // best of 3 builds: the machine may be shared
             for (int k = 0; k < 3; ++k) {
-                const BspTree tree = BspTree::build(shapes, testing::iota_ids(16), {scheme});
+                const BspTree tree = BspTree::build(shapes, iota_ids(16), {scheme});
                 expect_tree_shape(tree);
                 scene_best = std::min(scene_best, tree.stats().build_ms);
                 if (k == 0)
@@ -61,10 +58,8 @@ TEST(BspTiming, ComplexityAgainstVolumeCount) {
                 std::mt19937_64 rng(1000 + std::uint64_t(n)); // same scenes for both schemes
                 BspStats mean;
                 for (int r = 0; r < kRepeats; ++r) {
-                    const auto shapes =
-                        testing::shapes_of(testing::random_boxes(rng, n, density, false));
-                    const BspTree tree =
-                        BspTree::build(shapes, testing::iota_ids(std::size_t(n)), {scheme});
+                    const auto shapes = shapes_of(random_boxes(rng, n, density, false));
+                    const BspTree tree = BspTree::build(shapes, iota_ids(std::size_t(n)), {scheme});
                     expect_tree_shape(tree);
                     if (n == 1) {
                         EXPECT_EQ(tree.stats().nodes, 1);

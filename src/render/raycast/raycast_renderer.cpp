@@ -44,6 +44,10 @@ public:
                                                std::to_string(kMaxRaycastVolumes) +
                                                " volumes, the scene has " +
                                                std::to_string(scene.volumes.size()));
+        if (!scene.meshes.empty())
+            throw InputError(scene.source,
+                             "meshes: the raycast renderer draws volumes only; use cell-raycast "
+                             "(convex meshes) or the reference");
         scene_ = &scene;
         volumes_.clear();
         std::vector<glm::vec3> triangles;
@@ -182,19 +186,32 @@ Frame RaycastRenderer::render(const Camera& camera) {
     draw_ray_bounds(camera, perspective);
 
     unsigned shaded_mask = 0;
-    for (int i = 0; i < n; ++i)
-        if (scene.volumes[std::size_t(i)].shading.enabled)
+    std::vector<glm::vec4> clips;
+    std::vector<GLint> clip_volumes;
+    for (int i = 0; i < n; ++i) {
+        const SceneVolume& sv = scene.volumes[std::size_t(i)];
+        if (sv.shading.enabled)
             shaded_mask |= 1u << i;
+        for (const ClipPlane& c : sv.clip_planes) {
+            clips.emplace_back(glm::vec3(c.normal), float(-glm::dot(c.normal, c.point)));
+            clip_volumes.push_back(i);
+        }
+    }
     const GLuint program = programs_.get(
         {"common/fullscreen.vert",
          "raycast/raycast.frag",
          {"NUM_VOLUMES " + std::to_string(n), "SHADED_MASK " + std::to_string(shaded_mask) + "u",
           std::string("PERSPECTIVE ") + (perspective ? "1" : "0"),
           std::string("EARLY_TERMINATION ") + (scene.render.early_termination ? "1" : "0"),
-          "TF_SIZE " + std::to_string(TransferFunction::kTableSize)}});
+          "TF_SIZE " + std::to_string(TransferFunction::kTableSize),
+          "NUM_CLIPS " + std::to_string(clips.size())}});
     programs_.use(program);
     glBindFramebuffer(GL_FRAMEBUFFER, color_fbo_.id());
     auto loc = [&](const char* uniform) { return glGetUniformLocation(program, uniform); };
+    if (!clips.empty()) {
+        glUniform4fv(loc("u_clip"), GLsizei(clips.size()), glm::value_ptr(clips[0]));
+        glUniform1iv(loc("u_clip_volume"), GLsizei(clips.size()), clip_volumes.data());
+    }
     const CameraBasis basis = camera_basis(camera);
     const double aspect = double(width_) / double(height_);
     const double half =

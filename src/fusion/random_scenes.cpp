@@ -1,11 +1,11 @@
-// Random box scenes for the BSP tests (see random_scenes.hpp).
-#include "random_scenes.hpp"
+// Random box scenes for the BSP tests and benchmarks (see random_scenes.hpp).
+#include "fusion/random_scenes.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <numeric>
 
-namespace volfuse::fusion::testing {
+namespace volfuse::fusion {
 
 namespace {
 
@@ -32,6 +32,15 @@ std::vector<BoxDesc> random_boxes(std::mt19937_64& rng, int count, Density densi
     std::uniform_int_distribution<int> voxels(1, 8);
     const double spread = density == Density::dense ? 0.5 : 4.0;
     std::vector<BoxDesc> boxes;
+    if (density == Density::enclosed && count > 0) {
+        // 13^3 unit voxels centred at the origin: world [-6.5, 6.5]^3. A sparse box's
+        // centre is within 4 of the origin on each axis and its half-diagonal at most
+        // sqrt(3) * 8 * 0.3 / 2 < 2.1, so it lies inside.
+        BoxDesc big;
+        big.dims = glm::ivec3(13);
+        big.world_from_index = glm::translate(glm::dmat4(1.0), glm::dvec3(-6.0));
+        boxes.push_back(big);
+    }
     while (int(boxes.size()) < count) {
         const double pick = special_cases && !boxes.empty() ? unit(rng) : 1.0;
         BoxDesc b;
@@ -91,4 +100,4 @@ std::vector<int> iota_ids(std::size_t n) {
     return ids;
 }
 
-} // namespace volfuse::fusion::testing
+} // namespace volfuse::fusion

@@ -1,0 +1,58 @@
+// What the two cell renderers (cell raycasting, cell slicing) share: the BSP of the
+// scene, the volumes and TFs on the GPU, and the shader variants of
+// shaders/cells/cell_volumes.glsl instantiated per cell (thesis 002 §3.2.4) with the
+// uniforms they read.
+//
+// Texture units: 0 the TFs, 1 the step-corrected TFs, 2-3 the renderer's own targets,
+// 4.. one per scene volume (so at most kMaxCellVolumes volumes).
+#pragma once
+
+#include <glm/glm.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <volfuse/scene.hpp>
+
+#include "fusion/scene_cells.hpp"
+#include "gl/objects.hpp"
+#include "gl/program.hpp"
+#include "render/common/gpu_volume.hpp"
+
+namespace volfuse::render {
+
+inline constexpr int kFirstCellVolumeUnit = 4;
+inline constexpr int kMaxCellVolumes = 28; // 32 texture units on llvmpipe
+
+class CellScene {
+public:
+    // Builds the BSP (scene.render.bsp) and uploads the volumes and TFs. Throws InputError
+    // naming the scene for too many volumes or a mesh that is not closed and convex.
+    explicit CellScene(const Scene& scene);
+
+    const Scene& scene() const { return *scene_; }
+    const fusion::SceneCells& cells() const { return cells_; }
+
+    // The defines of the variant for `cell` under the scene's shader scheme, followed by
+    // `extra` (the renderer's own switches).
+    std::vector<std::string> cell_defines(const fusion::Cell& cell,
+                                          const std::vector<std::string>& extra) const;
+
+    // Binds the TF and volume textures (units 0, 1 and 4..).
+    void bind_textures() const;
+    // Sets the scene-wide uniforms of `program` once per frame (after begin_frame());
+    // true when it did (the program's first use this frame).
+    bool prepare_program(GLuint program);
+    // The per-cell uniforms (the per-count scheme's volume indices).
+    void set_cell_uniforms(GLuint program, const fusion::Cell& cell) const;
+    void begin_frame() { prepared_.clear(); }
+
+private:
+    const Scene* scene_;
+    fusion::SceneCells cells_;
+    std::vector<GpuVolume> volumes_;
+    gl::Texture tf_, tf_step_;
+    std::set<GLuint> prepared_;
+};
+
+} // namespace volfuse::render

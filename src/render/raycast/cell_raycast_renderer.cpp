@@ -1,0 +1,249 @@
+// Cell-based raycaster (see cell_raycast_renderer.hpp).
+#include "render/raycast/cell_raycast_renderer.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <glm/gtc/type_ptr.hpp>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include <volfuse/error.hpp>
+
+#include "fusion/render_queue.hpp"
+#include "gl/context.hpp"
+#include "gl/objects.hpp"
+#include "gl/program.hpp"
+#include "gl/timer.hpp"
+#include "render/common/cell_programs.hpp"
+#include "render/common/frame_target.hpp"
+
+namespace volfuse::render {
+namespace {
+
+constexpr int kExitUnit = 3;        // the exit texture for the march pass
+constexpr int kAccumulatedUnit = 2; // the colour target for the exit pass
+constexpr int kMaxCapPlanes = 64;   // cell_raycast.frag's u_cap_plane
+
+// One vertex of a hull face: position, the face's outward plane (n, w) and the mesh whose
+// surface it is (-1: none).
+struct FaceVertex {
+    glm::vec3 world;
+    glm::vec4 plane;
+    float mesh;
+};
+
+struct CellDraw {
+    GLint first = 0;
+    GLsizei count = 0;
+    std::vector<glm::vec4> planes; // for the near-plane cap
+    std::vector<glm::dvec3> corners;
+};
+
+class CellRaycastRenderer final : public Renderer {
+public:
+    std::string_view name() const override { return "cell-raycast"; }
+    void set_scene(const Scene& scene) override;
+    Frame render(const Camera& camera) override;
+
+private:
+    // First member: the context must exist before any GL object below is made.
+    gl::GlContext& context_ = gl::GlContext::instance();
+    std::optional<CellScene> cells_;
+    std::vector<CellDraw> draws_; // per cell
+    gl::Buffer vbo_, stats_;
+    gl::VertexArray vao_, empty_vao_;
+    FrameTarget color_, exit_;
+    gl::ProgramCache programs_;
+    gl::GpuTimer timer_;
+    double extent_ = 1.0;
+    glm::dvec3 centre_{0.0};
+};
+
+void CellRaycastRenderer::set_scene(const Scene& scene) {
+    cells_.emplace(scene);
+    const fusion::SceneCells& sc = cells_->cells();
+    std::vector<FaceVertex> vertices;
+    draws_.clear();
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
+    for (const fusion::Cell& cell : sc.cells) {
+        const fusion::ConvexPolyhedron& hull = sc.tree.nodes()[std::size_t(cell.node)].hull;
+        CellDraw draw;
+        draw.first = GLint(vertices.size());
+        for (std::size_t f = 0; f < hull.faces().size(); ++f) {
+            const fusion::Face& face = hull.faces()[f];
+            const glm::vec4 plane(glm::vec3(face.plane.normal), float(-face.plane.offset));
+            for (std::size_t i = 1; i + 1 < face.vertices.size(); ++i)
+                for (std::size_t v : {std::size_t(0), i, i + 1})
+                    vertices.push_back(
+                        {glm::vec3(face.vertices[v]), plane, float(cell.face_mesh[f])});
+            draw.planes.push_back(plane);
+            for (const glm::dvec3& v : face.vertices) {
+                draw.corners.push_back(v);
+                lo = glm::min(lo, v);
+                hi = glm::max(hi, v);
+            }
+        }
+        draw.count = GLsizei(vertices.size()) - draw.first;
+        draws_.push_back(std::move(draw));
+    }
+    extent_ = sc.cells.empty() ? 1.0 : glm::length(hi - lo);
+    centre_ = sc.cells.empty() ? glm::dvec3(0.0) : 0.5 * (lo + hi);
+    if (vertices.empty()) // GL buffers may not be empty; nothing is drawn from this one
+        vertices.push_back({});
+    vbo_ = gl::create_buffer();
+    glNamedBufferStorage(vbo_.id(), GLsizeiptr(vertices.size() * sizeof(FaceVertex)),
+                         vertices.data(), 0);
+    vao_ = gl::create_vertex_array();
+    glVertexArrayVertexBuffer(vao_.id(), 0, vbo_.id(), 0, sizeof(FaceVertex));
+    const GLuint sizes[3] = {3, 4, 1};
+    const GLuint offsets[3] = {offsetof(FaceVertex, world), offsetof(FaceVertex, plane),
+                               offsetof(FaceVertex, mesh)};
+    for (GLuint a = 0; a < 3; ++a) {
+        glEnableVertexArrayAttrib(vao_.id(), a);
+        glVertexArrayAttribFormat(vao_.id(), a, GLint(sizes[a]), GL_FLOAT, GL_FALSE, offsets[a]);
+        glVertexArrayAttribBinding(vao_.id(), a, 0);
+    }
+    stats_ = gl::create_buffer();
+    glNamedBufferStorage(stats_.id(), 2 * sizeof(GLuint), nullptr,
+                         GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+    empty_vao_ = gl::create_vertex_array();
+    color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "cell-raycast");
+    exit_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "cell-raycast");
+}
+
+Frame CellRaycastRenderer::render(const Camera& camera) {
+    const auto start = std::chrono::steady_clock::now();
+    CellScene& cs = *cells_;
+    const Scene& scene = cs.scene();
+    const fusion::SceneCells& sc = cs.cells();
+    const bool perspective = camera.projection == Projection::Perspective;
+    const int width = scene.width, height = scene.height;
+    programs_.reset_counters();
+    cs.begin_frame();
+    glViewport(0, 0, width, height);
+    const GLuint zero[2] = {0, 0};
+    glNamedBufferSubData(stats_.id(), 0, sizeof(zero), zero);
+
+    const CameraBasis basis = camera_basis(camera);
+    const double far_plane = 2.0 * extent_ + 2.0 * glm::length(centre_ - camera.eye);
+    const double near_plane = perspective ? far_plane * 1e-5 : 0.0;
+    const double near_margin = perspective ? 2.0 * near_plane : 0.0;
+    const glm::mat4 view_proj(projection_matrix(camera, width, height, near_plane, far_plane) *
+                              view_matrix(camera));
+    const double aspect = double(width) / double(height);
+    const double half =
+        perspective ? std::tan(glm::radians(camera.fov_y_deg) * 0.5) : camera.height * 0.5;
+    const std::string persp = std::string("PERSPECTIVE ") + (perspective ? "1" : "0");
+    const std::string meshes = "NUM_MESHES " + std::to_string(scene.meshes.size());
+    const std::string et =
+        std::string("EARLY_TERMINATION ") + (scene.render.early_termination ? "1" : "0");
+    auto set_camera = [&](GLuint program) {
+        auto loc = [&](const char* n) { return glGetUniformLocation(program, n); };
+        glProgramUniform2f(program, loc("u_image_size"), float(width), float(height));
+        glProgramUniform3fv(program, loc("u_eye"), 1, glm::value_ptr(glm::vec3(camera.eye)));
+        glProgramUniform3fv(program, loc("u_right"), 1,
+                            glm::value_ptr(glm::vec3(basis.right * half * aspect)));
+        glProgramUniform3fv(program, loc("u_up"), 1, glm::value_ptr(glm::vec3(basis.up * half)));
+        glProgramUniform3fv(program, loc("u_forward"), 1, glm::value_ptr(glm::vec3(basis.forward)));
+        glProgramUniformMatrix4fv(program, loc("u_view_proj"), 1, GL_FALSE,
+                                  glm::value_ptr(view_proj));
+        glProgramUniform1f(program, loc("u_step"), float(scene.render.step));
+    };
+
+    timer_.begin();
+    const float clear_color[4] = {0, 0, 0, 0};
+    glClearNamedFramebufferfv(color_.fbo(), GL_COLOR, 0, clear_color);
+    const float clear_exit[4] = {0, 0, -1, -1}; // cell id -1: no cell yet
+    glClearNamedFramebufferfv(exit_.fbo(), GL_COLOR, 0, clear_exit);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, stats_.id());
+    cs.bind_textures();
+    glBindTextureUnit(kAccumulatedUnit, color_.texture());
+    glBindTextureUnit(kExitUnit, exit_.texture());
+
+    const GLuint exit_program =
+        programs_.get({"raycast/cell_face.vert", "raycast/cell_exit.frag", {persp, meshes}});
+    cs.prepare_program(exit_program);
+    set_camera(exit_program);
+
+    const std::vector<fusion::QueueEntry> queue =
+        perspective ? fusion::render_queue_perspective(sc.tree, camera.eye)
+                    : fusion::render_queue_orthographic(sc.tree, basis.forward);
+    for (const fusion::QueueEntry& entry : queue) {
+        const int c = sc.cell_of[std::size_t(entry.node)];
+        const fusion::Cell& cell = sc.cells[std::size_t(c)];
+        const CellDraw& draw = draws_[std::size_t(c)];
+        bool cap = false; // the cell reaches the near plane (or the orthographic eye plane)
+        for (const glm::dvec3& v : draw.corners)
+            cap = cap || glm::dot(v - camera.eye, basis.forward) < near_margin;
+        const float cell_id = float(c);
+
+        // Exit pass: back faces, replacing.
+        glBindFramebuffer(GL_FRAMEBUFFER, exit_.fbo());
+        glDisable(GL_BLEND);
+        glCullFace(GL_FRONT);
+        programs_.use(exit_program);
+        glProgramUniform1f(exit_program, glGetUniformLocation(exit_program, "u_cell_id"), cell_id);
+        glBindVertexArray(vao_.id());
+        glDrawArrays(GL_TRIANGLES, draw.first, draw.count);
+
+        // March pass: front faces (or the cap), blended under what lies in front.
+        const GLuint program = programs_.get(
+            {cap ? "common/fullscreen.vert" : "raycast/cell_face.vert", "raycast/cell_raycast.frag",
+             cs.cell_defines(cell, {persp, et, std::string("CAP ") + (cap ? "1" : "0")})});
+        programs_.use(program);
+        if (cs.prepare_program(program))
+            set_camera(program);
+        cs.set_cell_uniforms(program, cell);
+        glProgramUniform1f(program, glGetUniformLocation(program, "u_cell_id"), cell_id);
+        glBindFramebuffer(GL_FRAMEBUFFER, color_.fbo());
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+        if (cap) {
+            if (draw.planes.size() > std::size_t(kMaxCapPlanes))
+                throw GlError("cell-raycast: a cell at the eye has " +
+                              std::to_string(draw.planes.size()) + " faces, at most " +
+                              std::to_string(kMaxCapPlanes) + " supported");
+            glProgramUniform1i(program, glGetUniformLocation(program, "u_cap_planes"),
+                               GLint(draw.planes.size()));
+            glProgramUniform4fv(program, glGetUniformLocation(program, "u_cap_plane"),
+                                GLsizei(draw.planes.size()), glm::value_ptr(draw.planes[0]));
+            glDisable(GL_CULL_FACE);
+            glBindVertexArray(empty_vao_.id());
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            glEnable(GL_CULL_FACE);
+        } else {
+            glCullFace(GL_BACK);
+            glDrawArrays(GL_TRIANGLES, draw.first, draw.count);
+        }
+    }
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    timer_.end();
+
+    Frame frame;
+    frame.image = color_.read_image(scene.background);
+    GLuint counters[2] = {0, 0};
+    glGetNamedBufferSubData(stats_.id(), 0, sizeof(counters), counters);
+    frame.stats.samples = counters[0];
+    frame.stats.rays = counters[1];
+    frame.stats.cells = queue.size();
+    frame.stats.gpu_ms = timer_.elapsed_ms();
+    frame.stats.programs_compiled = programs_.compiled();
+    frame.stats.program_switches = programs_.switches();
+    frame.stats.wall_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (GLenum err = glGetError(); err != GL_NO_ERROR)
+        throw GlError("cell-raycast: OpenGL error " + std::to_string(err) + " during the frame");
+    return frame;
+}
+
+} // namespace
+
+std::unique_ptr<Renderer> make_cell_raycast_renderer() {
+    return std::make_unique<CellRaycastRenderer>();
+}
+
+} // namespace volfuse::render
