@@ -53,7 +53,7 @@ int run_bench(const BenchOptions& o) {
 
     std::vector<double> gpu_ms, wall_ms;
     std::vector<std::uint64_t> samples;
-    std::uint64_t total_samples = 0, total_rays = 0, programs = 0;
+    std::uint64_t total_samples = 0, total_rays = 0, programs = 0, switches = 0, cells = 0;
     for (int i = 0; i < o.frames; ++i) {
         const Camera camera = orbit(scene.camera, o.orbit_deg * double(i) / double(o.frames));
         const Frame frame = renderer->render(camera);
@@ -65,6 +65,8 @@ int run_bench(const BenchOptions& o) {
         total_samples += frame.stats.samples;
         total_rays += frame.stats.rays;
         programs += frame.stats.programs_compiled;
+        switches += frame.stats.program_switches;
+        cells += frame.stats.cells;
     }
     const Summary gpu = summarize(gpu_ms), wall = summarize(wall_ms);
     const double mean_samples = double(total_samples) / double(o.frames);
@@ -75,6 +77,9 @@ int run_bench(const BenchOptions& o) {
     std::printf("gpu ms:   median %.3f  min %.3f  max %.3f\n", gpu.median, gpu.min, gpu.max);
     std::printf("wall ms:  median %.3f  min %.3f  max %.3f\n", wall.median, wall.min, wall.max);
     std::printf("samples per frame: %.0f (mean)\n", mean_samples);
+    if (cells > 0)
+        std::printf("cells per frame: %.1f, program switches per frame: %.1f\n",
+                    double(cells) / o.frames, double(switches) / o.frames);
     std::printf("load %.1f ms, set_scene %.1f ms\n", load_ms, setup_ms);
     std::fflush(stdout);
 
@@ -90,6 +95,8 @@ int run_bench(const BenchOptions& o) {
                                {"samples_per_frame", mean_samples},
                                {"rays_per_frame", double(total_rays) / double(o.frames)},
                                {"programs_compiled", programs},
+                               {"cells_per_frame", double(cells) / double(o.frames)},
+                               {"program_switches_per_frame", double(switches) / double(o.frames)},
                                {"load_ms", load_ms},
                                {"setup_ms", setup_ms},
                                {"frame_gpu_ms", gpu_ms},

@@ -41,6 +41,8 @@ int run_render(const RenderOptions& o) {
                                {"rays", st.rays},
                                {"samples", st.samples},
                                {"programs_compiled", st.programs_compiled},
+                               {"program_switches", st.program_switches},
+                               {"cells", st.cells},
                                {"load_ms", load_ms},
                                {"setup_ms", setup_ms},
                            });
@@ -51,7 +53,11 @@ int run_render(const RenderOptions& o) {
         stats->commit();
     std::cout << o.output << ": " << scene.width << "x" << scene.height << ", " << renderer->name()
               << ", " << st.wall_ms << " ms wall, " << st.gpu_ms << " ms GPU, " << st.samples
-              << " samples\n";
+              << " samples";
+    if (st.cells > 0)
+        std::cout << ", " << st.cells << " cells, " << st.programs_compiled
+                  << " shader variants compiled, " << st.program_switches << " program switches";
+    std::cout << "\n";
     return 0;
 }
 

@@ -1,11 +1,17 @@
 // Sampling the volumes present in one BSP cell (thesis 002 §3.2.4, instantiated shaders):
 // the variant is made by #defines, never by per-volume branches.
 //
-// Defines: NUM_SCENE_VOLUMES (all the scene's volumes, one sampler each on units
-// kFirstVolumeUnit..), CELL_VOLUMES (how many the cell holds, 0..), and for the
-// "combination" scheme CELL_VOLUME_LIST (their scene indices, "0, 3, 5") with
-// CELL_SHADED_MASK (bit s: the cell's s-th volume is shaded); without CELL_VOLUME_LIST
-// (the "count" scheme) the indices come from the uniform u_cell_volume per cell. TF_SIZE.
+// The cell's volumes sit in slots 0..CELL_VOLUMES-1: slot s's texture is bound to unit
+// 5 + s and its parameters are the slot arrays below, so every sampler index is the
+// unrolled loop counter (llvmpipe, like most drivers, is many times slower with sampler
+// indices it cannot resolve at compile time). The renderer binds and sets the slots per
+// cell.
+//
+// Defines: CELL_VOLUMES (how many volumes the cell holds, 0..), TF_SIZE, and for the
+// per-combination scheme CELL_SHADED_MASK (bit s: slot s is shaded; the variant is made
+// per exact volume set, whose slot uniforms are set once per frame); without it (the
+// per-count scheme, one variant per count) the mask is the uniform u_cell_shaded_mask and
+// the slot uniforms change from cell to cell.
 //
 // Optical model (DESIGN.md §1): a segment of length L with every present volume's
 // extinction scaled by weight w gives alpha = 1 - exp(-S w L), colour
@@ -14,34 +20,31 @@
 
 layout(binding = 0) uniform sampler1DArray u_tf;      // layer i: volume i's (rgb, sigma)
 layout(binding = 1) uniform sampler1DArray u_tf_step; // layer i: (alpha_d rgb, alpha_d), d = u_step
-layout(binding = 4) uniform sampler3D u_volume[NUM_SCENE_VOLUMES];
-
-uniform mat4 u_tex_from_world[NUM_SCENE_VOLUMES];
-uniform vec2 u_value_map[NUM_SCENE_VOLUMES];         // s = clamp(texel * x + y, 0, 1)
-uniform mat3 u_normal_from_index[NUM_SCENE_VOLUMES]; // world gradient from index differences
-uniform vec3 u_texel[NUM_SCENE_VOLUMES];             // one voxel in texture coordinates
-uniform vec4 u_shading[NUM_SCENE_VOLUMES];           // ambient, diffuse, specular, shininess
 
 const float kTfScale = float(TF_SIZE - 1) / float(TF_SIZE);
 const float kTfOffset = 0.5 / float(TF_SIZE);
 
 #if CELL_VOLUMES > 0
-#ifdef CELL_VOLUME_LIST
-const int kCellVolume[CELL_VOLUMES] = int[](CELL_VOLUME_LIST);
-#define CELL_VOLUME(s) kCellVolume[s]
+layout(binding = 5) uniform sampler3D u_volume[CELL_VOLUMES];
+uniform mat4 u_tex_from_world[CELL_VOLUMES];
+uniform vec2 u_value_map[CELL_VOLUMES];         // s = clamp(texel * x + y, 0, 1)
+uniform mat3 u_normal_from_index[CELL_VOLUMES]; // world gradient from index differences
+uniform vec3 u_texel[CELL_VOLUMES];             // one voxel in texture coordinates
+uniform vec4 u_shading[CELL_VOLUMES];           // ambient, diffuse, specular, shininess
+uniform float u_tf_layer[CELL_VOLUMES];         // the volume's scene index: its TF layer
+#ifdef CELL_SHADED_MASK
 #define CELL_SHADED(s) (((CELL_SHADED_MASK >> (s)) & 1) != 0)
 #else
-uniform int u_cell_volume[CELL_VOLUMES];
 uniform int u_cell_shaded_mask;
-#define CELL_VOLUME(s) u_cell_volume[s]
 #define CELL_SHADED(s) (((u_cell_shaded_mask >> (s)) & 1) != 0)
 #endif
 
+// s of slot v at texture position p.
 float cell_s(int v, vec3 p) {
     return clamp(texture(u_volume[v], p).r * u_value_map[v].x + u_value_map[v].y, 0.0, 1.0);
 }
 
-// World gradient of s at texture position p of scene volume v (shading.hpp's definition).
+// World gradient of s at texture position p of slot v (shading.hpp's definition).
 vec3 cell_gradient(int v, vec3 p) {
     const vec3 e = u_texel[v];
     const vec3 g = vec3(cell_s(v, p + vec3(e.x, 0, 0)) - cell_s(v, p - vec3(e.x, 0, 0)),
@@ -50,16 +53,15 @@ vec3 cell_gradient(int v, vec3 p) {
     return u_normal_from_index[v] * (0.5 * g);
 }
 
-// The premultiplied sample of a segment `len` long with weight `w` at world point `p`.
-vec4 cell_sample(vec3 p, float w, float len, vec3 view_dir) {
+// The premultiplied sample of a segment `len` long with every volume's extinction weighted
+// by `w`, at texture positions q[s] of the cell's volumes.
+vec4 cell_mix(vec3 q[CELL_VOLUMES], float w, float len, vec3 view_dir) {
     float sum_sigma = 0.0;
     vec3 sum_emission = vec3(0.0);
     for (int s = 0; s < CELL_VOLUMES; ++s) {
-        const int v = CELL_VOLUME(s);
-        const vec3 q = (u_tex_from_world[v] * vec4(p, 1.0)).xyz;
-        vec4 tf = texture(u_tf, vec2(cell_s(v, q) * kTfScale + kTfOffset, float(v)));
+        vec4 tf = texture(u_tf, vec2(cell_s(s, q[s]) * kTfScale + kTfOffset, u_tf_layer[s]));
         if (CELL_SHADED(s))
-            tf.rgb = shade(u_shading[v], tf.rgb, cell_gradient(v, q), view_dir);
+            tf.rgb = shade(u_shading[s], tf.rgb, cell_gradient(s, q[s]), view_dir);
         sum_sigma += tf.a;
         sum_emission += tf.a * tf.rgb;
     }
@@ -68,21 +70,38 @@ vec4 cell_sample(vec3 p, float w, float len, vec3 view_dir) {
     return vec4(sum_emission * f, a);
 }
 
-// The premultiplied sample of one whole step of the scene's step length (the
-// opacity-corrected table when the cell holds a single volume).
-vec4 cell_sample_step(vec3 p, float step_len, vec3 view_dir) {
+// The sample of one whole step of the scene's step length: with a single volume the
+// opacity-corrected table (no exp or division), else cell_mix with w = 1.
+vec4 cell_step(vec3 q[CELL_VOLUMES], float step_len, vec3 view_dir) {
 #if CELL_VOLUMES == 1
-    const int v = CELL_VOLUME(0);
-    const vec3 q = (u_tex_from_world[v] * vec4(p, 1.0)).xyz;
-    const float u = clamp(texture(u_volume[v], q).r * (u_value_map[v].x * kTfScale) +
-                              (u_value_map[v].y * kTfScale + kTfOffset),
+    const float u = clamp(texture(u_volume[0], q[0]).r * (u_value_map[0].x * kTfScale) +
+                              (u_value_map[0].y * kTfScale + kTfOffset),
                           kTfOffset, 1.0 - kTfOffset);
-    vec4 c = texture(u_tf_step, vec2(u, float(v)));
+    vec4 c = texture(u_tf_step, vec2(u, u_tf_layer[0]));
     if (CELL_SHADED(0))
-        c = shade_premultiplied(u_shading[v], c, cell_gradient(v, q), view_dir);
+        c = shade_premultiplied(u_shading[0], c, cell_gradient(0, q[0]), view_dir);
     return c;
 #else
-    return cell_sample(p, 1.0, step_len, view_dir);
+    return cell_mix(q, 1.0, step_len, view_dir);
 #endif
+}
+
+// The cell's volumes' texture positions of world point p.
+void cell_positions(vec3 p, out vec3 q[CELL_VOLUMES]) {
+    for (int s = 0; s < CELL_VOLUMES; ++s)
+        q[s] = (u_tex_from_world[s] * vec4(p, 1.0)).xyz;
+}
+
+// The same at a world point: the sample of a segment and of a whole step.
+vec4 cell_sample(vec3 p, float w, float len, vec3 view_dir) {
+    vec3 q[CELL_VOLUMES];
+    cell_positions(p, q);
+    return cell_mix(q, w, len, view_dir);
+}
+
+vec4 cell_sample_step(vec3 p, float step_len, vec3 view_dir) {
+    vec3 q[CELL_VOLUMES];
+    cell_positions(p, q);
+    return cell_step(q, step_len, view_dir);
 }
 #endif

@@ -24,6 +24,8 @@ uniform int u_cap_planes;
 uniform vec4 u_cap_plane[64]; // the cell's outward planes
 #endif
 layout(binding = 3) uniform sampler2D u_exit; // (t_exit, alpha so far, cell id, exit surface)
+layout(binding = 4) uniform sampler2D u_bounds; // (first occupied t, -last occupied t)
+uniform bool u_trim_start; // false when the eye is near the occupied region
 uniform float u_cell_id;
 uniform float u_step;
 
@@ -41,12 +43,15 @@ bool saturated(float keep, vec4 acc) {
 }
 
 #if CELL_VOLUMES > 0
-// Step k cut to [t_in, t_out]: sampled at the step's centre, extinction weighted by the
-// share of the step inside the cell.
-vec4 partial_step(int k, float t_in, float t_out, vec3 origin, vec3 dir) {
-    const float a = float(k) * u_step, b = a + u_step;
-    const float w = max(min(b, t_out) - max(a, t_in), 0.0) / u_step;
-    return cell_sample(origin + (a + 0.5 * u_step) * dir, w, u_step, -dir);
+// The share of step k inside [t_in, t_out]: the weight of its extinction.
+float weight(int k, float t_in, float t_out) {
+    const float a = float(k) * u_step;
+    return max(min(a + u_step, t_out) - max(a, t_in), 0.0) / u_step;
+}
+
+void advance(inout vec3 q[CELL_VOLUMES], vec3 dq[CELL_VOLUMES]) {
+    for (int s = 0; s < CELL_VOLUMES; ++s)
+        q[s] += dq[s];
 }
 #endif
 
@@ -75,20 +80,35 @@ void main() {
     const float keep = 1.0 - alpha_before;
     vec4 acc = surface_color(entry_surface);
 #if CELL_VOLUMES > 0
+    // The march covers the cell trimmed to the occupied bricks (half a step of margin: a
+    // step whose centre lies just outside a box still samples the box's clamped edge).
     // Steps [k0, inner0) and [inner1, k1) are cut by the cell's boundary; those between
     // lie wholly inside it.
-    const int k0 = int(floor(t_in / u_step));
-    const int k1 = max(int(ceil(t_out / u_step)), k0);
+    const vec2 bounds = texelFetch(u_bounds, ivec2(gl_FragCoord.xy), 0).rg;
+    const float march_in = u_trim_start ? max(t_in, bounds.r - 0.5 * u_step) : t_in;
+    const float march_out = min(t_out, -bounds.g + 0.5 * u_step);
+    const int k0 = int(floor(march_in / u_step));
+    const int k1 = max(int(ceil(march_out / u_step)), k0);
     const int inner0 = clamp(int(ceil(t_in / u_step)), k0, k1);
     const int inner1 = clamp(int(floor(t_out / u_step)), inner0, k1);
+    // The ray in each volume's texture space at sample k0, and its step.
+    vec3 q[CELL_VOLUMES], dq[CELL_VOLUMES];
+    cell_positions(origin + ((float(k0) + 0.5) * u_step) * dir, q);
+    for (int s = 0; s < CELL_VOLUMES; ++s)
+        dq[s] = (u_tex_from_world[s] * vec4(u_step * dir, 0.0)).xyz;
     int k = k0;
-    for (; k < inner0 && !saturated(keep, acc); ++k)
-        acc += (1.0 - acc.a) * partial_step(k, t_in, t_out, origin, dir);
-    for (; k < inner1 && !saturated(keep, acc); ++k)
-        acc += (1.0 - acc.a) *
-               cell_sample_step(origin + ((float(k) + 0.5) * u_step) * dir, u_step, view_dir);
-    for (; k < k1 && !saturated(keep, acc); ++k)
-        acc += (1.0 - acc.a) * partial_step(k, t_in, t_out, origin, dir);
+    for (; k < inner0 && !saturated(keep, acc); ++k) {
+        acc += (1.0 - acc.a) * cell_mix(q, weight(k, t_in, t_out), u_step, view_dir);
+        advance(q, dq);
+    }
+    for (; k < inner1 && !saturated(keep, acc); ++k) {
+        acc += (1.0 - acc.a) * cell_step(q, u_step, view_dir);
+        advance(q, dq);
+    }
+    for (; k < k1 && !saturated(keep, acc); ++k) {
+        acc += (1.0 - acc.a) * cell_mix(q, weight(k, t_in, t_out), u_step, view_dir);
+        advance(q, dq);
+    }
     atomicAdd(samples, uint(k - k0) * uint(CELL_VOLUMES));
 #endif
     if (!saturated(keep, acc))

@@ -31,7 +31,6 @@ uniform vec3 u_up;    // at the eye plane for orthographic), so ndc maps straigh
 uniform vec3 u_forward;
 uniform float u_step;
 uniform bool u_trim_start; // false when the eye is inside the occupied region's bounds
-uniform vec4 u_background;
 
 uniform mat4 u_tex_from_world[NUM_VOLUMES];
 uniform vec2 u_value_map[NUM_VOLUMES];         // s = clamp(texel * x + y, 0, 1)
@@ -183,6 +182,5 @@ void main() {
         atomicAdd(samples, uint(k - k0) * uint(NUM_VOLUMES));
         atomicAdd(rays, 1u);
     }
-    o_color =
-        vec4(acc.rgb + (1.0 - acc.a) * u_background.rgb, acc.a + (1.0 - acc.a) * u_background.a);
+    o_color = acc; // the background is composited under at read-back
 }

@@ -183,12 +183,11 @@ TEST(CellRaycast, ShaderSchemesAgreeAndCountVariants) {
     const Frame f2 = per_count->render(scene.camera);
     // The same arithmetic either way; only where the volume indices come from differs.
     EXPECT_TRUE(images_match("cell-schemes", f1.image, f2.image, kSplit));
-    // Three volumes in general position: 7 volume sets, 3 counts, each variant plus the
-    // exit pass compiled once; the second frame compiles nothing.
+    // Three volumes in general position: 7 volume sets but 3 counts, each variant compiled
+    // once, plus the exit and ray-bounds passes; the second frame compiles nothing.
     EXPECT_GE(f1.stats.cells, 7u);
-    EXPECT_LE(f1.stats.programs_compiled, 8u);
-    EXPECT_GT(f1.stats.programs_compiled, f2.stats.programs_compiled);
-    EXPECT_LE(f2.stats.programs_compiled, 4u);
+    EXPECT_EQ(f1.stats.programs_compiled, 7u + 2u);
+    EXPECT_EQ(f2.stats.programs_compiled, 3u + 2u);
     EXPECT_EQ(again.stats.programs_compiled, 0u);
     EXPECT_GE(again.stats.program_switches, again.stats.cells);
 }

@@ -49,20 +49,20 @@ CellScene::CellScene(const Scene& scene)
 std::vector<std::string> CellScene::cell_defines(const fusion::Cell& cell,
                                                  const std::vector<std::string>& extra) const {
     const Scene& scene = *scene_;
-    std::vector<std::string> d = {
-        "NUM_SCENE_VOLUMES " + std::to_string(std::max<std::size_t>(scene.volumes.size(), 1)),
-        "NUM_MESHES " + std::to_string(scene.meshes.size()),
-        "TF_SIZE " + std::to_string(TransferFunction::kTableSize),
-        "CELL_VOLUMES " + std::to_string(cell.volumes.size())};
+    std::vector<std::string> d = {"NUM_MESHES " + std::to_string(scene.meshes.size()),
+                                  "TF_SIZE " + std::to_string(TransferFunction::kTableSize),
+                                  "CELL_VOLUMES " + std::to_string(cell.volumes.size())};
     if (scene.render.shaders == ShaderScheme::PerCombination && !cell.volumes.empty()) {
+        // The set itself is part of the key (two sets with the same shading mask must
+        // still be two variants), named in a define the shader does not read.
         std::string list;
         unsigned shaded = 0;
         for (std::size_t s = 0; s < cell.volumes.size(); ++s) {
-            list += (s ? ", " : "") + std::to_string(cell.volumes[s]);
+            list += (s ? "_" : "") + std::to_string(cell.volumes[s]);
             if (scene.volumes[std::size_t(cell.volumes[s])].shading.enabled)
                 shaded |= 1u << s;
         }
-        d.push_back("CELL_VOLUME_LIST " + list);
+        d.push_back("CELL_VOLUME_SET_" + list + " 1");
         d.push_back("CELL_SHADED_MASK " + std::to_string(shaded));
     }
     d.insert(d.end(), extra.begin(), extra.end());
@@ -74,8 +74,6 @@ void CellScene::bind_textures() const {
         return;
     glBindTextureUnit(0, tf_.id());
     glBindTextureUnit(1, tf_step_.id());
-    for (std::size_t i = 0; i < volumes_.size(); ++i)
-        glBindTextureUnit(GLuint(kFirstCellVolumeUnit + int(i)), volumes_[i].texture.id());
 }
 
 bool CellScene::prepare_program(GLuint program) {
@@ -83,26 +81,6 @@ bool CellScene::prepare_program(GLuint program) {
         return false;
     const Scene& scene = *scene_;
     auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
-    for (std::size_t n = 0; n < scene.volumes.size(); ++n) {
-        const int i = int(n);
-        const SceneVolume& sv = scene.volumes[n];
-        const GpuVolume& gv = volumes_[n];
-        glProgramUniform1i(program, loc(indexed("u_volume", i)), kFirstCellVolumeUnit + i);
-        glProgramUniformMatrix4fv(program, loc(indexed("u_tex_from_world", i)), 1, GL_FALSE,
-                                  glm::value_ptr(glm::mat4(tex_from_world(sv))));
-        glProgramUniform2fv(program, loc(indexed("u_value_map", i)), 1,
-                            glm::value_ptr(value_map(gv, sv)));
-        // g_index = (s(+1 voxel) - s(-1 voxel)) / 2 per index axis; the world gradient is
-        // the inverse transpose of world_from_index's linear part applied to it.
-        const glm::dmat3 linear(sv.world_from_index());
-        glProgramUniformMatrix3fv(program, loc(indexed("u_normal_from_index", i)), 1, GL_FALSE,
-                                  glm::value_ptr(glm::mat3(glm::transpose(glm::inverse(linear)))));
-        glProgramUniform3fv(program, loc(indexed("u_texel", i)), 1,
-                            glm::value_ptr(glm::vec3(1.0f) / glm::vec3(sv.volume->dims)));
-        glProgramUniform4f(program, loc(indexed("u_shading", i)), float(sv.shading.ambient),
-                           float(sv.shading.diffuse), float(sv.shading.specular),
-                           float(sv.shading.shininess));
-    }
     for (std::size_t n = 0; n < scene.meshes.size(); ++n) {
         const int j = int(n);
         const SceneMesh& m = scene.meshes[n];
@@ -116,17 +94,40 @@ bool CellScene::prepare_program(GLuint program) {
     return true;
 }
 
-void CellScene::set_cell_uniforms(GLuint program, const fusion::Cell& cell) const {
-    if (scene_->render.shaders != ShaderScheme::PerCount || cell.volumes.empty())
-        return;
-    std::vector<GLint> ids(cell.volumes.begin(), cell.volumes.end());
-    GLint shaded = 0;
+void CellScene::set_cell_uniforms(GLuint program, const fusion::Cell& cell, bool first_use) const {
+    const Scene& scene = *scene_;
     for (std::size_t s = 0; s < cell.volumes.size(); ++s)
-        if (scene_->volumes[std::size_t(cell.volumes[s])].shading.enabled)
+        glBindTextureUnit(GLuint(kFirstCellVolumeUnit + int(s)),
+                          volumes_[std::size_t(cell.volumes[s])].texture.id());
+    if (scene.render.shaders == ShaderScheme::PerCombination && !first_use)
+        return; // this variant serves this set only: its slots are set already
+    auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
+    GLint shaded = 0;
+    for (std::size_t n = 0; n < cell.volumes.size(); ++n) {
+        const int s = int(n);
+        const int v = cell.volumes[n];
+        const SceneVolume& sv = scene.volumes[std::size_t(v)];
+        const GpuVolume& gv = volumes_[std::size_t(v)];
+        if (sv.shading.enabled)
             shaded |= GLint(1) << s;
-    glProgramUniform1iv(program, glGetUniformLocation(program, "u_cell_volume"),
-                        GLsizei(ids.size()), ids.data());
-    glProgramUniform1i(program, glGetUniformLocation(program, "u_cell_shaded_mask"), shaded);
+        glProgramUniformMatrix4fv(program, loc(indexed("u_tex_from_world", s)), 1, GL_FALSE,
+                                  glm::value_ptr(glm::mat4(tex_from_world(sv))));
+        glProgramUniform2fv(program, loc(indexed("u_value_map", s)), 1,
+                            glm::value_ptr(value_map(gv, sv)));
+        // g_index = (s(+1 voxel) - s(-1 voxel)) / 2 per index axis; the world gradient is
+        // the inverse transpose of world_from_index's linear part applied to it.
+        const glm::dmat3 linear(sv.world_from_index());
+        glProgramUniformMatrix3fv(program, loc(indexed("u_normal_from_index", s)), 1, GL_FALSE,
+                                  glm::value_ptr(glm::mat3(glm::transpose(glm::inverse(linear)))));
+        glProgramUniform3fv(program, loc(indexed("u_texel", s)), 1,
+                            glm::value_ptr(glm::vec3(1.0f) / glm::vec3(sv.volume->dims)));
+        glProgramUniform4f(program, loc(indexed("u_shading", s)), float(sv.shading.ambient),
+                           float(sv.shading.diffuse), float(sv.shading.specular),
+                           float(sv.shading.shininess));
+        glProgramUniform1f(program, loc(indexed("u_tf_layer", s)), float(v));
+    }
+    if (scene.render.shaders == ShaderScheme::PerCount)
+        glProgramUniform1i(program, loc("u_cell_shaded_mask"), shaded);
 }
 
 } // namespace volfuse::render

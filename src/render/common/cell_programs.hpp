@@ -3,8 +3,8 @@
 // shaders/cells/cell_volumes.glsl instantiated per cell (thesis 002 §3.2.4) with the
 // uniforms they read.
 //
-// Texture units: 0 the TFs, 1 the step-corrected TFs, 2-3 the renderer's own targets,
-// 4.. one per scene volume (so at most kMaxCellVolumes volumes).
+// Texture units: 0 the TFs, 1 the step-corrected TFs, 2-4 the renderer's own targets,
+// 5.. the volumes of the cell being drawn, in slot order (rebound per cell).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -21,8 +21,8 @@
 
 namespace volfuse::render {
 
-inline constexpr int kFirstCellVolumeUnit = 4;
-inline constexpr int kMaxCellVolumes = 28; // 32 texture units on llvmpipe
+inline constexpr int kFirstCellVolumeUnit = 5;
+inline constexpr int kMaxCellVolumes = 27; // present in one cell: 32 texture units on llvmpipe
 
 class CellScene {
 public:
@@ -33,18 +33,20 @@ public:
     const Scene& scene() const { return *scene_; }
     const fusion::SceneCells& cells() const { return cells_; }
 
-    // The defines of the variant for `cell` under the scene's shader scheme, followed by
+    // The defines of the variant for `cell` under the scene's shader scheme (the per-count
+    // scheme gives every cell of n volumes the same ones), followed by
     // `extra` (the renderer's own switches).
     std::vector<std::string> cell_defines(const fusion::Cell& cell,
                                           const std::vector<std::string>& extra) const;
 
-    // Binds the TF and volume textures (units 0, 1 and 4..).
+    // Binds the TF textures (units 0 and 1).
     void bind_textures() const;
-    // Sets the scene-wide uniforms of `program` once per frame (after begin_frame());
-    // true when it did (the program's first use this frame).
+    // Sets the scene-wide uniforms of `program` (mesh materials) once per frame (after
+    // begin_frame()); true when it did (the program's first use this frame).
     bool prepare_program(GLuint program);
-    // The per-cell uniforms (the per-count scheme's volume indices).
-    void set_cell_uniforms(GLuint program, const fusion::Cell& cell) const;
+    // Binds the cell's volumes to units 5.. in slot order and, for the per-count scheme or
+    // a program's first use this frame, sets the slot uniforms. Call after prepare_program.
+    void set_cell_uniforms(GLuint program, const fusion::Cell& cell, bool first_use) const;
     void begin_frame() { prepared_.clear(); }
 
 private:

@@ -17,12 +17,14 @@
 #include "gl/timer.hpp"
 #include "render/common/cell_programs.hpp"
 #include "render/common/frame_target.hpp"
+#include "render/common/ray_bounds.hpp"
 
 namespace volfuse::render {
 namespace {
 
 constexpr int kExitUnit = 3;        // the exit texture for the march pass
 constexpr int kAccumulatedUnit = 2; // the colour target for the exit pass
+constexpr int kBoundsUnit = 4;      // the occupied ray bounds for the march pass
 constexpr int kMaxCapPlanes = 64;   // cell_raycast.frag's u_cap_plane
 
 // One vertex of a hull face: position, the face's outward plane (n, w) and the mesh whose
@@ -54,6 +56,7 @@ private:
     gl::Buffer vbo_, stats_;
     gl::VertexArray vao_, empty_vao_;
     FrameTarget color_, exit_;
+    RayBounds bounds_;
     gl::ProgramCache programs_;
     gl::GpuTimer timer_;
     double extent_ = 1.0;
@@ -110,6 +113,7 @@ void CellRaycastRenderer::set_scene(const Scene& scene) {
     empty_vao_ = gl::create_vertex_array();
     color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "cell-raycast");
     exit_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "cell-raycast");
+    bounds_ = RayBounds(scene, "cell-raycast");
 }
 
 Frame CellRaycastRenderer::render(const Camera& camera) {
@@ -152,6 +156,8 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     };
 
     timer_.begin();
+    bounds_.draw(camera, programs_);
+    const bool trim_start = bounds_.trim_start(camera);
     const float clear_color[4] = {0, 0, 0, 0};
     glClearNamedFramebufferfv(color_.fbo(), GL_COLOR, 0, clear_color);
     const float clear_exit[4] = {0, 0, -1, -1}; // cell id -1: no cell yet
@@ -162,6 +168,7 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     cs.bind_textures();
     glBindTextureUnit(kAccumulatedUnit, color_.texture());
     glBindTextureUnit(kExitUnit, exit_.texture());
+    glBindTextureUnit(kBoundsUnit, bounds_.texture());
 
     const GLuint exit_program =
         programs_.get({"raycast/cell_face.vert", "raycast/cell_exit.frag", {persp, meshes}});
@@ -194,9 +201,13 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
             {cap ? "common/fullscreen.vert" : "raycast/cell_face.vert", "raycast/cell_raycast.frag",
              cs.cell_defines(cell, {persp, et, std::string("CAP ") + (cap ? "1" : "0")})});
         programs_.use(program);
-        if (cs.prepare_program(program))
+        const bool first_use = cs.prepare_program(program);
+        if (first_use) {
             set_camera(program);
-        cs.set_cell_uniforms(program, cell);
+            glProgramUniform1i(program, glGetUniformLocation(program, "u_trim_start"),
+                               trim_start ? 1 : 0);
+        }
+        cs.set_cell_uniforms(program, cell, first_use);
         glProgramUniform1f(program, glGetUniformLocation(program, "u_cell_id"), cell_id);
         glBindFramebuffer(GL_FRAMEBUFFER, color_.fbo());
         glEnable(GL_BLEND);

@@ -1,0 +1,91 @@
+// Per-pixel ray bounds from the occupied bricks (see ray_bounds.hpp).
+#include "render/common/ray_bounds.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+#include <limits>
+#include <vector>
+
+#include "render/common/occupancy.hpp"
+
+namespace volfuse::render {
+
+namespace {
+
+constexpr double kNearMargin = 1e-3; // world units the trim needs between eye and faces
+
+} // namespace
+
+RayBounds::RayBounds(const Scene& scene, const std::string& owner)
+    : target_(scene.width, scene.height, GL_RG32F, owner), width_(scene.width),
+      height_(scene.height) {
+    std::vector<glm::vec3> triangles;
+    union_ = Box3{glm::dvec3(std::numeric_limits<double>::infinity()),
+                  glm::dvec3(-std::numeric_limits<double>::infinity())};
+    for (const SceneVolume& sv : scene.volumes) {
+        append_occupancy_boundary(sv, compute_occupancy(sv), triangles);
+        const Box3 b = world_bounds(sv.world_from_index(), sv.volume->dims);
+        union_.lo = glm::min(union_.lo, b.lo);
+        union_.hi = glm::max(union_.hi, b.hi);
+    }
+    vertices_ = GLsizei(triangles.size());
+    if (triangles.empty()) // GL buffers may not be empty; nothing is drawn from this one
+        triangles.emplace_back(0.0f);
+    vbo_ = gl::create_buffer();
+    glNamedBufferStorage(vbo_.id(), GLsizeiptr(triangles.size() * sizeof(glm::vec3)),
+                         triangles.data(), 0);
+    vao_ = gl::create_vertex_array();
+    glVertexArrayVertexBuffer(vao_.id(), 0, vbo_.id(), 0, sizeof(glm::vec3));
+    glEnableVertexArrayAttrib(vao_.id(), 0);
+    glVertexArrayAttribFormat(vao_.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao_.id(), 0, 0);
+}
+
+bool RayBounds::trim_start(const Camera& camera) const {
+    // The trim by occupied faces needs every face in front of the near plane.
+    if (camera.projection == Projection::Orthographic) {
+        const glm::dvec3 f = camera_basis(camera).forward;
+        for (int c = 0; c < 8; ++c) {
+            glm::dvec3 p((c & 1) ? union_.hi.x : union_.lo.x, (c & 2) ? union_.hi.y : union_.lo.y,
+                         (c & 4) ? union_.hi.z : union_.lo.z);
+            if (glm::dot(p - camera.eye, f) < kNearMargin)
+                return false;
+        }
+        return true;
+    }
+    return !(glm::all(glm::greaterThan(camera.eye, union_.lo - kNearMargin)) &&
+             glm::all(glm::lessThan(camera.eye, union_.hi + kNearMargin)));
+}
+
+void RayBounds::draw(const Camera& camera, gl::ProgramCache& programs) {
+    const bool perspective = camera.projection == Projection::Perspective;
+    const double far_plane = 2.0 * glm::length(union_.hi - union_.lo) +
+                             2.0 * glm::length(0.5 * (union_.hi + union_.lo) - camera.eye);
+    const double near_plane = perspective ? far_plane * 1e-5 : 0.0;
+    const glm::mat4 view_proj(projection_matrix(camera, width_, height_, near_plane, far_plane) *
+                              view_matrix(camera));
+    const GLuint program =
+        programs.get({"raycast/ray_bounds.vert",
+                      "raycast/ray_bounds.frag",
+                      {std::string("PERSPECTIVE ") + (perspective ? "1" : "0")}});
+    programs.use(program);
+    glBindFramebuffer(GL_FRAMEBUFFER, target_.fbo());
+    const float far_t = std::numeric_limits<float>::max();
+    const float clear[] = {far_t, far_t, 0, 0}; // no face: first t = +inf, last t = -inf
+    glClearBufferfv(GL_COLOR, 0, clear);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_MIN);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glUniformMatrix4fv(glGetUniformLocation(program, "u_view_proj"), 1, GL_FALSE,
+                       glm::value_ptr(view_proj));
+    glUniform3fv(glGetUniformLocation(program, "u_eye"), 1, glm::value_ptr(glm::vec3(camera.eye)));
+    glUniform3fv(glGetUniformLocation(program, "u_forward"), 1,
+                 glm::value_ptr(glm::vec3(camera_basis(camera).forward)));
+    glBindVertexArray(vao_.id());
+    glDrawArrays(GL_TRIANGLES, 0, vertices_);
+    glDisable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+} // namespace volfuse::render

@@ -1,0 +1,39 @@
+// Per-pixel ray bounds for empty-space skipping, shared by the raycasters: the outer
+// boundary of every volume's occupied bricks (occupancy.hpp) rasterised into one RG32F
+// target with MIN blending of (t, -t), so red ends as the first occupied t of the pixel's
+// ray and green as minus the last (shaders/raycast/ray_bounds.*). t is the distance from
+// the eye (perspective) or the eye plane (orthographic), as on the global sampling grid.
+#pragma once
+
+#include <volfuse/camera.hpp>
+#include <volfuse/scene.hpp>
+
+#include "gl/objects.hpp"
+#include "gl/program.hpp"
+#include "render/common/frame_target.hpp"
+
+namespace volfuse::render {
+
+class RayBounds {
+public:
+    RayBounds() = default;
+    // The occupied-brick boundary of all the scene's volumes, and a target of its size.
+    RayBounds(const Scene& scene, const std::string& owner);
+
+    // Draws the bounds for `camera`; leaves blending off and the framebuffer unbound.
+    void draw(const Camera& camera, gl::ProgramCache& programs);
+    GLuint texture() const { return target_.texture(); }
+    // False when the eye is so near the volumes that faces behind the near plane would be
+    // lost: then only the far bound may be used.
+    bool trim_start(const Camera& camera) const;
+
+private:
+    FrameTarget target_;
+    gl::Buffer vbo_;
+    gl::VertexArray vao_;
+    GLsizei vertices_ = 0;
+    Box3 union_;
+    int width_ = 0, height_ = 0;
+};
+
+} // namespace volfuse::render
