@@ -1,15 +1,15 @@
 #!/usr/bin/python3
-"""The VTK peer of `volfuse bench`: renders a volfuse scene with VTK 9.1's
-vtkGPUVolumeRayCastMapper and times it frame by frame.
+"""The VTK peer of `volfuse bench`: renders a one-volume volfuse scene with VTK
+9.1's vtkGPUVolumeRayCastMapper and times it frame by frame.
 
 It reads the same scene JSON as volfuse (docs/scene-format.md) and reproduces
-what volfuse renders: the volume placed in world exactly as volfuse places it
-(world_from_index = scene transform x the NIfTI sform if sform_code > 0, else
-the qform if qform_code > 0, else the pixdim scaling; voxel centres at integer
-indices; patient RAS), values mapped to s by the window
-s = clamp((v - lo) / (hi - lo)), the transfer function's points placed at
-v = lo + s (hi - lo), alpha as the opacity of a slab `opacity_unit` thick
-(ScalarOpacityUnitDistance), trilinear interpolation, the scene's sample
+what volfuse renders through bench/vtk_scene.py: the volume placed in world
+exactly as volfuse places it (world_from_index = scene transform x the NIfTI
+sform if sform_code > 0, else the qform if qform_code > 0, else the pixdim
+scaling; voxel centres at integer indices; patient RAS), values mapped to s by
+the window s = clamp((v - lo) / (hi - lo)), the transfer function's points
+placed at v = lo + s (hi - lo), alpha as the opacity of a slab `opacity_unit`
+thick (ScalarOpacityUnitDistance), trilinear interpolation, the scene's sample
 distance along rays, and the same camera. Frame i of N is the scene camera
 orbited by i * 360 / N degrees about its up axis through the target (Azimuth),
 as `volfuse bench` does.
@@ -22,412 +22,44 @@ Run it with Debian's /usr/bin/python3 (python3-vtk9) under an X server, e.g.
       bench/scenes/colin27.json --frames 20 --warmup 3 --json out/bench/vtk.json
 
 Only what the benchmark needs is supported: one NIfTI volume with a "points"
-transfer function. Anything else stops with a message naming the key.
+transfer function. Anything else stops with a message naming the key. Several
+volumes: bench/vtk_multivolume.py.
 """
-
-import argparse
-import json
-import math
-import os
-import statistics
-import sys
-import time
 
 import vtk
 
+import vtk_scene as vs
 
-class SceneError(Exception):
-    """A scene this peer cannot reproduce; the message names the file and key."""
-
-
-def fail(scene_path, key, expected):
-    raise SceneError(f"{scene_path}: {key}: {expected}")
-
-
-# ----------------------------------------------------------------------------
-# Small 4x4 helpers on row-major nested lists (world units, column vectors).
-
-
-def mat_mul(a, b):
-    return [[sum(a[i][k] * b[k][j] for k in range(4)) for j in range(4)] for i in range(4)]
-
-
-def mat_apply(m, p):
-    return [sum(m[i][k] * (p[k] if k < 3 else 1.0) for k in range(4)) for i in range(3)]
-
-
-def identity():
-    return [[1.0 if i == j else 0.0 for j in range(4)] for i in range(4)]
-
-
-def from_vtk_matrix(m):
-    return [[m.GetElement(i, j) for j in range(4)] for i in range(4)]
-
-
-def to_vtk_matrix(rows):
-    m = vtk.vtkMatrix4x4()
-    for i in range(4):
-        for j in range(4):
-            m.SetElement(i, j, rows[i][j])
-    return m
-
-
-def scene_transform(scene_path, key, t):
-    """The scene's placement of a volume, M = T * R * S, or 16 numbers column-major."""
-    if t is None:
-        return identity()
-    if isinstance(t, list):
-        if len(t) != 16:
-            fail(scene_path, key, f"expected 16 numbers (column-major 4x4), got {len(t)}")
-        return [[float(t[j * 4 + i]) for j in range(4)] for i in range(4)]
-    tr = t.get("translate", [0, 0, 0])
-    sc = t.get("scale", [1, 1, 1])
-    rot = t.get("rotate", {"axis": [0, 0, 1], "angle": 0})
-    T = identity()
-    for i in range(3):
-        T[i][3] = float(tr[i])
-    S = identity()
-    for i in range(3):
-        S[i][i] = float(sc[i])
-    ax = rot["axis"]
-    n = math.sqrt(sum(a * a for a in ax))
-    x, y, z = (a / n for a in ax)
-    c, s = math.cos(math.radians(rot["angle"])), math.sin(math.radians(rot["angle"]))
-    R = [
-        [c + x * x * (1 - c), x * y * (1 - c) - z * s, x * z * (1 - c) + y * s, 0.0],
-        [y * x * (1 - c) + z * s, c + y * y * (1 - c), y * z * (1 - c) - x * s, 0.0],
-        [z * x * (1 - c) - y * s, z * y * (1 - c) + x * s, c + z * z * (1 - c), 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ]
-    return mat_mul(T, mat_mul(R, S))
-
-
-# ----------------------------------------------------------------------------
-# The volume: NIfTI reading and world placement.
-
-
-def header_world_from_index(header, reader):
-    """volfuse's world_from_index from the NIfTI header alone (nibabel's rule).
-
-    Used only to check the reader's matrices: the two must agree on every
-    corner voxel centre.
-    """
-    if header.GetSFormCode() > 0:
-        rows = [header.GetSRowX(), header.GetSRowY(), header.GetSRowZ()]
-        return [list(r) for r in rows] + [[0.0, 0.0, 0.0, 1.0]]
-    pix = [header.GetPixDim(i) for i in range(1, 4)]
-    if header.GetQFormCode() > 0:
-        b, c, d = header.GetQuaternB(), header.GetQuaternC(), header.GetQuaternD()
-        a = math.sqrt(max(0.0, 1.0 - (b * b + c * c + d * d)))
-        qfac = -1.0 if header.GetPixDim(0) < 0 else 1.0
-        R = [
-            [a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)],
-            [2 * (b * c + a * d), a * a + c * c - b * b - d * d, 2 * (c * d - a * b)],
-            [2 * (b * d - a * c), 2 * (c * d + a * b), a * a + d * d - c * c - b * b],
-        ]
-        scale = [abs(pix[0]), abs(pix[1]), abs(pix[2]) * qfac]
-        off = [header.GetQOffsetX(), header.GetQOffsetY(), header.GetQOffsetZ()]
-        rows = [[R[i][j] * scale[j] for j in range(3)] + [off[i]] for i in range(3)]
-        return rows + [[0.0, 0.0, 0.0, 1.0]]
-    m = identity()
-    for i in range(3):
-        m[i][i] = abs(pix[i])
-    return m
-
-
-def reader_world_from_data(header, reader):
-    """The matrix from VTK data coordinates (origin + spacing * index) to world.
-
-    vtkNIFTIImageReader's SFormMatrix/QFormMatrix have the spacing divided out
-    and already account for any slice flip the reader made (qfac < 0), so they
-    map data coordinates, not indices. No orientation at all: identity (the
-    volume sits at the origin with its spacing, as in volfuse).
-    """
-    if header.GetSFormCode() > 0 and reader.GetSFormMatrix() is not None:
-        return from_vtk_matrix(reader.GetSFormMatrix())
-    if header.GetQFormCode() > 0 and reader.GetQFormMatrix() is not None:
-        return from_vtk_matrix(reader.GetQFormMatrix())
-    return identity()
-
-
-def check_placement(scene_path, image, data_to_world, index_to_world):
-    """Asserts that VTK's voxel centres land where volfuse's do (corners as a set)."""
-    dims = image.GetDimensions()
-    spacing, origin = image.GetSpacing(), image.GetOrigin()
-    corners = [(i, j, k) for i in (0, dims[0] - 1) for j in (0, dims[1] - 1) for k in (0, dims[2] - 1)]
-    vtk_pts = [mat_apply(data_to_world, [origin[a] + spacing[a] * c[a] for a in range(3)]) for c in corners]
-    ref_pts = [mat_apply(index_to_world, list(c)) for c in corners]
-    for p in ref_pts:
-        if min(math.dist(p, q) for q in vtk_pts) > 1e-3:
-            raise SceneError(
-                f"{scene_path}: VTK's placement of the volume differs from volfuse's "
-                f"(corner {p} has no match); vtk_raycast.py needs fixing for this file"
-            )
-
-
-def load_volume(scene_path, vol, key):
-    """Reads the NIfTI file; returns (vtkImageData, world_from_data rows, slope, intercept)."""
-    file = vol.get("file")
-    if file is None or file == "procedural":
-        fail(scene_path, key + ".file", "expected a NIfTI file (.nii or .nii.gz)")
-    path = os.path.join(os.path.dirname(os.path.abspath(scene_path)), file)
-    if not (path.endswith(".nii") or path.endswith(".nii.gz")):
-        fail(scene_path, key + ".file", f"expected a NIfTI file (.nii or .nii.gz), got {file}")
-    if not os.path.exists(path):
-        fail(scene_path, key + ".file", f"no such file {path} (run scripts/fetch-data)")
-    reader = vtk.vtkNIFTIImageReader()
-    reader.SetFileName(path)
-    reader.Update()
-    header = reader.GetNIFTIHeader()
-    image = reader.GetOutput()
-    if image.GetNumberOfScalarComponents() != 1:
-        fail(scene_path, key + ".file", "expected a scalar (one-component) volume")
-    placement = scene_transform(scene_path, key + ".transform", vol.get("transform"))
-    data_to_world = mat_mul(placement, reader_world_from_data(header, reader))
-    check_placement(scene_path, image, data_to_world, mat_mul(placement, header_world_from_index(header, reader)))
-    return image, data_to_world, reader.GetRescaleSlope(), reader.GetRescaleIntercept()
-
-
-# ----------------------------------------------------------------------------
-# Classification: window and transfer function in VTK's terms.
-
-
-def volume_property(scene_path, vol, key, image, slope, intercept):
-    """vtkVolumeProperty with the scene's TF at raw values v = lo + s (hi - lo)."""
-    tf = vol.get("transfer_function", {})
-    if "points" not in tf:
-        fail(scene_path, key + ".transfer_function", 'expected "points" (presets are not reproduced in VTK)')
-    # The window is in the file's (rescaled) value units; VTK samples raw stored values.
-    if slope == 0.0:
-        slope, intercept = 1.0, 0.0
-    if slope < 0.0:
-        fail(scene_path, key + ".file", "a negative scl_slope is not supported")
-    if "window" in vol:
-        lo, hi = (float(x) for x in vol["window"])
-    else:
-        r = image.GetScalarRange()
-        lo, hi = r[0] * slope + intercept, r[1] * slope + intercept
-    if not hi > lo:
-        fail(scene_path, key + ".window", f"expected lo < hi, got [{lo}, {hi}]")
-    lo_raw, hi_raw = (lo - intercept) / slope, (hi - intercept) / slope
-
-    color = vtk.vtkColorTransferFunction()
-    color.SetColorSpaceToRGB()
-    color.ClampingOn()  # outside the window the end values hold, as s is clamped
-    opacity = vtk.vtkPiecewiseFunction()
-    opacity.ClampingOn()
-    points = sorted(tf["points"], key=lambda p: p[0])
-    for n, p in enumerate(points):
-        if len(p) != 5:
-            fail(scene_path, f"{key}.transfer_function.points[{n}]", f"expected 5 numbers [s, r, g, b, a], got {len(p)}")
-        v = lo_raw + float(p[0]) * (hi_raw - lo_raw)
-        color.AddRGBPoint(v, p[1], p[2], p[3])
-        opacity.AddPoint(v, p[4])
-    # volfuse holds the end values outside the first/last point; pin them at the window ends.
-    if points[0][0] > 0.0:
-        color.AddRGBPoint(lo_raw, *points[0][1:4])
-        opacity.AddPoint(lo_raw, points[0][4])
-    if points[-1][0] < 1.0:
-        color.AddRGBPoint(hi_raw, *points[-1][1:4])
-        opacity.AddPoint(hi_raw, points[-1][4])
-
-    prop = vtk.vtkVolumeProperty()
-    prop.SetColor(color)
-    prop.SetScalarOpacity(opacity)
-    prop.SetScalarOpacityUnitDistance(float(tf.get("opacity_unit", 1.0)))
-    prop.SetInterpolationTypeToLinear()
-    prop.IndependentComponentsOn()
-    shading = vol.get("shading", {})
-    if shading.get("enabled", False):
-        prop.ShadeOn()
-        prop.SetAmbient(shading.get("ambient", 0.3))
-        prop.SetDiffuse(shading.get("diffuse", 0.7))
-        prop.SetSpecular(shading.get("specular", 0.3))
-        prop.SetSpecularPower(shading.get("shininess", 32))
-    else:
-        prop.ShadeOff()
-    return prop, (lo, hi)
-
-
-# ----------------------------------------------------------------------------
-# Camera and render window.
-
-
-def world_box(image, data_to_world):
-    """The world bounds of the box spanning index [-0.5, n - 0.5] (volfuse's box)."""
-    dims, spacing, origin = image.GetDimensions(), image.GetSpacing(), image.GetOrigin()
-    lo = [math.inf] * 3
-    hi = [-math.inf] * 3
-    for i in (-0.5, dims[0] - 0.5):
-        for j in (-0.5, dims[1] - 0.5):
-            for k in (-0.5, dims[2] - 0.5):
-                idx = (i, j, k)
-                p = mat_apply(data_to_world, [origin[a] + spacing[a] * idx[a] for a in range(3)])
-                lo = [min(lo[a], p[a]) for a in range(3)]
-                hi = [max(hi[a], p[a]) for a in range(3)]
-    return lo, hi
-
-
-def setup_camera(scene_path, scene, camera, box):
-    """Sets the VTK camera to the scene's (volfuse defaults where keys are absent)."""
-    cam = scene.get("camera", {})
-    lo, hi = box
-    centre = [(lo[a] + hi[a]) / 2 for a in range(3)]
-    diag = math.dist(lo, hi)
-    target = cam.get("target", centre)
-    eye = cam.get("eye", [target[0], target[1] - 2.5 * diag, target[2]])
-    camera.SetFocalPoint(*target)
-    camera.SetPosition(*eye)
-    camera.SetViewUp(*cam.get("up", [0, 0, 1]))
-    camera.OrthogonalizeViewUp()  # volfuse orbits about the orthogonalised up
-    projection = cam.get("projection", "perspective")
-    if projection == "perspective":
-        camera.ParallelProjectionOff()
-        camera.UseHorizontalViewAngleOff()  # fov is vertical in both
-        camera.SetViewAngle(float(cam.get("fov", 30)))
-    elif projection == "orthographic":
-        camera.ParallelProjectionOn()
-        camera.SetParallelScale(float(cam.get("height", 1.0)) / 2)
-    else:
-        fail(scene_path, "camera.projection", f'expected "perspective" or "orthographic", got "{projection}"')
-
-
-def gl_info(ren_win):
-    """The GL vendor, renderer and version strings from ReportCapabilities()."""
-    info = {}
-    for line in ren_win.ReportCapabilities().splitlines():
-        for name in ("vendor", "renderer", "version"):
-            tag = f"OpenGL {name} string:"
-            if line.startswith(tag):
-                info[name] = line[len(tag):].strip()
-    return info
-
-
-def save_png(ren_win, path):
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    grab = vtk.vtkWindowToImageFilter()
-    grab.SetInput(ren_win)
-    grab.SetInputBufferTypeToRGB()  # the background is opaque, as in volfuse
-    grab.ReadFrontBufferOff()
-    grab.Update()
-    writer = vtk.vtkPNGWriter()
-    writer.SetFileName(path)
-    writer.SetInputConnection(grab.GetOutputPort())
-    writer.Write()
-
-
-# ----------------------------------------------------------------------------
-
-
-def parse_args(argv):
-    p = argparse.ArgumentParser(description="Time VTK's vtkGPUVolumeRayCastMapper on a volfuse scene.")
-    p.add_argument("scene", help="volfuse scene JSON")
-    p.add_argument("--frames", type=int, default=20, help="timed frames (orbit 360 degrees over them)")
-    p.add_argument("--warmup", type=int, default=3, help="untimed frames first, at the scene camera")
-    p.add_argument("--json", help="write the result here")
-    p.add_argument("--save-first", metavar="PNG", help="save frame 0 (the scene camera) as PNG")
-    args = p.parse_args(argv)
-    if args.frames < 1 or args.warmup < 0:
-        p.error("--frames must be >= 1 and --warmup >= 0")
-    return args
+TAG = "vtk_raycast"
 
 
 def main(argv):
-    args = parse_args(argv)
-    with open(args.scene) as f:
-        scene = json.load(f)
+    args = vs.parse_args(argv, "Time VTK's vtkGPUVolumeRayCastMapper on a volfuse scene.")
+    scene = vs.load_scene(args.scene)
     vols = scene.get("volumes", [])
     if len(vols) != 1:
-        fail(args.scene, "volumes", f"expected exactly one volume for the VTK peer, got {len(vols)}")
-    image, data_to_world, slope, intercept = load_volume(args.scene, vols[0], "volumes[0]")
-    prop, window = volume_property(args.scene, vols[0], "volumes[0]", image, slope, intercept)
+        vs.fail(args.scene, "volumes", f"expected exactly one volume for the VTK peer, got {len(vols)} "
+                "(several: bench/vtk_multivolume.py)")
+    image, data_to_world, slope, intercept = vs.load_volume(args.scene, vols[0], "volumes[0]")
+    prop, window = vs.volume_property(args.scene, vols[0], "volumes[0]", image, slope, intercept)
 
-    render = scene.get("render", {})
-    step = float(render.get("step", 0.5))
-    if not render.get("early_termination", True):
-        print("vtk_raycast: note: VTK always terminates rays early; early_termination=false is ignored",
-              file=sys.stderr)
+    step = vs.render_settings(scene, TAG)
     mapper = vtk.vtkGPUVolumeRayCastMapper()
     mapper.SetInputData(image)
-    mapper.SetBlendModeToComposite()
-    mapper.AutoAdjustSampleDistancesOff()
-    mapper.LockSampleDistanceToInputSpacingOff()
-    mapper.SetSampleDistance(step)
-    mapper.SetImageSampleDistance(1.0)  # one ray per pixel
-    mapper.UseJitteringOff()
+    vs.configure_mapper(mapper, step)
 
     volume = vtk.vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)
-    volume.SetUserMatrix(to_vtk_matrix(data_to_world))
+    volume.SetUserMatrix(vs.to_vtk_matrix(data_to_world))
 
-    size = scene.get("image", {}).get("size", [512, 512])
-    background = scene.get("image", {}).get("background", [0, 0, 0, 1])
-    renderer = vtk.vtkRenderer()
-    renderer.SetBackground(*background[:3])
-    renderer.AddVolume(volume)
-    ren_win = vtk.vtkRenderWindow()
-    ren_win.SetSize(int(size[0]), int(size[1]))
-    ren_win.AddRenderer(renderer)
-    ren_win.SetMultiSamples(0)
-
-    camera = renderer.GetActiveCamera()
-    setup_camera(args.scene, scene, camera, world_box(image, data_to_world))
-    renderer.ResetCameraClippingRange()
-    ren_win.Render()
-    gl = gl_info(ren_win)
-    print(f"vtk_raycast: VTK {vtk.vtkVersion.GetVTKVersion()}, GL renderer: {gl.get('renderer', '?')}, "
-          f"version: {gl.get('version', '?')}, LP_NUM_THREADS={os.environ.get('LP_NUM_THREADS', 'default')}")
-
-    for _ in range(args.warmup):
-        ren_win.Render()
-        ren_win.WaitForCompletion()
-
-    frame_ms = []
-    for i in range(args.frames):
-        if i > 0:
-            camera.Azimuth(360.0 / args.frames)
-            renderer.ResetCameraClippingRange()
-        t0 = time.perf_counter()
-        ren_win.Render()
-        ren_win.WaitForCompletion()  # glFinish: the frame is complete
-        frame_ms.append((time.perf_counter() - t0) * 1000.0)
-        if i == 0 and args.save_first:
-            save_png(ren_win, args.save_first)  # outside the timed interval
-
-    med, lo, hi = statistics.median(frame_ms), min(frame_ms), max(frame_ms)
-    print(f"vtk_raycast: {args.frames} frames ({args.warmup} warm-up), {size[0]}x{size[1]}, step {step}: "
-          f"median {med:.1f} ms, min {lo:.1f} ms, max {hi:.1f} ms")
-    if args.json:
-        result = {
-            "renderer": "vtkGPUVolumeRayCastMapper",
-            "vtk_version": vtk.vtkVersion.GetVTKVersion(),
-            "gl_vendor": gl.get("vendor"),
-            "gl_renderer": gl.get("renderer"),
-            "gl_version": gl.get("version"),
-            "lp_num_threads": os.environ.get("LP_NUM_THREADS"),
-            "scene": args.scene,
-            "size": [int(size[0]), int(size[1])],
-            "step": step,
-            "window": list(window),
-            "frames": args.frames,
-            "warmup": args.warmup,
-            "timing": "wall clock of renWin.Render() + renWin.WaitForCompletion() (glFinish)",
-            "median_wall_ms": med,
-            "min_wall_ms": lo,
-            "max_wall_ms": hi,
-            "frame_ms": frame_ms,
-        }
-        os.makedirs(os.path.dirname(os.path.abspath(args.json)), exist_ok=True)
-        with open(args.json, "w") as f:
-            json.dump(result, f, indent=2)
-            f.write("\n")
+    renderer, ren_win = vs.make_window(scene, volume)
+    box = vs.world_box(image, data_to_world)
+    frame_ms, gl = vs.time_orbit(args, scene, renderer, ren_win, box, TAG)
+    vs.report(args, scene, step, frame_ms, gl, TAG,
+              {"renderer": "vtkGPUVolumeRayCastMapper", "window": list(window)})
     return 0
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main(sys.argv[1:]))
-    except SceneError as e:
-        print(f"vtk_raycast: {e}", file=sys.stderr)
-        sys.exit(1)
+    vs.run_main(main, TAG)

@@ -14,4 +14,8 @@ volfuse_embed_shaders(volfuse_gl ${PROJECT_SOURCE_DIR}/shaders
     cells/mesh_surface.glsl
     raycast/cell_face.vert
     raycast/cell_exit.frag
-    raycast/cell_raycast.frag)
+    raycast/cell_raycast.frag
+    slice/slice.vert
+    slice/cell_slice.frag
+    slice/mesh_face.frag
+    slice/saturated_mask.frag)

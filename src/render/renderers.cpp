@@ -5,11 +5,12 @@
 #include "raycast/cell_raycast_renderer.hpp"
 #include "raycast/raycast_renderer.hpp"
 #include "reference/reference_renderer.hpp"
+#include "slice/cell_slice_renderer.hpp"
 
 namespace volfuse {
 
 std::vector<std::string> renderer_names() {
-    return {"raycast", "cell-raycast", "reference"};
+    return {"raycast", "cell-raycast", "cell-slice", "reference"};
 }
 
 std::unique_ptr<Renderer> make_renderer(std::string_view name) {
@@ -17,6 +18,8 @@ std::unique_ptr<Renderer> make_renderer(std::string_view name) {
         return render::make_raycast_renderer();
     if (name == "cell-raycast")
         return render::make_cell_raycast_renderer();
+    if (name == "cell-slice")
+        return render::make_cell_slice_renderer();
     if (name == "reference") // slow: draws a progress bar when stderr is a terminal
         return make_reference_renderer(
             {.max_step = 0.0, .threads = 0, .progress = terminal_progress("reference")});

@@ -12,3 +12,10 @@ foreach(name raw_data nifti nrrd metaimage raw_sidecar load_volume damaged_files
     volfuse_test(io_${name}_test LABEL cpu SOURCES ${name}_test.cpp
         LIBS volfuse_io volfuse_io_test_files)
 endforeach()
+
+# Triangle mesh readers (PLY, OBJ, STL, OFF): real files, synthetic files in every variant,
+# and damaged files.
+foreach(name mesh mesh_formats mesh_damaged)
+    volfuse_test(io_${name}_test LABEL cpu SOURCES ${name}_test.cpp
+        LIBS volfuse_io volfuse_io_test_files)
+endforeach()

@@ -4,3 +4,5 @@ volfuse_test(occupancy_test LABEL cpu SOURCES occupancy_test.cpp scenes.cpp
 volfuse_test(raycast_gltest LABEL gl SOURCES raycast_gltest.cpp scenes.cpp LIBS volfuse_render)
 volfuse_test(cell_raycast_gltest LABEL gl SOURCES cell_raycast_gltest.cpp scenes.cpp
              LIBS volfuse_render volfuse_geometry volfuse_io)
+volfuse_test(cell_slice_gltest LABEL gl SOURCES cell_slice_gltest.cpp scenes.cpp
+             LIBS volfuse_render volfuse_geometry volfuse_io)

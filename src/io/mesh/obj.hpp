@@ -16,7 +16,8 @@ namespace volfuse::io {
 // shares a position between normals); when no corner or only some corners name one the mesh has
 // no normals. vt, vp, g, o, s, usemtl, mtllib, l and p and the free-form attribute statements
 // are skipped; free-form curves and surfaces (curv, curv2, surf) and unknown statements are
-// refused. Throws InputError naming the file and the line.
+// refused, and so are line continuations (a trailing backslash). Throws InputError naming the
+// file and the line.
 // Normals are scaled to unit length; zero normals stay zero here (load_mesh() fills them).
 TriangleMesh read_obj(const std::filesystem::path& path, const Progress& progress);
 

@@ -148,7 +148,7 @@ PlyHeader parse_ply_header(std::string_view text, const std::string& file) {
             header.end_line = line.number;
             return header;
         } else {
-            throw InputError(where, "header line '" + std::string(trim(line.text)) +
+            throw InputError(where, "header line '" + std::string(trim(line.text).substr(0, 60)) +
                                         "': expected format, element, property, comment, "
                                         "obj_info or end_header");
         }

@@ -3,6 +3,7 @@
 #include "io/mesh/stl.hpp"
 
 #include <cstring>
+#include <limits>
 #include <string_view>
 #include <unordered_map>
 
@@ -29,7 +30,8 @@ public:
         std::memcpy(key.bits, &p, sizeof key.bits);
         auto [it, inserted] = indices_.try_emplace(key, std::uint32_t(mesh_.positions.size()));
         if (inserted) {
-            checked_vertex_count(std::uint64_t(mesh_.positions.size()) + 1, where());
+            if (mesh_.positions.size() == std::numeric_limits<std::uint32_t>::max())
+                checked_vertex_count(std::uint64_t(mesh_.positions.size()) + 1, where());
             mesh_.positions.push_back(p);
         }
         return it->second;

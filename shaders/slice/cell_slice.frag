@@ -1,0 +1,54 @@
+// One slab of one BSP cell in the cell slicer (thesis 002 Algorithm 4), blended under what
+// lies in front (front to back, premultiplied: src factor 1 - dst alpha, dst factor 1).
+//
+// The polygon lies on the slab's centre plane z = (k + 0.5) d (z: depth along u_forward) and
+// covers the rays that cross the cell within the slab [k d, (k + 1) d). A ray crosses the
+// whole slab over the length d / cos(ray, forward) (perspective; d orthographic); the
+// sample at the centre plane stands for the part of that length inside the cell, found
+// from the cell's planes, so the cells sharing a slab add up to the unsplit slab (as the
+// cell raycaster's cut steps do) and the sum converges to the reference's integral.
+//
+// Defines: PERSPECTIVE, MAX_CELL_PLANES, and cell_volumes.glsl's (CELL_VOLUMES >= 1).
+#include "cells/cell_volumes.glsl"
+#include "common/pixel_ray.glsl"
+
+// The stencil test of early termination runs before the shader, so saturated pixels are
+// neither sampled nor counted.
+layout(early_fragment_tests) in;
+
+flat in vec4 v_data;
+uniform int u_cell_planes;
+uniform vec4 u_cell_plane[MAX_CELL_PLANES]; // outward (n, w): dot(n, p) + w <= 0 inside
+uniform float u_step;                       // slab thickness d, world units
+
+layout(std430, binding = 0) buffer Stats {
+    uint samples; // volume samples taken
+};
+
+layout(location = 0) out vec4 o_color;
+
+void main() {
+    vec3 origin, dir;
+    pixel_ray(origin, dir);
+#if PERSPECTIVE
+    const float ray_step = u_step / dot(dir, u_forward); // ray length per slab
+#else
+    const float ray_step = u_step;
+#endif
+    const float k = v_data.x;
+    const float t0 = k * ray_step, t1 = t0 + ray_step;
+    float t_in = 0.0, t_out = 3.0e38;
+    for (int i = 0; i < u_cell_planes; ++i) {
+        const float facing = dot(u_cell_plane[i].xyz, dir);
+        const float t = plane_t(u_cell_plane[i], origin, dir);
+        if (facing < 0.0)
+            t_in = max(t_in, t);
+        else if (facing > 0.0)
+            t_out = min(t_out, t);
+    }
+    const float len = min(t1, t_out) - max(t0, t_in);
+    if (len <= 0.0)
+        discard; // the ray misses the cell within this slab
+    o_color = cell_sample(origin + ((k + 0.5) * ray_step) * dir, 1.0, len, -dir);
+    atomicAdd(samples, uint(CELL_VOLUMES));
+}
