@@ -1,4 +1,4 @@
-// volfuse: the command-line tool. Subcommands render, info, diff and bench live in cmd_*.cpp.
+// volfuse: the command-line tool. Subcommands render, info, diff, bench and bsp live in cmd_*.cpp.
 // Exit codes: 0 ok, 1 bad input (a file, scene or value the user gave), 2 usage (the command
 // line itself), 3 OpenGL failure. Every message on stderr begins with "volfuse: ".
 #include <iostream>
@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
     CLI::App app{"volfuse: fused rendering of many overlapping volumes on OpenGL 4.5", "volfuse"};
     app.require_subcommand(1);
     const std::vector<Command> commands = {add_render_command(app), add_info_command(app),
-                                           add_diff_command(app), add_bench_command(app)};
+                                           add_diff_command(app), add_bench_command(app),
+                                           add_bsp_command(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -44,8 +44,9 @@ struct FusionSummary {
     long polygons = 0;  // faces of those fragments
     double build_ms = 0.0;
     // Distinct object sets ordered by their number of objects, then by their volume and
-    // mesh indices. The colours follow this order (golden-ratio hue steps), so a set keeps
-    // its colour for every camera and both schemes of one scene.
+    // mesh indices. The colours follow this order (a fixed categorical palette, then
+    // golden-ratio hue steps), so a set keeps its colour for every camera and both schemes
+    // of one scene.
     std::vector<FusionSet> sets;
     std::vector<FusionCell> queue;   // front to back for the camera given
     std::vector<int> absent_volumes; // volumes in no cell (clipped away), increasing
@@ -61,19 +62,22 @@ FusionSummary summarize_fusion(const Scene& scene, BspScheme scheme);
 struct CellImageOptions {
     int width = 512; // pixels, >= 1
     int height = 512;
-    float fill_opacity = 0.3f;     // opacity a cell adds where a ray crosses it, in [0, 1]
-    float edge_opacity = 0.9f;     // opacity of the hull edges, in [0, 1]
-    double edge_width_px = 1.5;    // full width of an edge line in pixels, > 0
-    glm::vec3 edge_color{0.08f};   // linear rgb
-    glm::vec4 background{1.0f};    // composited under at the end (white: diagram look)
-    unsigned threads = 0;          // 0: one per hardware thread
+    float fill_opacity = 0.4f;   // opacity a cell adds where a ray crosses it, in [0, 1]
+    float edge_opacity = 0.9f;   // opacity of the hull edges, in [0, 1]
+    double edge_width_px = 1.5;  // full width of an edge line in pixels, > 0
+    glm::vec3 edge_color{0.08f}; // linear rgb
+    glm::vec4 background{1.0f};  // composited under at the end (white: diagram look)
+    unsigned threads = 0;        // 0: one per hardware thread
 };
 
 // CPU-rendered picture of the cells seen by `camera`: per pixel, the cells the ray crosses,
 // front to back, each composited with its set's colour (FusionSummary::sets of the same
-// scene and scheme), shaded by the angle between the ray and the face it enters by, and
-// with the hull edges within half a line width of the ray drawn over it (so front and back
-// edges show like a wireframe). Premultiplied front-to-back compositing as DESIGN.md §1.
+// scene and scheme) at fill_opacity, its brightness 0.6 + 0.4 |cos| of the angle between
+// the ray and the face it enters by, with the hull edges within half a line width of the
+// ray drawn before (entry face) and after (exit face) it, so front and back edges show
+// like a wireframe. Premultiplied front-to-back compositing as DESIGN.md §1; the scene's
+// own background is not used. Throws std::invalid_argument for a size below 1x1 or a
+// non-positive edge width, InputError as summarize_fusion().
 Image render_cell_image(const Scene& scene, const Camera& camera, BspScheme scheme,
                         const CellImageOptions& options = {});
 

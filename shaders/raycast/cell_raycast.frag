@@ -49,9 +49,9 @@ float weight(int k, float t_in, float t_out) {
     return max(min(a + u_step, t_out) - max(a, t_in), 0.0) / u_step;
 }
 
-void advance(inout vec3 q[CELL_VOLUMES], vec3 dq[CELL_VOLUMES]) {
+void advance(vec3 dq[CELL_VOLUMES]) {
     for (int s = 0; s < CELL_VOLUMES; ++s)
-        q[s] += dq[s];
+        g_q[s] += dq[s];
 }
 #endif
 
@@ -91,23 +91,23 @@ void main() {
     const int k1 = max(int(ceil(march_out / u_step)), k0);
     const int inner0 = clamp(int(ceil(t_in / u_step)), k0, k1);
     const int inner1 = clamp(int(floor(t_out / u_step)), inner0, k1);
-    // The ray in each volume's texture space at sample k0, and its step.
-    vec3 q[CELL_VOLUMES], dq[CELL_VOLUMES];
-    cell_positions(origin + ((float(k0) + 0.5) * u_step) * dir, q);
+    // The ray in each volume's texture space at sample k0 (g_q), and its step.
+    vec3 dq[CELL_VOLUMES];
+    cell_positions(origin + ((float(k0) + 0.5) * u_step) * dir);
     for (int s = 0; s < CELL_VOLUMES; ++s)
         dq[s] = (u_tex_from_world[s] * vec4(u_step * dir, 0.0)).xyz;
     int k = k0;
     for (; k < inner0 && !saturated(keep, acc); ++k) {
-        acc += (1.0 - acc.a) * cell_mix(q, weight(k, t_in, t_out), u_step, view_dir);
-        advance(q, dq);
+        acc += (1.0 - acc.a) * cell_mix(weight(k, t_in, t_out), u_step, view_dir);
+        advance(dq);
     }
     for (; k < inner1 && !saturated(keep, acc); ++k) {
-        acc += (1.0 - acc.a) * cell_step(q, u_step, view_dir);
-        advance(q, dq);
+        acc += (1.0 - acc.a) * cell_step(u_step, view_dir);
+        advance(dq);
     }
     for (; k < k1 && !saturated(keep, acc); ++k) {
-        acc += (1.0 - acc.a) * cell_mix(q, weight(k, t_in, t_out), u_step, view_dir);
-        advance(q, dq);
+        acc += (1.0 - acc.a) * cell_mix(weight(k, t_in, t_out), u_step, view_dir);
+        advance(dq);
     }
     atomicAdd(samples, uint(k - k0) * uint(CELL_VOLUMES));
 #endif

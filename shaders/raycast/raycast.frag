@@ -59,7 +59,7 @@ float g_t_out[NUM_VOLUMES];
 vec3 g_view_dir;
 
 float classify_s(int i, vec3 p) {
-    return clamp(texture(u_volume[i], p).r * u_value_map[i].x + u_value_map[i].y, 0.0, 1.0);
+    return clamp(textureLod(u_volume[i], p, 0.0).r * u_value_map[i].x + u_value_map[i].y, 0.0, 1.0);
 }
 
 // World gradient of s at texture position p of volume i (shading.hpp's definition).
@@ -83,7 +83,7 @@ vec4 sample_mixed(float t) {
                   0.0, 1.0);
         const vec3 p = g_o[i] + t * g_d[i];
         const float s = classify_s(i, p);
-        vec4 tf = texture(u_tf, vec2(s * kTfScale + kTfOffset, float(i)));
+        vec4 tf = textureLod(u_tf, vec2(s * kTfScale + kTfOffset, float(i)), 0.0);
         if (((SHADED_MASK >> i) & 1u) != 0u)
             tf.rgb = shade(u_shading[i], tf.rgb, gradient(i, p), g_view_dir);
         const float sigma = tf.a * w;
@@ -100,8 +100,8 @@ vec4 sample_mixed(float t) {
 // multiply-add: coordinate = clamp(texel * x + y, kTfOffset, 1 - kTfOffset).
 vec4 sample_single(vec3 p, vec2 tf_map) {
     const float u =
-        clamp(texture(u_volume[0], p).r * tf_map.x + tf_map.y, kTfOffset, 1.0 - kTfOffset);
-    vec4 c = texture(u_tf_step, vec2(u, 0.0));
+        clamp(textureLod(u_volume[0], p, 0.0).r * tf_map.x + tf_map.y, kTfOffset, 1.0 - kTfOffset);
+    vec4 c = textureLod(u_tf_step, vec2(u, 0.0), 0.0);
     if ((SHADED_MASK & 1u) != 0u)
         c = shade_premultiplied(u_shading[0], c, gradient(0, p), g_view_dir);
     return c;

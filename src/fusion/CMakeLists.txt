@@ -5,3 +5,6 @@ add_library(volfuse_fusion STATIC convex_polyhedron.cpp split.cpp bsp.cpp render
     random_scenes.cpp scene_cells.cpp)
 target_include_directories(volfuse_fusion PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(volfuse_fusion PUBLIC volfuse_core)
+# The user-facing summary and cell image of include/volfuse/fusion.hpp (CLI `volfuse bsp`).
+target_sources(volfuse_fusion PRIVATE cell_sets.cpp fusion_summary.cpp cell_image.cpp)
+target_link_libraries(volfuse_fusion PRIVATE Threads::Threads)

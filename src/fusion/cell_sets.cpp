@@ -17,21 +17,35 @@ glm::vec3 hsv(double h, double s, double v) {
     const double f = h6 - std::floor(h6);
     const double p = v * (1.0 - s), q = v * (1.0 - s * f), t = v * (1.0 - s * (1.0 - f));
     switch (sector) {
-    case 0: return glm::vec3(v, t, p);
-    case 1: return glm::vec3(q, v, p);
-    case 2: return glm::vec3(p, v, t);
-    case 3: return glm::vec3(p, q, v);
-    case 4: return glm::vec3(t, p, v);
-    default: return glm::vec3(v, p, q);
+    case 0:
+        return glm::vec3(v, t, p);
+    case 1:
+        return glm::vec3(q, v, p);
+    case 2:
+        return glm::vec3(p, v, t);
+    case 3:
+        return glm::vec3(p, q, v);
+    case 4:
+        return glm::vec3(t, p, v);
+    default:
+        return glm::vec3(v, p, q);
     }
 }
 
-// The i-th colour: hues a golden-ratio step apart starting at blue (so any few neighbours
-// in the order differ clearly), value alternating every 8 colours for long lists.
+// The i-th colour: ten saturated colours far apart in hue and lightness (so translucent
+// layers of them stay tellable), then hues a golden-ratio step apart, value alternating
+// every 8 colours.
 glm::vec3 palette(int i) {
+    static const unsigned kFirst[] = {0x2f7de1, 0xf58a1f, 0x2fb84a, 0xe0263a, 0x9450d8,
+                                      0x19c2d8, 0xf2d31c, 0xf06fb8, 0x8c5a2b, 0x8a8f99};
+    constexpr int kCount = int(sizeof kFirst / sizeof kFirst[0]);
+    if (i < kCount) {
+        const unsigned c = kFirst[i];
+        return glm::vec3(float((c >> 16) & 0xff), float((c >> 8) & 0xff), float(c & 0xff)) / 255.0f;
+    }
     const double golden = 0.6180339887498949;
-    const double value = (i / 8) % 2 == 0 ? 0.9 : 0.65;
-    return hsv(0.6 + golden * double(i), 0.7, value);
+    const double value = ((i - kCount) / 8) % 2 == 0 ? 0.9 : 0.65;
+    return hsv(0.6 + golden * double(i - kCount), 0.7, value);
 }
 
 } // namespace

@@ -8,3 +8,6 @@ volfuse_test(cli_test LABEL cpu SOURCES cli_test.cpp
 volfuse_test(cli_gltest LABEL gl SOURCES cli_gltest.cpp
              LIBS volfuse_run_cli volfuse_core nlohmann_json::nlohmann_json)
 add_dependencies(volfuse_run_cli volfuse)
+volfuse_test(bsp_cli_test LABEL cpu SOURCES bsp_cli_test.cpp
+             LIBS volfuse_run_cli volfuse_core nlohmann_json::nlohmann_json)
+target_compile_definitions(bsp_cli_test PRIVATE VOLFUSE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

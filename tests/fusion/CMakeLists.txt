@@ -6,3 +6,6 @@ volfuse_test(fusion_test LABEL cpu
 volfuse_test(fusion_timing_test LABEL cpu
     SOURCES bsp_timing_test.cpp
     LIBS volfuse_fusion)
+volfuse_test(fusion_summary_test LABEL cpu
+    SOURCES fusion_summary_test.cpp
+    LIBS volfuse_fusion volfuse_transfer) # SceneVolume holds a TransferFunction

@@ -53,16 +53,14 @@ std::vector<std::string> CellScene::cell_defines(const fusion::Cell& cell,
                                   "TF_SIZE " + std::to_string(TransferFunction::kTableSize),
                                   "CELL_VOLUMES " + std::to_string(cell.volumes.size())};
     if (scene.render.shaders == ShaderScheme::PerCombination && !cell.volumes.empty()) {
-        // The set itself is part of the key (two sets with the same shading mask must
-        // still be two variants), named in a define the shader does not read.
-        std::string list;
+        std::string layers;
         unsigned shaded = 0;
         for (std::size_t s = 0; s < cell.volumes.size(); ++s) {
-            list += (s ? "_" : "") + std::to_string(cell.volumes[s]);
+            layers += (s ? ", " : "") + std::to_string(cell.volumes[s]) + ".0";
             if (scene.volumes[std::size_t(cell.volumes[s])].shading.enabled)
                 shaded |= 1u << s;
         }
-        d.push_back("CELL_VOLUME_SET_" + list + " 1");
+        d.push_back("CELL_TF_LAYERS " + layers);
         d.push_back("CELL_SHADED_MASK " + std::to_string(shaded));
     }
     d.insert(d.end(), extra.begin(), extra.end());
@@ -124,7 +122,7 @@ void CellScene::set_cell_uniforms(GLuint program, const fusion::Cell& cell, bool
         glProgramUniform4f(program, loc(indexed("u_shading", s)), float(sv.shading.ambient),
                            float(sv.shading.diffuse), float(sv.shading.specular),
                            float(sv.shading.shininess));
-        glProgramUniform1f(program, loc(indexed("u_tf_layer", s)), float(v));
+        glProgramUniform1f(program, loc(indexed("u_tf_layer", s)), float(v)); // per-count only
     }
     if (scene.render.shaders == ShaderScheme::PerCount)
         glProgramUniform1i(program, loc("u_cell_shaded_mask"), shaded);
