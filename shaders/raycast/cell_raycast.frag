@@ -24,7 +24,7 @@ uniform int u_cap_planes;
 uniform vec4 u_cap_plane[64]; // the cell's outward planes
 #endif
 layout(binding = 3) uniform sampler2D u_exit; // (t_exit, alpha so far, cell id, exit surface)
-layout(binding = 4) uniform sampler2D u_bounds; // (first occupied t, -last occupied t)
+layout(binding = 4) uniform sampler2DArray u_bounds; // layer v: volume v's (first, -last) occupied t
 uniform bool u_trim_start; // false when the eye is near the occupied region
 uniform float u_cell_id;
 uniform float u_step;
@@ -57,11 +57,14 @@ void advance(vec3 dq[CELL_VOLUMES]) {
 
 void main() {
     const vec4 exit = texelFetch(u_exit, ivec2(gl_FragCoord.xy), 0);
+    // No discard: a shader that may discard ran the march 2x slower on llvmpipe. Writing
+    // zero leaves the pixel as it is under the blending (dst + (1 - dst alpha) * 0).
+    o_color = vec4(0.0);
     if (exit.z != u_cell_id)
-        discard; // the pixel's ray misses this cell
+        return; // the pixel's ray misses this cell
     const float alpha_before = exit.y;
     if (EARLY_TERMINATION != 0 && alpha_before >= 0.99)
-        discard; // saturated by the cells in front: the march is not started
+        return; // saturated by the cells in front: the march is not started
     vec3 origin, dir;
     pixel_ray(origin, dir);
     const vec3 view_dir = -dir;
@@ -80,13 +83,19 @@ void main() {
     const float keep = 1.0 - alpha_before;
     vec4 acc = surface_color(entry_surface);
 #if CELL_VOLUMES > 0
-    // The march covers the cell trimmed to the occupied bricks (half a step of margin: a
-    // step whose centre lies just outside a box still samples the box's clamped edge).
+    // The march covers the cell trimmed to the occupied bricks of the cell's volumes (half
+    // a step of margin: a step whose centre lies just outside a box still samples the
+    // box's clamped edge).
     // Steps [k0, inner0) and [inner1, k1) are cut by the cell's boundary; those between
     // lie wholly inside it.
-    const vec2 bounds = texelFetch(u_bounds, ivec2(gl_FragCoord.xy), 0).rg;
-    const float march_in = u_trim_start ? max(t_in, bounds.r - 0.5 * u_step) : t_in;
-    const float march_out = min(t_out, -bounds.g + 0.5 * u_step);
+    float first = 1e30, last = -1e30;
+    for (int s = 0; s < CELL_VOLUMES; ++s) {
+        const vec2 b = texelFetch(u_bounds, ivec3(gl_FragCoord.xy, int(CELL_TF_LAYER(s))), 0).rg;
+        first = min(first, b.r);
+        last = max(last, -b.g);
+    }
+    const float march_in = u_trim_start ? max(t_in, first - 0.5 * u_step) : t_in;
+    const float march_out = min(t_out, last + 0.5 * u_step);
     const int k0 = int(floor(march_in / u_step));
     const int k1 = max(int(ceil(march_out / u_step)), k0);
     const int inner0 = clamp(int(ceil(t_in / u_step)), k0, k1);

@@ -21,7 +21,7 @@ layout(location = 0) out vec4 o_color;
 
 layout(binding = 0) uniform sampler1DArray u_tf;      // layer i: volume i's (rgb, sigma)
 layout(binding = 1) uniform sampler1DArray u_tf_step; // layer i: (alpha_d rgb, alpha_d), d = u_step
-layout(binding = 2) uniform sampler2D u_bounds; // (first occupied t, -last occupied t) per pixel
+layout(binding = 2) uniform sampler2DArray u_bounds; // layer i: volume i's (first, -last) occupied t
 layout(binding = 3) uniform sampler3D u_volume[NUM_VOLUMES];
 
 uniform vec2 u_image_size;
@@ -153,8 +153,12 @@ void main() {
         }
     // Trim to the occupied bricks; half a step of margin because a step whose centre lies
     // just outside a box still samples the box's (clamped) edge.
-    const vec2 bounds = texelFetch(u_bounds, pixel, 0).rg;
-    const float b_min = bounds.r, b_max = -bounds.g;
+    float b_min = 1e30, b_max = -1e30;
+    for (int i = 0; i < NUM_VOLUMES; ++i) {
+        const vec2 b = texelFetch(u_bounds, ivec3(pixel, i), 0).rg;
+        b_min = min(b_min, b.r);
+        b_max = max(b_max, -b.g);
+    }
     if (u_trim_start)
         t0 = max(t0, b_min - 0.5 * u_step);
     t1 = min(t1, b_max + 0.5 * u_step);

@@ -47,8 +47,11 @@ void main() {
             t_out = min(t_out, t);
     }
     const float len = min(t1, t_out) - max(t0, t_in);
+    // No discard (it made llvmpipe's cell raycaster 2x slower): zero leaves the pixel as
+    // it is under the front-to-back blending.
+    o_color = vec4(0.0);
     if (len <= 0.0)
-        discard; // the ray misses the cell within this slab
+        return; // the ray misses the cell within this slab
     o_color = cell_sample(origin + ((k + 0.5) * ray_step) * dir, 1.0, len, -dir);
     atomicAdd(samples, uint(CELL_VOLUMES));
 }

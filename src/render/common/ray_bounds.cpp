@@ -1,9 +1,12 @@
 // Per-pixel ray bounds from the occupied bricks (see ray_bounds.hpp).
 #include "render/common/ray_bounds.hpp"
 
+#include <algorithm>
 #include <glm/gtc/type_ptr.hpp>
 #include <limits>
 #include <vector>
+
+#include <volfuse/error.hpp>
 
 #include "render/common/occupancy.hpp"
 
@@ -16,18 +19,27 @@ constexpr double kNearMargin = 1e-3; // world units the trim needs between eye a
 } // namespace
 
 RayBounds::RayBounds(const Scene& scene, const std::string& owner)
-    : target_(scene.width, scene.height, GL_RG32F, owner), width_(scene.width),
-      height_(scene.height) {
+    : width_(scene.width), height_(scene.height) {
+    const GLsizei layers = GLsizei(std::max<std::size_t>(scene.volumes.size(), 1));
+    texture_ = gl::create_texture(GL_TEXTURE_2D_ARRAY);
+    glTextureStorage3D(texture_.id(), 1, GL_RG32F, width_, height_, layers);
+    glTextureParameteri(texture_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(texture_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    fbo_ = gl::create_framebuffer();
+    glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0, texture_.id(), 0, 0);
+    if (glCheckNamedFramebufferStatus(fbo_.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw GlError(owner + ": the ray-bounds target is incomplete (RG32F needed)");
     std::vector<glm::vec3> triangles;
     union_ = Box3{glm::dvec3(std::numeric_limits<double>::infinity()),
                   glm::dvec3(-std::numeric_limits<double>::infinity())};
     for (const SceneVolume& sv : scene.volumes) {
+        first_.push_back(GLint(triangles.size()));
         append_occupancy_boundary(sv, compute_occupancy(sv), triangles);
+        count_.push_back(GLsizei(triangles.size()) - first_.back());
         const Box3 b = world_bounds(sv.world_from_index(), sv.volume->dims);
         union_.lo = glm::min(union_.lo, b.lo);
         union_.hi = glm::max(union_.hi, b.hi);
     }
-    vertices_ = GLsizei(triangles.size());
     if (triangles.empty()) // GL buffers may not be empty; nothing is drawn from this one
         triangles.emplace_back(0.0f);
     vbo_ = gl::create_buffer();
@@ -68,10 +80,7 @@ void RayBounds::draw(const Camera& camera, gl::ProgramCache& programs) {
                       "raycast/ray_bounds.frag",
                       {std::string("PERSPECTIVE ") + (perspective ? "1" : "0")}});
     programs.use(program);
-    glBindFramebuffer(GL_FRAMEBUFFER, target_.fbo());
-    const float far_t = std::numeric_limits<float>::max();
-    const float clear[] = {far_t, far_t, 0, 0}; // no face: first t = +inf, last t = -inf
-    glClearBufferfv(GL_COLOR, 0, clear);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
     glEnable(GL_BLEND);
     glBlendEquation(GL_MIN);
     glDisable(GL_DEPTH_TEST);
@@ -82,7 +91,13 @@ void RayBounds::draw(const Camera& camera, gl::ProgramCache& programs) {
     glUniform3fv(glGetUniformLocation(program, "u_forward"), 1,
                  glm::value_ptr(glm::vec3(camera_basis(camera).forward)));
     glBindVertexArray(vao_.id());
-    glDrawArrays(GL_TRIANGLES, 0, vertices_);
+    const float far_t = std::numeric_limits<float>::max();
+    const float clear[] = {far_t, far_t, 0, 0}; // no face: first t = +inf, last t = -inf
+    for (std::size_t v = 0; v < first_.size(); ++v) {
+        glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0, texture_.id(), 0, GLint(v));
+        glClearBufferfv(GL_COLOR, 0, clear);
+        glDrawArrays(GL_TRIANGLES, first_[v], count_[v]);
+    }
     glDisable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -1,16 +1,20 @@
 // Per-pixel ray bounds for empty-space skipping, shared by the raycasters: the outer
-// boundary of every volume's occupied bricks (occupancy.hpp) rasterised into one RG32F
-// target with MIN blending of (t, -t), so red ends as the first occupied t of the pixel's
-// ray and green as minus the last (shaders/raycast/ray_bounds.*). t is the distance from
-// the eye (perspective) or the eye plane (orthographic), as on the global sampling grid.
+// boundary of each volume's occupied bricks (occupancy.hpp) rasterised into that volume's
+// layer of an RG32F 2D array texture with MIN blending of (t, -t), so red ends as the
+// first occupied t of the pixel's ray in that volume and green as minus the last
+// (shaders/raycast/ray_bounds.*). t is the distance from the eye (perspective) or the
+// eye plane (orthographic), as on the global sampling grid. A volume's layer bounds the
+// samples where it can contribute; the union of layers bounds the whole scene's.
 #pragma once
+
+#include <string>
+#include <vector>
 
 #include <volfuse/camera.hpp>
 #include <volfuse/scene.hpp>
 
 #include "gl/objects.hpp"
 #include "gl/program.hpp"
-#include "render/common/frame_target.hpp"
 
 namespace volfuse::render {
 
@@ -22,16 +26,18 @@ public:
 
     // Draws the bounds for `camera`; leaves blending off and the framebuffer unbound.
     void draw(const Camera& camera, gl::ProgramCache& programs);
-    GLuint texture() const { return target_.texture(); }
+    GLuint texture() const { return texture_.id(); } // GL_TEXTURE_2D_ARRAY, layer = volume
     // False when the eye is so near the volumes that faces behind the near plane would be
     // lost: then only the far bound may be used.
     bool trim_start(const Camera& camera) const;
 
 private:
-    FrameTarget target_;
+    gl::Texture texture_;
+    gl::Framebuffer fbo_;
     gl::Buffer vbo_;
     gl::VertexArray vao_;
-    GLsizei vertices_ = 0;
+    std::vector<GLint> first_; // per volume: its triangles in vbo_
+    std::vector<GLsizei> count_;
     Box3 union_;
     int width_ = 0, height_ = 0;
 };
