@@ -21,11 +21,17 @@ struct RenderStats {
     std::uint64_t programs_compiled = 0; // shader variants compiled for this frame (GL)
     std::uint64_t program_switches = 0;  // glUseProgram calls that changed the program (GL)
     std::uint64_t cells = 0;             // BSP cells drawn (cell renderers)
+    std::uint64_t fragments = 0;         // A-buffer fragments stored
+    std::uint64_t fills = 0;             // A-buffer fill passes (> 1 when the pool grew)
+    std::uint64_t dropped = 0;           // A-buffer fragments a fixed array left out
+    std::uint32_t max_depth = 0;         // A-buffer: the largest fragment count of a pixel
 };
 
 struct Frame {
     Image image; // the final picture, background composited under
     RenderStats stats;
+    // Fragments per pixel, row 0 at the top (A-buffer renderer; empty for the others).
+    std::vector<std::uint32_t> depth_complexity;
 };
 
 class Renderer {

@@ -84,12 +84,26 @@ enum class ShaderScheme {
     PerCombination, // one variant per exact set of volumes
 };
 
+// The A-buffer's resolve (seed 003): pixels are grouped by depth complexity, each group
+// resolved with a local array of one of `arrays` entries (ppAO: the smallest that holds
+// the pixel's fragments); with `paging`, pixels deeper than the largest are resolved page
+// by page in depth order (ppDP), else their fragments beyond the array are dropped (the
+// fixed-array configurations the paper compares with).
+struct ABufferSettings {
+    std::vector<int> arrays{8, 16, 32, 64}; // increasing, each 1..kMaxABufferArray
+    bool paging = true;
+    std::size_t initial_pool = 0; // fragments to reserve at first; 0: 4 per pixel
+};
+
+inline constexpr int kMaxABufferArray = 256;
+
 struct RenderSettings {
     std::string renderer = "raycast"; // a name make_renderer() knows
     double step = 0.5;                // sampling distance along rays, world units
     bool early_termination = true;    // stop a ray at accumulated opacity >= 0.99
     BspScheme bsp = BspScheme::Fast;  // cell renderers only
     ShaderScheme shaders = ShaderScheme::PerCombination; // cell renderers only
+    ABufferSettings abuffer;                              // the abuffer renderer only
 };
 
 inline constexpr double kEarlyTerminationAlpha = 0.99;

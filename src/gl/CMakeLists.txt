@@ -18,4 +18,9 @@ volfuse_embed_shaders(volfuse_gl ${PROJECT_SOURCE_DIR}/shaders
     slice/slice.vert
     slice/cell_slice.frag
     slice/mesh_face.frag
-    slice/saturated_mask.frag)
+    slice/saturated_mask.frag
+    abuffer/abuffer_common.glsl
+    abuffer/fill.vert
+    abuffer/fill.frag
+    abuffer/classify.comp
+    abuffer/resolve.comp)

@@ -28,6 +28,15 @@ add_library(volfuse_io STATIC
     mesh/obj.cpp
     mesh/stl.cpp
     mesh/off.cpp
+    lines/load_lines.cpp
+    lines/trk_header.cpp
+    lines/trk.cpp
+    lines/tck.cpp
+    molecule/load_molecule.cpp
+    molecule/molecule_common.cpp
+    molecule/pdb.cpp
+    molecule/cif_tokens.cpp
+    molecule/mmcif.cpp
 )
 target_include_directories(volfuse_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(volfuse_io PUBLIC volfuse_core ZLIB::ZLIB nlohmann_json::nlohmann_json)

@@ -2,11 +2,25 @@
 #include "reference/surface_hits.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include <volfuse/shading.hpp>
 
 namespace volfuse::reference {
+namespace {
+
+// The crossing event of triangle `triangle` of `m` at t.
+SurfaceHit surface_hit(const Ray& ray, const PreparedMesh& m, std::size_t triangle, double t) {
+    const SceneMesh& mesh = *m.mesh;
+    const glm::dvec3 rgb = shade(mesh.shading, mesh.color, m.normals[triangle], -ray.dir);
+    return {t, glm::dvec4(mesh.opacity * (mesh.shading.enabled ? rgb : mesh.color), mesh.opacity)};
+}
+
+void sort_by_t(std::vector<SurfaceHit>& hits) {
+    std::stable_sort(hits.begin(), hits.end(),
+                     [](const SurfaceHit& x, const SurfaceHit& y) { return x.t < y.t; });
+}
+
+} // namespace
 
 PreparedMesh prepare_mesh(const SceneMesh& mesh) {
     PreparedMesh p;
@@ -19,40 +33,33 @@ PreparedMesh prepare_mesh(const SceneMesh& mesh) {
         const double len = glm::length(n);
         p.normals.push_back(len > 0.0 ? n / len : glm::dvec3(0.0));
     }
+    p.bvh = TriangleBvh(p.corners);
     return p;
 }
 
 std::vector<SurfaceHit> intersect_surfaces(const Ray& ray,
                                            const std::vector<PreparedMesh>& meshes) {
     std::vector<SurfaceHit> hits;
+    std::vector<TriangleCrossing> crossings;
     for (const PreparedMesh& m : meshes) {
-        const SceneMesh& mesh = *m.mesh;
-        for (std::size_t i = 0; i < m.normals.size(); ++i) {
-            // Moller-Trumbore, edges inclusive.
-            const glm::dvec3& a = m.corners[3 * i];
-            const glm::dvec3 e1 = m.corners[3 * i + 1] - a, e2 = m.corners[3 * i + 2] - a;
-            const glm::dvec3 p = glm::cross(ray.dir, e2);
-            const double det = glm::dot(e1, p);
-            if (det == 0.0 || !std::isfinite(det))
-                continue;
-            const glm::dvec3 s = ray.origin - a;
-            const double u = glm::dot(s, p) / det;
-            if (u < 0.0 || u > 1.0)
-                continue;
-            const glm::dvec3 q = glm::cross(s, e1);
-            const double v = glm::dot(ray.dir, q) / det;
-            if (v < 0.0 || u + v > 1.0)
-                continue;
-            const double t = glm::dot(e2, q) / det;
-            if (!(t > 0.0))
-                continue;
-            const glm::dvec3 rgb = shade(mesh.shading, mesh.color, m.normals[i], -ray.dir);
-            hits.push_back({t, glm::dvec4(mesh.opacity * (mesh.shading.enabled ? rgb : mesh.color),
-                                          mesh.opacity)});
-        }
+        m.bvh.intersect_all(ray, crossings); // sorted by (t, triangle)
+        for (const TriangleCrossing& c : crossings)
+            hits.push_back(surface_hit(ray, m, c.triangle, c.t));
     }
-    std::stable_sort(hits.begin(), hits.end(),
-                     [](const SurfaceHit& x, const SurfaceHit& y) { return x.t < y.t; });
+    // Stable: equal t keep mesh order, and triangle order within a mesh.
+    sort_by_t(hits);
+    return hits;
+}
+
+std::vector<SurfaceHit> intersect_surfaces_brute_force(const Ray& ray,
+                                                       const std::vector<PreparedMesh>& meshes) {
+    std::vector<SurfaceHit> hits;
+    for (const PreparedMesh& m : meshes)
+        for (std::size_t i = 0; i < m.normals.size(); ++i)
+            if (const std::optional<double> t =
+                    crossing_t(ray, m.corners[3 * i], m.corners[3 * i + 1], m.corners[3 * i + 2]))
+                hits.push_back(surface_hit(ray, m, i, *t));
+    sort_by_t(hits);
     return hits;
 }
 

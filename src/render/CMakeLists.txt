@@ -13,6 +13,9 @@ target_link_libraries(volfuse_render_raycast PUBLIC volfuse_render_common)
 add_library(volfuse_render_slice STATIC slice/slab_polygon.cpp slice/cell_slice_renderer.cpp)
 target_link_libraries(volfuse_render_slice PUBLIC volfuse_render_common)
 
+add_library(volfuse_render_abuffer STATIC abuffer/abuffer_renderer.cpp)
+target_link_libraries(volfuse_render_abuffer PUBLIC volfuse_render_common)
+
 add_library(volfuse_render STATIC renderers.cpp)
 target_link_libraries(volfuse_render PUBLIC volfuse_render_raycast volfuse_reference)
-target_link_libraries(volfuse_render PUBLIC volfuse_render_slice)
+target_link_libraries(volfuse_render PUBLIC volfuse_render_slice volfuse_render_abuffer)

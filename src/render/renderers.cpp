@@ -2,6 +2,7 @@
 #include <volfuse/error.hpp>
 #include <volfuse/renderer.hpp>
 
+#include "abuffer/abuffer_renderer.hpp"
 #include "raycast/cell_raycast_renderer.hpp"
 #include "raycast/raycast_renderer.hpp"
 #include "reference/reference_renderer.hpp"
@@ -10,12 +11,14 @@
 namespace volfuse {
 
 std::vector<std::string> renderer_names() {
-    return {"raycast", "cell-raycast", "cell-slice", "reference"};
+    return {"raycast", "cell-raycast", "cell-slice", "abuffer", "reference"};
 }
 
 std::unique_ptr<Renderer> make_renderer(std::string_view name) {
     if (name == "raycast")
         return render::make_raycast_renderer();
+    if (name == "abuffer")
+        return render::make_abuffer_renderer();
     if (name == "cell-raycast")
         return render::make_cell_raycast_renderer();
     if (name == "cell-slice")

@@ -115,7 +115,8 @@ glm::dvec2 default_window(const Volume& volume) {
     return hi > lo ? glm::dvec2(lo, hi) : glm::dvec2(hi - 1.0, hi);
 }
 
-Box3 union_box(const std::vector<SceneVolume>& volumes) {
+// The union of the volumes' world boxes and the meshes' world bounds.
+Box3 union_box(const std::vector<SceneVolume>& volumes, const std::vector<SceneMesh>& meshes) {
     Box3 box{glm::dvec3(std::numeric_limits<double>::infinity()),
              glm::dvec3(-std::numeric_limits<double>::infinity())};
     for (const SceneVolume& v : volumes) {
@@ -123,6 +124,12 @@ Box3 union_box(const std::vector<SceneVolume>& volumes) {
         box.lo = glm::min(box.lo, b.lo);
         box.hi = glm::max(box.hi, b.hi);
     }
+    for (const SceneMesh& m : meshes)
+        for (std::size_t v = 0; v < m.mesh->positions.size(); ++v) {
+            const glm::dvec3 p = m.world_position(std::uint32_t(v));
+            box.lo = glm::min(box.lo, p);
+            box.hi = glm::max(box.hi, p);
+        }
     return box;
 }
 
@@ -188,7 +195,7 @@ Scene build_scene(const SceneDesc& desc, const fs::path& base_dir, const Progres
     }
     if (progress)
         progress(1.0);
-    scene.camera = make_camera(desc.camera, union_box(scene.volumes), desc.source);
+    scene.camera = make_camera(desc.camera, union_box(scene.volumes, scene.meshes), desc.source);
     return scene;
 }
 

@@ -325,8 +325,26 @@ MeshDesc parse_mesh(const JsonValue& v) {
 }
 
 RenderSettings parse_render(const JsonValue& v) {
-    const JsonObject o(v, {"renderer", "step", "early_termination", "bsp", "shaders"});
+    const JsonObject o(v, {"renderer", "step", "early_termination", "bsp", "shaders", "abuffer"});
     RenderSettings r;
+    if (auto p = o.get("abuffer")) {
+        const JsonObject a(*p, {"arrays", "paging", "initial_pool"});
+        if (auto q = a.get("arrays")) {
+            r.abuffer.arrays.clear();
+            for (const JsonValue& e : q->elements()) {
+                const int size = int(e.integer_in(1, kMaxABufferArray));
+                if (!r.abuffer.arrays.empty() && size <= r.abuffer.arrays.back())
+                    e.fail("expected sizes in increasing order");
+                r.abuffer.arrays.push_back(size);
+            }
+            if (r.abuffer.arrays.empty())
+                q->fail("expected at least one array size");
+        }
+        if (auto q = a.get("paging"))
+            r.abuffer.paging = q->boolean();
+        if (auto q = a.get("initial_pool"))
+            r.abuffer.initial_pool = std::size_t(q->integer_in(0, 1LL << 32));
+    }
     if (auto p = o.get("bsp")) {
         const std::string s = p->string();
         if (s == "fast")
@@ -365,17 +383,16 @@ SceneDesc parse_scene_desc(const nlohmann::json& document, const std::string& so
         desc.camera = parse_camera(*p);
     if (auto p = o.get("image"))
         parse_image(*p, desc);
-    const JsonValue volumes = o.require("volumes");
-    const std::vector<JsonValue> entries = volumes.elements();
-    if (entries.empty())
-        volumes.fail("expected at least one volume");
-    for (const JsonValue& e : entries)
-        desc.volumes.push_back(parse_volume(e));
+    if (auto p = o.get("volumes"))
+        for (const JsonValue& e : p->elements())
+            desc.volumes.push_back(parse_volume(e));
     if (auto p = o.get("clip_planes"))
         desc.clip_planes = parse_clip_planes(*p);
     if (auto p = o.get("meshes"))
         for (const JsonValue& e : p->elements())
             desc.meshes.push_back(parse_mesh(e));
+    if (desc.volumes.empty() && desc.meshes.empty())
+        root.fail("expected at least one volume or mesh (keys \"volumes\", \"meshes\")");
     if (auto p = o.get("render"))
         desc.render = parse_render(*p);
     return desc;

@@ -108,20 +108,7 @@ void CellScene::set_cell_uniforms(GLuint program, const fusion::Cell& cell, bool
         const GpuVolume& gv = volumes_[std::size_t(v)];
         if (sv.shading.enabled)
             shaded |= GLint(1) << s;
-        glProgramUniformMatrix4fv(program, loc(indexed("u_tex_from_world", s)), 1, GL_FALSE,
-                                  glm::value_ptr(glm::mat4(tex_from_world(sv))));
-        glProgramUniform2fv(program, loc(indexed("u_value_map", s)), 1,
-                            glm::value_ptr(value_map(gv, sv)));
-        // g_index = (s(+1 voxel) - s(-1 voxel)) / 2 per index axis; the world gradient is
-        // the inverse transpose of world_from_index's linear part applied to it.
-        const glm::dmat3 linear(sv.world_from_index());
-        glProgramUniformMatrix3fv(program, loc(indexed("u_normal_from_index", s)), 1, GL_FALSE,
-                                  glm::value_ptr(glm::mat3(glm::transpose(glm::inverse(linear)))));
-        glProgramUniform3fv(program, loc(indexed("u_texel", s)), 1,
-                            glm::value_ptr(glm::vec3(1.0f) / glm::vec3(sv.volume->dims)));
-        glProgramUniform4f(program, loc(indexed("u_shading", s)), float(sv.shading.ambient),
-                           float(sv.shading.diffuse), float(sv.shading.specular),
-                           float(sv.shading.shininess));
+        set_volume_uniforms(program, s, sv, gv, -1); // units are fixed by binding
         glProgramUniform1f(program, loc(indexed("u_tf_layer", s)), float(v)); // per-count only
     }
     if (scene.render.shaders == ShaderScheme::PerCount)

@@ -3,7 +3,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <glm/gtc/type_ptr.hpp>
 
 namespace volfuse::render {
 namespace {
@@ -103,6 +105,49 @@ gl::Texture upload_step_transfer_functions(const std::vector<SceneVolume>& volum
             texels.emplace_back(glm::dvec4(glm::dvec3(e) * alpha, alpha));
         }
     return upload_table_layers(texels, volumes.size());
+}
+
+void set_volume_uniforms(GLuint program, int slot, const SceneVolume& volume, const GpuVolume& gpu,
+                         GLint unit) {
+    char name[64];
+    auto loc = [&](const char* array) {
+        std::snprintf(name, sizeof(name), "%s[%d]", array, slot);
+        return glGetUniformLocation(program, name);
+    };
+    if (unit >= 0)
+        glProgramUniform1i(program, loc("u_volume"), unit);
+    glProgramUniformMatrix4fv(program, loc("u_tex_from_world"), 1, GL_FALSE,
+                              glm::value_ptr(glm::mat4(tex_from_world(volume))));
+    glProgramUniform2fv(program, loc("u_value_map"), 1, glm::value_ptr(value_map(gpu, volume)));
+    // g_index = (s(+1 voxel) - s(-1 voxel)) / 2 per index axis; the world gradient is the
+    // inverse transpose of world_from_index's linear part applied to it.
+    const glm::dmat3 linear(volume.world_from_index());
+    glProgramUniformMatrix3fv(program, loc("u_normal_from_index"), 1, GL_FALSE,
+                              glm::value_ptr(glm::mat3(glm::transpose(glm::inverse(linear)))));
+    glProgramUniform3fv(program, loc("u_texel"), 1,
+                        glm::value_ptr(glm::vec3(1.0f) / glm::vec3(volume.volume->dims)));
+    glProgramUniform4f(program, loc("u_shading"), float(volume.shading.ambient),
+                       float(volume.shading.diffuse), float(volume.shading.specular),
+                       float(volume.shading.shininess));
+}
+
+ClipUniforms clip_uniforms(const std::vector<SceneVolume>& volumes) {
+    ClipUniforms clips;
+    for (std::size_t i = 0; i < volumes.size(); ++i)
+        for (const ClipPlane& c : volumes[i].clip_planes) {
+            clips.planes.emplace_back(glm::vec3(c.normal), float(-glm::dot(c.normal, c.point)));
+            clips.volumes.push_back(GLint(i));
+        }
+    return clips;
+}
+
+void set_clip_uniforms(GLuint program, const ClipUniforms& clips) {
+    if (clips.planes.empty())
+        return;
+    glProgramUniform4fv(program, glGetUniformLocation(program, "u_clip"),
+                        GLsizei(clips.planes.size()), glm::value_ptr(clips.planes[0]));
+    glProgramUniform1iv(program, glGetUniformLocation(program, "u_clip_volume"),
+                        GLsizei(clips.volumes.size()), clips.volumes.data());
 }
 
 } // namespace volfuse::render

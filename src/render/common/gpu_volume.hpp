@@ -32,6 +32,22 @@ glm::vec2 value_map(const GpuVolume& gpu, const SceneVolume& volume);
 // tex_from_world for a volume box: texture coordinate (i + 0.5) / n of world point.
 glm::dmat4 tex_from_world(const SceneVolume& volume);
 
+// Sets the per-volume uniform arrays the ray marchers share, element `slot`:
+// u_tex_from_world, u_value_map, u_normal_from_index, u_texel, u_shading, and u_volume
+// (the sampler's unit) when unit >= 0. Names a program does not use are skipped.
+void set_volume_uniforms(GLuint program, int slot, const SceneVolume& volume, const GpuVolume& gpu,
+                         GLint unit);
+
+// Every volume's clip planes as the shaders take them: world planes (n, w), kept where
+// dot(n, p) + w >= 0, and the index of the volume each clips.
+struct ClipUniforms {
+    std::vector<glm::vec4> planes;
+    std::vector<GLint> volumes;
+};
+ClipUniforms clip_uniforms(const std::vector<SceneVolume>& volumes);
+// Sets u_clip and u_clip_volume (nothing when there are none).
+void set_clip_uniforms(GLuint program, const ClipUniforms& clips);
+
 // One layer per scene volume, in scene order, of (r, g, b, sigma).
 gl::Texture upload_transfer_functions(const std::vector<SceneVolume>& volumes);
 

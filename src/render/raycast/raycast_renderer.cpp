@@ -24,13 +24,6 @@ namespace {
 
 constexpr int kFirstVolumeUnit = 3; // units 0-2: the two TF tables and the ray bounds
 
-// "name[i]" in a fixed buffer (string concatenation here trips GCC 12's -Wrestrict).
-struct indexed {
-    indexed(const char* name, int i) { std::snprintf(text, sizeof(text), "%s[%d]", name, i); }
-    operator const char*() const { return text; }
-    char text[64];
-};
-
 class RaycastRenderer final : public Renderer {
 public:
     RaycastRenderer() = default;
@@ -94,17 +87,10 @@ Frame RaycastRenderer::render(const Camera& camera) {
     bounds_.draw(camera, programs_);
 
     unsigned shaded_mask = 0;
-    std::vector<glm::vec4> clips;
-    std::vector<GLint> clip_volumes;
-    for (int i = 0; i < n; ++i) {
-        const SceneVolume& sv = scene.volumes[std::size_t(i)];
-        if (sv.shading.enabled)
+    for (int i = 0; i < n; ++i)
+        if (scene.volumes[std::size_t(i)].shading.enabled)
             shaded_mask |= 1u << i;
-        for (const ClipPlane& c : sv.clip_planes) {
-            clips.emplace_back(glm::vec3(c.normal), float(-glm::dot(c.normal, c.point)));
-            clip_volumes.push_back(i);
-        }
-    }
+    const ClipUniforms clips = clip_uniforms(scene.volumes);
     const GLuint program = programs_.get(
         {"common/fullscreen.vert",
          "raycast/raycast.frag",
@@ -112,14 +98,11 @@ Frame RaycastRenderer::render(const Camera& camera) {
           std::string("PERSPECTIVE ") + (perspective ? "1" : "0"),
           std::string("EARLY_TERMINATION ") + (scene.render.early_termination ? "1" : "0"),
           "TF_SIZE " + std::to_string(TransferFunction::kTableSize),
-          "NUM_CLIPS " + std::to_string(clips.size())}});
+          "NUM_CLIPS " + std::to_string(clips.planes.size())}});
     programs_.use(program);
     glBindFramebuffer(GL_FRAMEBUFFER, color_.fbo());
     auto loc = [&](const char* uniform) { return glGetUniformLocation(program, uniform); };
-    if (!clips.empty()) {
-        glUniform4fv(loc("u_clip"), GLsizei(clips.size()), glm::value_ptr(clips[0]));
-        glUniform1iv(loc("u_clip_volume"), GLsizei(clips.size()), clip_volumes.data());
-    }
+    set_clip_uniforms(program, clips);
     const CameraBasis basis = camera_basis(camera);
     const double aspect = double(width) / double(height);
     const double half =
@@ -138,20 +121,7 @@ Frame RaycastRenderer::render(const Camera& camera) {
         const SceneVolume& sv = scene.volumes[std::size_t(i)];
         const GpuVolume& gv = volumes_[std::size_t(i)];
         glBindTextureUnit(GLuint(kFirstVolumeUnit + i), gv.texture.id());
-        glUniform1i(loc(indexed("u_volume", i)), kFirstVolumeUnit + i);
-        glUniformMatrix4fv(loc(indexed("u_tex_from_world", i)), 1, GL_FALSE,
-                           glm::value_ptr(glm::mat4(tex_from_world(sv))));
-        glUniform2fv(loc(indexed("u_value_map", i)), 1, glm::value_ptr(value_map(gv, sv)));
-        // g_index = (s(+1 voxel) - s(-1 voxel)) / 2 per index axis; world gradient is the
-        // inverse transpose of world_from_index's linear part applied to it.
-        const glm::dmat3 linear(sv.world_from_index());
-        glUniformMatrix3fv(loc(indexed("u_normal_from_index", i)), 1, GL_FALSE,
-                           glm::value_ptr(glm::mat3(glm::transpose(glm::inverse(linear)))));
-        glUniform3fv(loc(indexed("u_texel", i)), 1,
-                     glm::value_ptr(glm::vec3(1.0f) / glm::vec3(sv.volume->dims)));
-        glUniform4f(loc(indexed("u_shading", i)), float(sv.shading.ambient),
-                    float(sv.shading.diffuse), float(sv.shading.specular),
-                    float(sv.shading.shininess));
+        set_volume_uniforms(program, i, sv, gv, kFirstVolumeUnit + i);
     }
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, stats_.id());
     glBindVertexArray(empty_vao_.id());

@@ -1,0 +1,232 @@
+// The A-buffer resolve (seed 003 §3.2-3.4) for the pixels of one ppAO group: the pixel's
+// fragments are taken in (t, index) order into a local array of ARRAY_SIZE entries; the
+// set of active volumes is kept from the box entries and exits; every interval between
+// consecutive fragments is ray-marched through all active volumes on the global grid
+// (sample k at (k + 0.5) d, weighted by the share of its step inside the interval, as
+// the cell raycaster does), and geometry is blended at its depth.
+//
+// PAGED (ppDP): each dispatch resolves one page per pixel, the next ARRAY_SIZE fragments
+// after the last key taken, and carries colour, opacity, the active set, t and the last
+// key to the next dispatch in a per-pixel state, until a page comes back short: no depth
+// limit. (One page per dispatch, not a loop over pages: llvmpipe ends any shader
+// invocation after 65535 loop iterations in all, silently, which deep pixels would pass.)
+// Without PAGED the first ARRAY_SIZE fragments met in the list are sorted and the rest
+// are dropped (the fixed-array configurations).
+//
+// Defines: ARRAY_SIZE, PAGED, NUM_VOLUMES (0..32, the active set is one uint), NUM_CLIPS,
+// SHADED_MASK, PERSPECTIVE, EARLY_TERMINATION, TF_SIZE, COMPUTE_STAGE.
+#include "abuffer/abuffer_common.glsl"
+#include "common/pixel_ray.glsl"
+#include "common/shading.glsl"
+
+layout(local_size_x = 64) in;
+
+layout(binding = 0, r32ui) uniform readonly uimage2D u_heads;
+layout(binding = 2, rgba32f) uniform writeonly image2D u_output;
+layout(std430, binding = 3) buffer PixelLists {
+    uint pixel_list[];
+};
+layout(std430, binding = 4) buffer Groups {
+    uint max_depth;
+    uint group_count[];
+};
+layout(std430, binding = 0) buffer Stats {
+    uint samples;
+    uint dropped; // fragments a fixed array left out
+};
+#if PAGED
+struct PageState {
+    vec4 acc;
+    float prev_t;
+    uint mask;
+    uint last_t, last_i; // the last key taken
+};
+layout(std430, binding = 5) buffer PageStates {
+    PageState page_state[];
+};
+uniform uint u_page; // 0: the first page
+#endif
+uniform uint u_group;
+uniform uint u_stride;
+uniform float u_step;
+
+#if NUM_VOLUMES > 0
+layout(binding = 0) uniform sampler1DArray u_tf; // layer i: volume i's (rgb, sigma)
+layout(binding = 3) uniform sampler3D u_volume[NUM_VOLUMES];
+uniform mat4 u_tex_from_world[NUM_VOLUMES];
+uniform vec2 u_value_map[NUM_VOLUMES];
+uniform mat3 u_normal_from_index[NUM_VOLUMES];
+uniform vec3 u_texel[NUM_VOLUMES];
+uniform vec4 u_shading[NUM_VOLUMES];
+#if NUM_CLIPS > 0
+uniform vec4 u_clip[NUM_CLIPS]; // world plane (n, w): kept where dot(n, p) + w >= 0
+uniform int u_clip_volume[NUM_CLIPS];
+#endif
+
+const float kTfScale = float(TF_SIZE - 1) / float(TF_SIZE);
+const float kTfOffset = 0.5 / float(TF_SIZE);
+
+vec3 g_o[NUM_VOLUMES]; // the ray in each volume's texture space
+vec3 g_d[NUM_VOLUMES];
+
+float classify_s(int i, vec3 p) {
+    return clamp(textureLod(u_volume[i], p, 0.0).r * u_value_map[i].x + u_value_map[i].y, 0.0,
+                 1.0);
+}
+
+vec3 gradient(int i, vec3 p) {
+    const vec3 e = u_texel[i];
+    const vec3 g = vec3(classify_s(i, p + vec3(e.x, 0, 0)) - classify_s(i, p - vec3(e.x, 0, 0)),
+                        classify_s(i, p + vec3(0, e.y, 0)) - classify_s(i, p - vec3(0, e.y, 0)),
+                        classify_s(i, p + vec3(0, 0, e.z)) - classify_s(i, p - vec3(0, 0, e.z)));
+    return u_normal_from_index[i] * (0.5 * g);
+}
+
+// The volumes holding the ray's origin (an entry behind the eye is never rasterised).
+uint origin_mask(vec3 origin) {
+    uint mask = 0u;
+    for (int i = 0; i < NUM_VOLUMES; ++i)
+        if (all(greaterThanEqual(g_o[i], vec3(0.0))) && all(lessThanEqual(g_o[i], vec3(1.0))))
+            mask |= 1u << i;
+#if NUM_CLIPS > 0
+    for (int c = 0; c < NUM_CLIPS; ++c)
+        if (dot(u_clip[c].xyz, origin) + u_clip[c].w < 0.0)
+            mask &= ~(1u << u_clip_volume[c]);
+#endif
+    return mask;
+}
+#endif
+
+bool saturated(vec4 acc) {
+    return EARLY_TERMINATION != 0 && acc.a >= 0.99;
+}
+
+// Integrates [a, b] through the volumes in `mask`.
+void march(float a, float b, uint mask, vec3 view_dir, inout vec4 acc, inout uint count) {
+#if NUM_VOLUMES > 0
+    if (mask == 0u || !(b > a))
+        return;
+    const int k0 = int(floor(a / u_step));
+    const int k1 = max(int(ceil(b / u_step)), k0);
+    for (int k = k0; k < k1 && !saturated(acc); ++k) {
+        const float lo = float(k) * u_step;
+        const float w = (min(lo + u_step, b) - max(lo, a)) / u_step;
+        const float t = lo + 0.5 * u_step;
+        float sum_sigma = 0.0;
+        vec3 sum_emission = vec3(0.0);
+        for (int i = 0; i < NUM_VOLUMES; ++i)
+            if (((mask >> i) & 1u) != 0u) {
+                const vec3 p = g_o[i] + t * g_d[i];
+                vec4 tf = textureLod(u_tf, vec2(classify_s(i, p) * kTfScale + kTfOffset, float(i)),
+                                     0.0);
+                if (((SHADED_MASK >> i) & 1u) != 0u)
+                    tf.rgb = shade(u_shading[i], tf.rgb, gradient(i, p), view_dir);
+                sum_sigma += tf.a;
+                sum_emission += tf.a * tf.rgb;
+            }
+        const float alpha = 1.0 - exp(-sum_sigma * w * u_step);
+        const float f = sum_sigma > 1e-6 ? alpha / sum_sigma : w * u_step;
+        acc += (1.0 - acc.a) * vec4(sum_emission * f, alpha);
+        count += uint(bitCount(mask));
+    }
+#endif
+}
+
+// (t, index) keys: t >= 0, so its float bits order as unsigned integers.
+bool key_less(uint ta, uint ia, uint tb, uint ib) {
+    return ta < tb || (ta == tb && ia < ib);
+}
+
+void main() {
+    if (gl_GlobalInvocationID.x >= group_count[u_group])
+        return;
+    const uint packed_pixel = pixel_list[u_group * u_stride + gl_GlobalInvocationID.x];
+    const ivec2 pixel = ivec2(packed_pixel & 0xffffu, packed_pixel >> 16);
+    vec3 origin, dir;
+    pixel_ray_at(vec2(pixel) + 0.5, origin, dir);
+    const vec3 view_dir = -dir;
+    uint mask = 0u;
+#if NUM_VOLUMES > 0
+    for (int i = 0; i < NUM_VOLUMES; ++i) {
+        g_o[i] = (u_tex_from_world[i] * vec4(origin, 1.0)).xyz;
+        g_d[i] = (u_tex_from_world[i] * vec4(dir, 0.0)).xyz;
+    }
+    mask = origin_mask(origin);
+#endif
+    const uint head = imageLoad(u_heads, pixel).r;
+
+    uint key_t[ARRAY_SIZE];
+    uint key_i[ARRAY_SIZE];
+    vec4 acc = vec4(0.0);
+    float prev_t = 0.0;
+    uint count = 0u, lost = 0u;
+#if PAGED
+    const uint slot = gl_GlobalInvocationID.x;
+    const bool first_page = u_page == 0u;
+    uint last_t = 0u, last_i = 0u;
+    if (!first_page) {
+        const PageState st = page_state[slot];
+        if (st.last_i == kEnd)
+            return; // finished on an earlier page
+        acc = st.acc;
+        prev_t = st.prev_t;
+        mask = st.mask;
+        last_t = st.last_t;
+        last_i = st.last_i;
+    }
+#endif
+    // The page: the ARRAY_SIZE smallest keys (after the last one taken, when paging).
+    int n = 0;
+    for (uint f = head; f != kEnd; f = pool[f].next) {
+        const uint t = pool[f].t_bits;
+#if PAGED
+        if (!first_page && !key_less(last_t, last_i, t, f))
+            continue;
+        if (n == ARRAY_SIZE && !key_less(t, f, key_t[n - 1], key_i[n - 1]))
+            continue;
+        int j = n < ARRAY_SIZE ? n++ : n - 1; // the largest falls off a full array
+#else
+        if (n == ARRAY_SIZE) {
+            ++lost;
+            continue;
+        }
+        int j = n++;
+#endif
+        for (; j > 0 && key_less(t, f, key_t[j - 1], key_i[j - 1]); --j) {
+            key_t[j] = key_t[j - 1];
+            key_i[j] = key_i[j - 1];
+        }
+        key_t[j] = t;
+        key_i[j] = f;
+    }
+    for (int j = 0; j < n && !saturated(acc); ++j) {
+        const float t = uintBitsToFloat(key_t[j]);
+        march(prev_t, t, mask, view_dir, acc, count);
+        prev_t = max(prev_t, t);
+        const Fragment frag = pool[key_i[j]];
+        const vec2 ba = unpackHalf2x16(frag.ba);
+        if (ba.y >= 0.0) {
+            acc += (1.0 - acc.a) * vec4(unpackHalf2x16(frag.rg), ba);
+        } else {
+            const int code = int(-ba.y + 0.5) - 1; // 2 v (entry) or 2 v + 1 (exit)
+            if ((code & 1) == 0)
+                mask |= 1u << (code >> 1);
+            else
+                mask &= ~(1u << (code >> 1));
+        }
+    }
+#if PAGED
+    const bool more = n == ARRAY_SIZE && !saturated(acc);
+    page_state[slot] =
+        PageState(acc, prev_t, mask, more ? key_t[n - 1] : 0u, more ? key_i[n - 1] : kEnd);
+    atomicAdd(samples, count);
+    if (more)
+        return;
+#endif
+    imageStore(u_output, pixel, acc);
+#if !PAGED
+    atomicAdd(samples, count);
+#endif
+    if (lost > 0u)
+        atomicAdd(dropped, lost);
+}

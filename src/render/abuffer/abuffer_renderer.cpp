@@ -1,0 +1,397 @@
+// The A-buffer renderer (see abuffer_renderer.hpp).
+#include "render/abuffer/abuffer_renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <glm/gtc/type_ptr.hpp>
+#include <limits>
+#include <string>
+
+#include <volfuse/error.hpp>
+
+#include "fusion/scene_cells.hpp"
+#include "gl/context.hpp"
+#include "gl/objects.hpp"
+#include "gl/program.hpp"
+#include "gl/timer.hpp"
+#include "render/common/frame_target.hpp"
+#include "render/common/gpu_volume.hpp"
+
+namespace volfuse::render {
+namespace {
+
+constexpr GLuint kFragmentBytes = 16;
+// llvmpipe ends a shader invocation after 65535 loop iterations in all, silently. One page
+// of the paged resolve walks the pixel's list (L iterations) and shifts up to ARRAY_SIZE
+// entries per insertion, so the page size is chosen with L * (size + 1) below this.
+constexpr std::uint64_t kLlvmpipeLoopBudget = 60000;
+constexpr int kFirstVolumeUnit = 3; // resolve.comp: unit 0 the TFs, 3.. the volumes
+
+struct DrawRange {
+    GLint first = 0;
+    GLsizei count = 0;
+};
+
+std::string define(const char* name, long long value) {
+    return std::string(name) + " " + std::to_string(value);
+}
+
+class ABufferRenderer final : public Renderer {
+public:
+    std::string_view name() const override { return "abuffer"; }
+    void set_scene(const Scene& scene) override;
+    Frame render(const Camera& camera) override;
+
+private:
+    // Fills the lists; returns the fragment count (may exceed the capacity).
+    std::uint64_t fill(const Camera& camera, const glm::mat4& view_proj);
+    void resize_pool(std::uint64_t fragments);
+    void resolve(const Camera& camera);
+
+    // First member: the context must exist before any GL object below is made.
+    gl::GlContext& context_ = gl::GlContext::instance();
+    const Scene* scene_ = nullptr;
+    std::vector<GpuVolume> volumes_;
+    gl::Texture tf_;
+    gl::Buffer vbo_;
+    gl::VertexArray vao_;
+    std::vector<DrawRange> mesh_draws_, volume_draws_;
+    gl::Texture heads_, depth_;
+    FrameTarget output_;
+    gl::Framebuffer fill_fbo_; // no attachments: the fill writes buffers and images only
+    gl::Buffer pool_, counter_, pixel_lists_, groups_, stats_, page_states_;
+    std::uint64_t capacity_ = 0;
+    GLint max_block_bytes_ = 0;
+    int width_ = 0, height_ = 0;
+    gl::ProgramCache programs_;
+    gl::GpuTimer timer_;
+    Box3 bounds_;
+};
+
+void ABufferRenderer::set_scene(const Scene& scene) {
+    if (scene.volumes.empty() && scene.meshes.empty())
+        throw InputError(scene.source, "the scene has no volumes and no meshes");
+    if (int(scene.volumes.size()) > kMaxABufferVolumes)
+        throw InputError(scene.source, "the abuffer renderer takes at most " +
+                                           std::to_string(kMaxABufferVolumes) +
+                                           " volumes, the scene has " +
+                                           std::to_string(scene.volumes.size()));
+    const ABufferSettings& ab = scene.render.abuffer;
+    if (ab.arrays.empty() || !std::is_sorted(ab.arrays.begin(), ab.arrays.end()) ||
+        ab.arrays.front() < 1 || ab.arrays.back() > kMaxABufferArray)
+        throw InputError(scene.source, "render.abuffer.arrays: expected increasing sizes in 1.." +
+                                           std::to_string(kMaxABufferArray));
+    scene_ = &scene;
+    width_ = scene.width;
+    height_ = scene.height;
+    volumes_.clear();
+    for (const SceneVolume& sv : scene.volumes)
+        volumes_.push_back(upload_volume(*sv.volume));
+    if (!scene.volumes.empty())
+        tf_ = upload_transfer_functions(scene.volumes);
+
+    // Every triangle in world space: the meshes, then each volume's box cut by its clip
+    // planes (faces counter-clockwise from outside, so front faces are entries).
+    std::vector<glm::vec3> vertices;
+    bounds_ = Box3{glm::dvec3(std::numeric_limits<double>::infinity()),
+                   glm::dvec3(-std::numeric_limits<double>::infinity())};
+    auto add = [&](const glm::dvec3& p) {
+        vertices.emplace_back(p);
+        bounds_.lo = glm::min(bounds_.lo, p);
+        bounds_.hi = glm::max(bounds_.hi, p);
+    };
+    mesh_draws_.clear();
+    volume_draws_.clear();
+    for (const SceneMesh& m : scene.meshes) {
+        DrawRange d{GLint(vertices.size()), 0};
+        for (const glm::uvec3& t : m.mesh->triangles)
+            for (int c = 0; c < 3; ++c)
+                add(m.world_position(t[c]));
+        d.count = GLsizei(vertices.size()) - d.first;
+        mesh_draws_.push_back(d);
+    }
+    for (const SceneVolume& sv : scene.volumes) {
+        DrawRange d{GLint(vertices.size()), 0};
+        const fusion::ConvexPolyhedron shape = fusion::volume_shape(sv);
+        for (const fusion::Face& f : shape.faces())
+            for (std::size_t i = 1; i + 1 < f.vertices.size(); ++i)
+                for (std::size_t v : {std::size_t(0), i, i + 1})
+                    add(f.vertices[v]);
+        d.count = GLsizei(vertices.size()) - d.first;
+        volume_draws_.push_back(d);
+    }
+    if (vertices.empty())
+        vertices.emplace_back(0.0f);
+    vbo_ = gl::create_buffer();
+    glNamedBufferStorage(vbo_.id(), GLsizeiptr(vertices.size() * sizeof(glm::vec3)),
+                         vertices.data(), 0);
+    vao_ = gl::create_vertex_array();
+    glVertexArrayVertexBuffer(vao_.id(), 0, vbo_.id(), 0, sizeof(glm::vec3));
+    glEnableVertexArrayAttrib(vao_.id(), 0);
+    glVertexArrayAttribFormat(vao_.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao_.id(), 0, 0);
+
+    auto image = [&] {
+        gl::Texture t = gl::create_texture(GL_TEXTURE_2D);
+        glTextureStorage2D(t.id(), 1, GL_R32UI, width_, height_);
+        return t;
+    };
+    heads_ = image();
+    depth_ = image();
+    output_ = FrameTarget(width_, height_, GL_RGBA32F, "abuffer");
+    fill_fbo_ = gl::create_framebuffer();
+    glNamedFramebufferParameteri(fill_fbo_.id(), GL_FRAMEBUFFER_DEFAULT_WIDTH, width_);
+    glNamedFramebufferParameteri(fill_fbo_.id(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, height_);
+    counter_ = gl::create_buffer();
+    glNamedBufferStorage(counter_.id(), 2 * sizeof(GLuint), nullptr,
+                         GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+    stats_ = gl::create_buffer();
+    glNamedBufferStorage(stats_.id(), 2 * sizeof(GLuint), nullptr,
+                         GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+    const std::size_t groups = ab.arrays.size();
+    pixel_lists_ = gl::create_buffer();
+    glNamedBufferStorage(pixel_lists_.id(),
+                         GLsizeiptr(groups * std::size_t(width_) * std::size_t(height_) * 4),
+                         nullptr, 0);
+    groups_ = gl::create_buffer();
+    glNamedBufferStorage(groups_.id(), GLsizeiptr(16 + 16 * groups + 16 * groups), nullptr,
+                         GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+    page_states_ = gl::create_buffer(); // resolve.comp's PageState: 32 bytes per pixel
+    glNamedBufferStorage(page_states_.id(), GLsizeiptr(32 * std::size_t(width_) * height_), nullptr,
+                         0);
+    glGetIntegerv(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &max_block_bytes_);
+    capacity_ = 0;
+    resize_pool(ab.initial_pool ? ab.initial_pool : 4 * std::uint64_t(width_) * height_);
+}
+
+void ABufferRenderer::resize_pool(std::uint64_t fragments) {
+    const std::uint64_t limit = std::uint64_t(max_block_bytes_) / kFragmentBytes;
+    if (fragments > limit)
+        throw GlError("abuffer: the frame needs " + std::to_string(fragments) +
+                      " fragments, the driver's storage blocks hold at most " +
+                      std::to_string(limit) + " (" + std::to_string(max_block_bytes_ >> 20) +
+                      " MiB); use a smaller image or fewer layers");
+    capacity_ = std::max<std::uint64_t>(fragments, 1);
+    pool_ = gl::create_buffer();
+    glNamedBufferStorage(pool_.id(), GLsizeiptr(capacity_ * kFragmentBytes), nullptr, 0);
+}
+
+std::uint64_t ABufferRenderer::fill(const Camera& camera, const glm::mat4& view_proj) {
+    const Scene& scene = *scene_;
+    const bool perspective = camera.projection == Projection::Perspective;
+    const GLuint end = 0xffffffffu, zero = 0;
+    glClearTexImage(heads_.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &end);
+    glClearTexImage(depth_.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+    const GLuint counter[2] = {0, GLuint(capacity_)};
+    glNamedBufferSubData(counter_.id(), 0, sizeof(counter), counter);
+    glBindFramebuffer(GL_FRAMEBUFFER, fill_fbo_.id());
+    glViewport(0, 0, width_, height_);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glBindImageTexture(0, heads_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+    glBindImageTexture(1, depth_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, pool_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, counter_.id());
+    glBindVertexArray(vao_.id());
+    const std::string persp = define("PERSPECTIVE", perspective ? 1 : 0);
+    for (int faces = 0; faces < 2; ++faces) {
+        const GLuint program = programs_.get(
+            {"abuffer/fill.vert", "abuffer/fill.frag", {persp, define("VOLUME_FACES", faces)}});
+        programs_.use(program);
+        auto loc = [&](const char* n) { return glGetUniformLocation(program, n); };
+        glUniformMatrix4fv(loc("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
+        glUniform3fv(loc("u_eye"), 1, glm::value_ptr(glm::vec3(camera.eye)));
+        glUniform3fv(loc("u_forward"), 1, glm::value_ptr(glm::vec3(camera_basis(camera).forward)));
+        if (faces == 0) {
+            for (std::size_t m = 0; m < mesh_draws_.size(); ++m) {
+                const SceneMesh& mesh = scene.meshes[m];
+                glUniform4f(loc("u_material"), float(mesh.color.r), float(mesh.color.g),
+                            float(mesh.color.b), float(mesh.opacity));
+                glUniform4f(loc("u_shading"), float(mesh.shading.ambient),
+                            float(mesh.shading.diffuse), float(mesh.shading.specular),
+                            float(mesh.shading.shininess));
+                glUniform1i(loc("u_shaded"), mesh.shading.enabled ? 1 : 0);
+                glDrawArrays(GL_TRIANGLES, mesh_draws_[m].first, mesh_draws_[m].count);
+            }
+        } else {
+            for (std::size_t v = 0; v < volume_draws_.size(); ++v) {
+                glUniform1i(loc("u_volume"), GLint(v));
+                glDrawArrays(GL_TRIANGLES, volume_draws_[v].first, volume_draws_[v].count);
+            }
+        }
+    }
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                    GL_BUFFER_UPDATE_BARRIER_BIT);
+    GLuint produced = 0;
+    glGetNamedBufferSubData(counter_.id(), 0, sizeof(produced), &produced);
+    return produced;
+}
+
+void ABufferRenderer::resolve(const Camera& camera) {
+    const Scene& scene = *scene_;
+    const ABufferSettings& ab = scene.render.abuffer;
+    const int groups = int(ab.arrays.size());
+    const bool perspective = camera.projection == Projection::Perspective;
+    const GLuint stride = GLuint(width_) * GLuint(height_);
+
+    // ppAO grouping: pixel lists per group and their dispatch arguments, on the GPU.
+    std::string sizes;
+    for (int g = 0; g < groups; ++g)
+        sizes += (g ? ", " : "") + std::to_string(ab.arrays[std::size_t(g)]) + "u";
+    const std::vector<std::string> group_defines = {define("NUM_GROUPS", groups),
+                                                    "GROUP_SIZES " + sizes};
+    std::vector<GLuint> zeros(4 + std::size_t(groups) * 8, 0);
+    glNamedBufferSubData(groups_.id(), 0, GLsizeiptr(zeros.size() * 4), zeros.data());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, pixel_lists_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, groups_.id());
+    glBindImageTexture(1, depth_.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32UI);
+    for (int pass = 0; pass < 2; ++pass) {
+        std::vector<std::string> d = group_defines;
+        d.push_back(define("WRITE_ARGS", pass));
+        const GLuint program = programs_.get({"", "abuffer/classify.comp", d});
+        programs_.use(program);
+        glUniform1ui(glGetUniformLocation(program, "u_stride"), stride);
+        if (pass == 0)
+            glDispatchCompute(GLuint(width_ + 7) / 8, GLuint(height_ + 7) / 8, 1);
+        else
+            glDispatchCompute(1, 1, 1);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+    }
+
+    // Each group with its own array size; the last pages when paging is on.
+    const float clear[4] = {0, 0, 0, 0};
+    glClearTexImage(output_.texture(), 0, GL_RGBA, GL_FLOAT, clear);
+    glBindImageTexture(0, heads_.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32UI);
+    glBindImageTexture(2, output_.texture(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, stats_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, page_states_.id());
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, groups_.id());
+    GLuint max_depth = 0; // how many pages the paged group needs
+    glGetNamedBufferSubData(groups_.id(), 0, sizeof(max_depth), &max_depth);
+    if (!volumes_.empty())
+        glBindTextureUnit(0, tf_.id());
+    for (std::size_t i = 0; i < volumes_.size(); ++i)
+        glBindTextureUnit(GLuint(kFirstVolumeUnit + int(i)), volumes_[i].texture.id());
+    unsigned shaded = 0;
+    for (std::size_t i = 0; i < scene.volumes.size(); ++i)
+        if (scene.volumes[i].shading.enabled)
+            shaded |= 1u << i;
+    const ClipUniforms clips = clip_uniforms(scene.volumes);
+    const CameraBasis basis = camera_basis(camera);
+    const double aspect = double(width_) / double(height_);
+    const double half =
+        perspective ? std::tan(glm::radians(camera.fov_y_deg) * 0.5) : camera.height * 0.5;
+    const GLintptr args_offset = GLintptr((4 + 4 * groups + 15) / 16 * 16);
+    const bool loop_limit = context_.renderer().find("llvmpipe") != std::string::npos;
+    for (int g = 0; g < groups; ++g) {
+        const bool paged = ab.paging && g == groups - 1;
+        int size = ab.arrays[std::size_t(g)];
+        if (paged && loop_limit) {
+            while (size > 1 &&
+                   std::uint64_t(max_depth) * std::uint64_t(size + 1) > kLlvmpipeLoopBudget)
+                size /= 2;
+            if (std::uint64_t(max_depth) * std::uint64_t(size + 1) > kLlvmpipeLoopBudget)
+                throw GlError("abuffer: a pixel has " + std::to_string(max_depth) +
+                              " fragments, more than llvmpipe's loop limit lets one resolve "
+                              "page walk");
+        }
+        const GLuint program = programs_.get(
+            {"",
+             "abuffer/resolve.comp",
+             {"COMPUTE_STAGE 1", define("ARRAY_SIZE", size), define("PAGED", paged ? 1 : 0),
+              define("NUM_VOLUMES", long(scene.volumes.size())),
+              define("NUM_CLIPS", long(clips.planes.size())),
+              "SHADED_MASK " + std::to_string(shaded) + "u",
+              define("PERSPECTIVE", perspective ? 1 : 0),
+              define("EARLY_TERMINATION", scene.render.early_termination ? 1 : 0),
+              define("TF_SIZE", TransferFunction::kTableSize)}});
+        programs_.use(program);
+        auto loc = [&](const char* n) { return glGetUniformLocation(program, n); };
+        glUniform1ui(loc("u_group"), GLuint(g));
+        glUniform1ui(loc("u_stride"), stride);
+        glUniform1f(loc("u_step"), float(scene.render.step));
+        glUniform2f(loc("u_image_size"), float(width_), float(height_));
+        glUniform3fv(loc("u_eye"), 1, glm::value_ptr(glm::vec3(camera.eye)));
+        glUniform3fv(loc("u_right"), 1, glm::value_ptr(glm::vec3(basis.right * half * aspect)));
+        glUniform3fv(loc("u_up"), 1, glm::value_ptr(glm::vec3(basis.up * half)));
+        glUniform3fv(loc("u_forward"), 1, glm::value_ptr(glm::vec3(basis.forward)));
+        for (std::size_t i = 0; i < volumes_.size(); ++i)
+            set_volume_uniforms(program, int(i), scene.volumes[i], volumes_[i],
+                                kFirstVolumeUnit + int(i));
+        set_clip_uniforms(program, clips);
+        // A page of exactly `size` fragments cannot tell it was the last: a pixel of
+        // k * size fragments finishes on page k + 1, which finds nothing more.
+        const GLuint pages = paged ? max_depth / GLuint(size) + 1 : 1;
+        for (GLuint page = 0; page < pages; ++page) {
+            glUniform1ui(loc("u_page"), page);
+            glDispatchComputeIndirect(args_offset + 16 * g);
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        }
+    }
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
+                    GL_SHADER_STORAGE_BARRIER_BIT);
+}
+
+Frame ABufferRenderer::render(const Camera& camera) {
+    const auto start = std::chrono::steady_clock::now();
+    const Scene& scene = *scene_;
+    programs_.reset_counters();
+    const bool perspective = camera.projection == Projection::Perspective;
+    const double far_plane = 2.0 * glm::length(bounds_.hi - bounds_.lo) +
+                             2.0 * glm::length(0.5 * (bounds_.hi + bounds_.lo) - camera.eye);
+    const double near_plane = perspective ? far_plane * 1e-6 : 0.0;
+    const glm::mat4 view_proj(projection_matrix(camera, width_, height_, near_plane, far_plane) *
+                              view_matrix(camera));
+    const GLuint zero[2] = {0, 0};
+    glNamedBufferSubData(stats_.id(), 0, sizeof(zero), zero);
+
+    timer_.begin();
+    Frame frame;
+    std::uint64_t produced = fill(camera, view_proj);
+    frame.stats.fills = 1;
+    if (produced > capacity_) { // overflow: nothing is dropped, the frame is filled again
+        resize_pool(produced + produced / 8);
+        produced = fill(camera, view_proj);
+        ++frame.stats.fills;
+        if (produced > capacity_)
+            throw GlError("abuffer: the second fill produced more fragments than the first");
+    }
+    resolve(camera);
+    timer_.end();
+
+    frame.image = output_.read_image(scene.background);
+    std::vector<std::uint32_t> depth(std::size_t(width_) * std::size_t(height_));
+    glGetTextureImage(depth_.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                      GLsizei(depth.size() * sizeof(std::uint32_t)), depth.data());
+    frame.depth_complexity.resize(depth.size());
+    for (int y = 0; y < height_; ++y) // GL's row 0 is the bottom; the frame's is the top
+        std::copy_n(depth.begin() + std::ptrdiff_t(y) * width_, width_,
+                    frame.depth_complexity.begin() + std::ptrdiff_t(height_ - 1 - y) * width_);
+    GLuint counters[2] = {0, 0};
+    glGetNamedBufferSubData(stats_.id(), 0, sizeof(counters), counters);
+    frame.stats.samples = counters[0];
+    frame.stats.dropped = counters[1];
+    frame.stats.fragments = produced;
+    frame.stats.max_depth = depth.empty() ? 0 : *std::max_element(depth.begin(), depth.end());
+    frame.stats.rays = std::uint64_t(
+        std::count_if(depth.begin(), depth.end(), [](std::uint32_t d) { return d > 0; }));
+    frame.stats.gpu_ms = timer_.elapsed_ms();
+    frame.stats.programs_compiled = programs_.compiled();
+    frame.stats.program_switches = programs_.switches();
+    frame.stats.wall_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (GLenum err = glGetError(); err != GL_NO_ERROR)
+        throw GlError("abuffer: OpenGL error " + std::to_string(err) + " during the frame");
+    return frame;
+}
+
+} // namespace
+
+std::unique_ptr<Renderer> make_abuffer_renderer() {
+    return std::make_unique<ABufferRenderer>();
+}
+
+} // namespace volfuse::render

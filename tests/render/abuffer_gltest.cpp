@@ -1,0 +1,181 @@
+// The A-buffer renderer (seed 003) against the CPU reference: translucent meshes crossing
+// volumes, the forced pool overflow, coplanar ties, a 500-layer scene, and the fixed
+// arrays that lose layers against ppAO + ppDP, which does not.
+//
+// Tolerances: the volume march is the cell raycaster's (midpoint samples on the global
+// grid, single precision, 8-bit trilinear weights): PSNR >= 40 dB and at most 2% of
+// pixels off by more than 4/255, as in raycast_gltest.cpp. Geometry colours travel as
+// half floats (relative error 2^-11 per layer), which stays far inside that even over
+// hundreds of layers.
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <volfuse/renderer.hpp>
+
+#include "geometry/shapes.hpp"
+#include "scenes.hpp"
+#include "testing.hpp"
+
+namespace volfuse::testing {
+namespace {
+
+constexpr ImageTolerance kReference{40.0, 0.02, 4.0 / 255.0};
+
+Frame render(const std::string& renderer, const Scene& scene) {
+    auto r = make_renderer(renderer);
+    r->set_scene(scene);
+    return r->render(scene.camera);
+}
+
+SceneMesh mesh(TriangleMesh m, const glm::dmat4& transform, glm::dvec3 colour, double opacity) {
+    SceneMesh sm;
+    sm.name = "mesh";
+    sm.mesh = std::make_shared<const TriangleMesh>(std::move(m));
+    sm.transform = transform;
+    sm.color = colour;
+    sm.opacity = opacity;
+    return sm;
+}
+
+// `count` concentric spheres: 2 * count layers along rays through the centre.
+std::vector<SceneMesh> nested_spheres(int count, double outer, double opacity) {
+    std::vector<SceneMesh> meshes;
+    for (int i = 0; i < count; ++i) {
+        const double r = outer * double(count - i) / double(count);
+        const glm::dvec3 colour(0.3 + 0.7 * double(i % 3 == 0), 0.3 + 0.7 * double(i % 3 == 1),
+                                0.3 + 0.7 * double(i % 3 == 2));
+        meshes.push_back(mesh(geometry::make_sphere(r, 2), glm::dmat4(1.0), colour, opacity));
+    }
+    return meshes;
+}
+
+Scene small(Scene scene, int size) {
+    scene.width = scene.height = size;
+    return scene;
+}
+
+TEST(ABuffer, MeshCrossingTwoVolumes) {
+    auto a = blob_volume({48, 48, 48}, {1.0, 1.0, 1.0}, 3);
+    auto b = blob_volume({20, 28, 16}, {2.5, 1.5, 2.0}, 4);
+    Scene scene = test_scene({centred_volume(a, {0, 0, 1}, 10.0, {1.0, 0.5, 0.2}, 0.2),
+                              centred_volume(b, {1, 1, 0}, 50.0, {0.2, 0.6, 1.0}, 0.5)});
+    scene.volumes[1].clip_planes.push_back({{0, 0, 5}, glm::normalize(glm::dvec3(0.2, 0, -1))});
+    // A translucent torus-like shape is not at hand; two boxes and a cylinder cross both.
+    scene.meshes.push_back(mesh(geometry::make_cylinder(5.0, 90.0, 16),
+                                glm::rotate(glm::dmat4(1.0), 1.2, glm::dvec3(1, 0.3, 0)),
+                                {0.9, 0.3, 0.2}, 0.4));
+    scene.meshes.push_back(mesh(geometry::make_box({30, 6, 30}),
+                                glm::rotate(glm::dmat4(1.0), 0.4, glm::dvec3(0, 1, 1)),
+                                {0.2, 0.9, 0.4}, 0.3));
+    const Frame actual = render("abuffer", scene);
+    EXPECT_EQ(actual.stats.fills, 1u);
+    EXPECT_GE(actual.stats.max_depth, 8u);
+    EXPECT_TRUE(images_match("abuffer-mesh-two-volumes", actual.image,
+                             render("reference", scene).image, kReference));
+}
+
+TEST(ABuffer, ForcedOverflowRefillsAndMatches) {
+    auto v = blob_volume({40, 40, 40}, {1.0, 1.0, 1.0}, 5);
+    Scene scene = small(test_scene({centred_volume(v, {0, 1, 0}, 20.0, {0.9, 0.8, 0.5}, 0.4)}), 96);
+    for (const SceneMesh& m : nested_spheres(4, 30.0, 0.2))
+        scene.meshes.push_back(m);
+    const Frame roomy = render("abuffer", scene);
+    EXPECT_EQ(roomy.stats.fills, 1u);
+    scene.render.abuffer.initial_pool = 16; // far too small: the fill must notice and redo
+    const Frame refilled = render("abuffer", scene);
+    EXPECT_EQ(refilled.stats.fills, 2u);
+    EXPECT_EQ(refilled.stats.fragments, roomy.stats.fragments);
+    EXPECT_TRUE(
+        images_match("abuffer-overflow", refilled.image, roomy.image, {80.0, 0.0, 1.0 / 255.0}));
+    EXPECT_TRUE(images_match("abuffer-overflow-reference", refilled.image,
+                             render("reference", scene).image, kReference));
+}
+
+TEST(ABuffer, HundredsOfCoplanarFragments) {
+    // 300 identical squares in one plane: every pixel inside has 300 fragments at exactly
+    // the same depth. Resolved in pages of 8 (ppDP alone), a lost or doubled tie changes
+    // the opacity 1 - 0.99^300 visibly; all have the same colour, so the order of ties
+    // does not matter and the reference must be matched.
+    Scene scene = small(test_scene({}), 64);
+    scene.background = {0, 0, 0, 1};
+    for (int i = 0; i < 300; ++i)
+        scene.meshes.push_back(
+            mesh(geometry::make_box({40, 40, 1e-3}), glm::dmat4(1.0), {0.8, 0.6, 0.2}, 0.01));
+    scene.render.abuffer.arrays = {8};
+    scene.render.abuffer.paging = true;
+    const Frame paged = render("abuffer", scene);
+    EXPECT_GE(paged.stats.max_depth, 600u); // both faces of every thin box
+    EXPECT_EQ(paged.stats.dropped, 0u);
+    EXPECT_TRUE(images_match("abuffer-coplanar", paged.image, render("reference", scene).image,
+                             kReference));
+}
+
+TEST(ABuffer, FiveHundredLayers) {
+    Scene scene = small(test_scene({}), 64);
+    for (const SceneMesh& m : nested_spheres(270, 40.0, 0.02))
+        scene.meshes.push_back(m);
+    const Frame frame = render("abuffer", scene); // default ppAO 8..64 + ppDP
+    EXPECT_GE(frame.stats.max_depth, 500u);
+    EXPECT_EQ(frame.stats.dropped, 0u);
+    EXPECT_TRUE(images_match("abuffer-500-layers", frame.image, render("reference", scene).image,
+                             kReference));
+}
+
+TEST(ABuffer, FixedArraysLoseLayersAdaptiveDoesNot) {
+    // The paper's Neuro case in miniature: >= 160 layers at the centre inside a volume.
+    auto v = blob_volume({40, 40, 40}, {1.2, 1.2, 1.2}, 9);
+    Scene scene = small(test_scene({centred_volume(v, {0, 1, 0}, 0.0, {0.5, 0.7, 1.0}, 0.3)}), 64);
+    for (const SceneMesh& m : nested_spheres(120, 36.0, 0.03))
+        scene.meshes.push_back(m);
+    const Image expected = render("reference", scene).image;
+    for (int size : {32, 64, 128}) {
+        Scene fixed = scene;
+        fixed.render.abuffer.arrays = {size};
+        fixed.render.abuffer.paging = false;
+        const Frame f = render("abuffer", fixed);
+        EXPECT_GT(f.stats.dropped, 0u) << "fixed " << size;
+        EXPECT_FALSE(
+            images_match("abuffer-fixed-" + std::to_string(size), f.image, expected, kReference))
+            << "a fixed array of " << size << " should lose layers here";
+    }
+    const Frame adaptive = render("abuffer", scene);
+    EXPECT_GE(adaptive.stats.max_depth, 160u);
+    EXPECT_EQ(adaptive.stats.dropped, 0u);
+    EXPECT_TRUE(images_match("abuffer-adaptive", adaptive.image, expected, kReference));
+}
+
+TEST(ABuffer, OrthographicAndEyeInsideAVolume) {
+    auto v = blob_volume({48, 48, 48}, {1.0, 1.0, 1.0}, 11);
+    Scene scene = small(test_scene({centred_volume(v, {0, 1, 0}, 10.0, {1.0, 0.8, 0.5}, 0.3)},
+                                   Projection::Orthographic),
+                        96);
+    scene.meshes.push_back(
+        mesh(geometry::make_sphere(10.0, 2), glm::dmat4(1.0), {0.3, 0.5, 1.0}, 0.5));
+    EXPECT_TRUE(images_match("abuffer-ortho", render("abuffer", scene).image,
+                             render("reference", scene).image, kReference));
+    scene.camera.projection = Projection::Perspective;
+    scene.camera.eye = {6.0, 9.0, 18.0}; // inside the volume, outside the sphere
+    EXPECT_TRUE(images_match("abuffer-eye-inside", render("abuffer", scene).image,
+                             render("reference", scene).image, kReference));
+}
+
+TEST(ABuffer, DepthComplexityCounts) {
+    // Two nested spheres: 4 fragments through the middle, 2 through the outer ring only.
+    Scene scene = small(test_scene({}), 64);
+    scene.camera.projection = Projection::Orthographic;
+    scene.camera.height = 100.0;
+    for (const SceneMesh& m : nested_spheres(2, 40.0, 0.5))
+        scene.meshes.push_back(m);
+    const Frame f = render("abuffer", scene);
+    ASSERT_EQ(f.depth_complexity.size(), 64u * 64u);
+    EXPECT_EQ(f.depth_complexity[32 * 64 + 32], 4u);
+    EXPECT_EQ(f.depth_complexity[0], 0u);
+    EXPECT_EQ(f.stats.max_depth, 4u);
+    std::uint64_t sum = 0;
+    for (std::uint32_t d : f.depth_complexity)
+        sum += d;
+    EXPECT_EQ(sum, f.stats.fragments);
+}
+
+} // namespace
+} // namespace volfuse::testing
