@@ -52,6 +52,8 @@ uniform float u_step;
 
 #if NUM_VOLUMES > 0
 layout(binding = 0) uniform sampler1DArray u_tf; // layer i: volume i's (rgb, sigma)
+layout(binding = 1) uniform sampler2DArray u_bounds; // layer i: volume i's (first, -last) occupied t
+uniform bool u_trim_start; // false when the eye is near the occupied region
 layout(binding = 3) uniform sampler3D u_volume[NUM_VOLUMES];
 uniform mat4 u_tex_from_world[NUM_VOLUMES];
 uniform vec2 u_value_map[NUM_VOLUMES];
@@ -68,6 +70,7 @@ const float kTfOffset = 0.5 / float(TF_SIZE);
 
 vec3 g_o[NUM_VOLUMES]; // the ray in each volume's texture space
 vec3 g_d[NUM_VOLUMES];
+vec2 g_occupied[NUM_VOLUMES]; // the stretch of the ray where volume i can contribute
 
 float classify_s(int i, vec3 p) {
     return clamp(textureLod(u_volume[i], p, 0.0).r * u_value_map[i].x + u_value_map[i].y, 0.0,
@@ -101,13 +104,25 @@ bool saturated(vec4 acc) {
     return EARLY_TERMINATION != 0 && acc.a >= 0.99;
 }
 
-// Integrates [a, b] through the volumes in `mask`.
+// Integrates [a, b] through the volumes in `mask`. Steps outside every active volume's
+// occupied stretch (which carry no extinction) are skipped, and so are the volumes whose
+// stretch misses [a, b]; the weights of the steps still come from [a, b].
 void march(float a, float b, uint mask, vec3 view_dir, inout vec4 acc, inout uint count) {
 #if NUM_VOLUMES > 0
     if (mask == 0u || !(b > a))
         return;
-    const int k0 = int(floor(a / u_step));
-    const int k1 = max(int(ceil(b / u_step)), k0);
+    float lo = 1e30, hi = -1e30;
+    for (int i = 0; i < NUM_VOLUMES; ++i)
+        if (((mask >> i) & 1u) != 0u) {
+            if (g_occupied[i].y < a || g_occupied[i].x > b)
+                mask &= ~(1u << i);
+            lo = min(lo, g_occupied[i].x);
+            hi = max(hi, g_occupied[i].y);
+        }
+    if (mask == 0u)
+        return;
+    const int k0 = int(floor(max(a, lo) / u_step));
+    const int k1 = max(int(ceil(min(b, hi) / u_step)), k0);
     for (int k = k0; k < k1 && !saturated(acc); ++k) {
         const float lo = float(k) * u_step;
         const float w = (min(lo + u_step, b) - max(lo, a)) / u_step;
@@ -150,6 +165,9 @@ void main() {
     for (int i = 0; i < NUM_VOLUMES; ++i) {
         g_o[i] = (u_tex_from_world[i] * vec4(origin, 1.0)).xyz;
         g_d[i] = (u_tex_from_world[i] * vec4(dir, 0.0)).xyz;
+        // Half a step of margin: a step whose centre lies just outside still samples.
+        const vec2 b = texelFetch(u_bounds, ivec3(pixel, i), 0).rg;
+        g_occupied[i] = vec2(u_trim_start ? b.r - 0.5 * u_step : -1e30, -b.g + 0.5 * u_step);
     }
     mask = origin_mask(origin);
 #endif

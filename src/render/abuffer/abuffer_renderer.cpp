@@ -17,6 +17,7 @@
 #include "gl/timer.hpp"
 #include "render/common/frame_target.hpp"
 #include "render/common/gpu_volume.hpp"
+#include "render/common/ray_bounds.hpp"
 
 namespace volfuse::render {
 namespace {
@@ -59,6 +60,7 @@ private:
     std::vector<DrawRange> mesh_draws_, volume_draws_;
     gl::Texture heads_, depth_;
     FrameTarget output_;
+    RayBounds ray_bounds_; // per-volume occupied stretches of each pixel's ray
     gl::Framebuffer fill_fbo_; // no attachments: the fill writes buffers and images only
     gl::Buffer pool_, counter_, pixel_lists_, groups_, stats_, page_states_;
     std::uint64_t capacity_ = 0;
@@ -88,8 +90,10 @@ void ABufferRenderer::set_scene(const Scene& scene) {
     volumes_.clear();
     for (const SceneVolume& sv : scene.volumes)
         volumes_.push_back(upload_volume(*sv.volume));
-    if (!scene.volumes.empty())
+    if (!scene.volumes.empty()) {
         tf_ = upload_transfer_functions(scene.volumes);
+        ray_bounds_ = RayBounds(scene, "abuffer");
+    }
 
     // Every triangle in world space: the meshes, then each volume's box cut by its clip
     // planes (faces counter-clockwise from outside, so front faces are entries).
@@ -270,8 +274,11 @@ void ABufferRenderer::resolve(const Camera& camera) {
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, groups_.id());
     GLuint max_depth = 0; // how many pages the paged group needs
     glGetNamedBufferSubData(groups_.id(), 0, sizeof(max_depth), &max_depth);
-    if (!volumes_.empty())
+    const bool trim_start = !volumes_.empty() && ray_bounds_.trim_start(camera);
+    if (!volumes_.empty()) {
         glBindTextureUnit(0, tf_.id());
+        glBindTextureUnit(1, ray_bounds_.texture());
+    }
     for (std::size_t i = 0; i < volumes_.size(); ++i)
         glBindTextureUnit(GLuint(kFirstVolumeUnit + int(i)), volumes_[i].texture.id());
     unsigned shaded = 0;
@@ -312,6 +319,7 @@ void ABufferRenderer::resolve(const Camera& camera) {
         glUniform1ui(loc("u_group"), GLuint(g));
         glUniform1ui(loc("u_stride"), stride);
         glUniform1f(loc("u_step"), float(scene.render.step));
+        glUniform1i(loc("u_trim_start"), trim_start ? 1 : 0);
         glUniform2f(loc("u_image_size"), float(width_), float(height_));
         glUniform3fv(loc("u_eye"), 1, glm::value_ptr(glm::vec3(camera.eye)));
         glUniform3fv(loc("u_right"), 1, glm::value_ptr(glm::vec3(basis.right * half * aspect)));
@@ -348,6 +356,10 @@ Frame ABufferRenderer::render(const Camera& camera) {
     glNamedBufferSubData(stats_.id(), 0, sizeof(zero), zero);
 
     timer_.begin();
+    if (!volumes_.empty()) {
+        glViewport(0, 0, width_, height_);
+        ray_bounds_.draw(camera, programs_);
+    }
     Frame frame;
     std::uint64_t produced = fill(camera, view_proj);
     frame.stats.fills = 1;
