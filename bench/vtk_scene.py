@@ -1,6 +1,7 @@
 """A volfuse scene (docs/scene-format.md) reproduced in VTK 9.1: the shared half
-of the VTK peers bench/vtk_raycast.py (one volume, vtkGPUVolumeRayCastMapper)
-and bench/vtk_multivolume.py (N volumes, vtkMultiVolume).
+of the VTK peers bench/vtk_raycast.py (one volume, vtkGPUVolumeRayCastMapper),
+bench/vtk_multivolume.py (N volumes, vtkMultiVolume) and bench/vtk_peel.py (a
+volume and translucent meshes, dual depth peeling).
 
 What it reproduces, volume by volume:
 - placement: world_from_index = scene transform x the NIfTI sform if
@@ -13,6 +14,10 @@ What it reproduces, volume by volume:
   function's points at raw values v = lo + s (hi - lo), alpha as the opacity of
   a slab `opacity_unit` thick (ScalarOpacityUnitDistance), trilinear
   interpolation, optional shading.
+- meshes: volfuse's triangles (an OFF file, polygons as fans; a sphere shape
+  as volfuse's icosphere, vertex for vertex), placed by T * R * S, colour and
+  opacity, flat two-sided Blinn-Phong with the light at the eye (volfuse's
+  formula spliced into VTK's shader: VTK's own lighting differs, mesh_actor).
 - the camera, the render window, the orbit frames and their timing: frame i of
   N is the scene camera orbited by i * 360 / N degrees about its up axis
   through the target (Azimuth), as `volfuse bench` does; a frame's time is the
@@ -329,6 +334,200 @@ def volume_property(scene_path, vol, key, image, slope, intercept):
     else:
         prop.ShadeOff()
     return prop, (lo, hi)
+
+
+# ----------------------------------------------------------------------------
+# Meshes: the same triangles as volfuse, placed and shaded as volfuse does.
+
+
+def read_off(scene_path, key, path):
+    """An OFF file's vertices and faces; polygons become fans (v0, vi, vi+1).
+
+    Returns (points as [x, y, z] lists, triangles as index triples). Line
+    based: "OFF" (counts may follow on the same line), the counts, one vertex
+    per line, one face per line ("n i1 .. in", anything after, such as a face
+    colour, ignored); "#" starts a comment.
+    """
+    with open(path) as f:
+        lines = [t for t in (line.split("#", 1)[0].split() for line in f) if t]
+    if not lines or lines[0][0] != "OFF":
+        fail(scene_path, key + ".file", f"{path}: expected an OFF file starting with 'OFF'")
+    if len(lines[0]) > 1:
+        lines = [lines[0][1:]] + lines[1:]
+    else:
+        lines = lines[1:]
+    try:
+        nv, nf = int(lines[0][0]), int(lines[0][1])
+        points = [[float(x) for x in lines[1 + i][:3]] for i in range(nv)]
+        triangles = []
+        for line in lines[1 + nv : 1 + nv + nf]:
+            n = int(line[0])
+            face = [int(x) for x in line[1 : 1 + n]]
+            if len(face) != n:
+                raise ValueError
+            triangles += [(face[0], face[i], face[i + 1]) for i in range(1, n - 1)]
+    except (IndexError, ValueError):
+        fail(scene_path, key + ".file", f"{path}: truncated or malformed OFF data")
+    if len(lines) < 1 + nv + nf or any(len(p) != 3 for p in points):
+        fail(scene_path, key + ".file", f"{path}: truncated OFF data (expected {nv} vertices, {nf} faces)")
+    if any(not 0 <= i < nv for t in triangles for i in t):
+        fail(scene_path, key + ".file", f"{path}: a face index is out of range")
+    return points, triangles
+
+
+def icosphere(radius, subdivisions):
+    """volfuse's make_sphere (src/geometry/shapes.cpp), vertex for vertex and face for face.
+
+    The unit icosahedron, each level splitting every triangle into four with
+    midpoints pushed back onto the unit sphere (shared by edge), then scaled.
+    """
+    g = (1.0 + math.sqrt(5.0)) / 2.0
+    raw = [(-1, g, 0), (1, g, 0), (-1, -g, 0), (1, -g, 0), (0, -1, g), (0, 1, g),
+           (0, -1, -g), (0, 1, -g), (g, 0, -1), (g, 0, 1), (-g, 0, -1), (-g, 0, 1)]
+
+    def normalize(p):
+        n = math.sqrt(sum(c * c for c in p))
+        return [c / n for c in p]
+
+    points = [normalize(p) for p in raw]
+    triangles = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11),
+                 (1, 5, 9), (5, 11, 4), (11, 10, 2), (10, 7, 6), (7, 1, 8),
+                 (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9),
+                 (4, 9, 5), (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
+    for _ in range(subdivisions):
+        midpoints = {}
+
+        def midpoint(a, b):
+            key = (min(a, b), max(a, b))
+            if key not in midpoints:
+                midpoints[key] = len(points)
+                points.append(normalize([points[a][i] + points[b][i] for i in range(3)]))
+            return midpoints[key]
+
+        finer = []
+        for a, b, c in triangles:
+            ab, bc, ca = midpoint(a, b), midpoint(b, c), midpoint(c, a)
+            finer += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        triangles = finer
+    return [[c * radius for c in p] for p in points], triangles
+
+
+def polydata(points, triangles):
+    """vtkPolyData of triangles, model space, double-precision points, no normals.
+
+    Without normals VTK's flat shading takes each fragment's normal from the
+    screen derivatives of its view-space position: the face's geometric normal.
+    """
+    import numpy as np
+    from vtkmodules.util import numpy_support
+
+    pts = vtk.vtkPoints()
+    pts.SetData(numpy_support.numpy_to_vtk(np.asarray(points, dtype=np.float64), deep=True))
+    tri = np.asarray(triangles, dtype=np.int64)
+    cells = np.hstack([np.full((len(tri), 1), 3, dtype=np.int64), tri]).ravel()
+    array = vtk.vtkCellArray()
+    array.SetCells(len(tri), numpy_support.numpy_to_vtkIdTypeArray(cells, deep=True))
+    poly = vtk.vtkPolyData()
+    poly.SetPoints(pts)
+    poly.SetPolys(array)
+    return poly
+
+
+def load_mesh(scene_path, mesh, key):
+    """A scene mesh's model-space (points, triangles): an OFF `file` or a sphere `shape`."""
+    if ("file" in mesh) == ("shape" in mesh):
+        fail(scene_path, key, 'expected exactly one of "file" and "shape"')
+    if "shape" in mesh:
+        shape = mesh["shape"]
+        if shape.get("kind") != "sphere":
+            fail(scene_path, key + ".shape.kind", f'expected "sphere" (the only shape this peer builds), '
+                 f'got {shape.get("kind")!r}')
+        return icosphere(float(shape.get("radius", 1.0)), int(shape.get("subdivisions", 2)))
+    path = os.path.join(os.path.dirname(os.path.abspath(scene_path)), mesh["file"])
+    if not path.lower().endswith(".off"):
+        fail(scene_path, key + ".file", f"expected an .off file (the only format this peer reads), got {mesh['file']}")
+    if not os.path.exists(path):
+        fail(scene_path, key + ".file", f"no such file {path} (run scripts/fetch-data)")
+    return read_off(scene_path, key, path)
+
+
+# volfuse's mesh shading as a replacement of VTK's lighting code (GLSL, VTK 9.1's
+# polydata fragment shader): ambientColor, diffuseColor and specularColor are
+# VTK's uniforms already multiplied by the property's ambient, diffuse and
+# specular; normalVCVSOutput is the flat normal (screen derivatives) and
+# vertexVC the fragment's view-space position, the eye at the origin.
+EXACT_LIGHTING = """//VTK::Light::Impl
+  {
+    float nv = abs(dot(normalize(normalVCVSOutput), normalize(-vertexVC.xyz)));
+    vec3 lit = ambientColor + diffuseColor * nv + specularColor * pow(nv, specularPower);
+    gl_FragData[0] = vec4(clamp(lit, 0.0, 1.0), opacity);
+  }
+"""
+
+
+def mesh_actor(scene_path, mesh, key, lighting="exact"):
+    """A vtkActor for scene mesh `key`: placement T * R * S, colour, opacity, flat shading.
+
+    volfuse's mesh shading (include/volfuse/shading.hpp with the face normal n):
+    clamp(rgb (ambient + diffuse |n.v|) + specular |n.v|^shininess), v the unit
+    vector from the fragment to the eye. VTK 9.1's own lighting cannot give
+    that: its headlight is directional (v is the view axis at every pixel), a
+    positional light at the eye switches to Phong (reflect(l, n).v, the
+    highlight twice as narrow), and no path clamps before blending. lighting
+    "exact" (default) appends the formula above to VTK's lighting code through
+    the actor's vtkShaderProperty (same uniforms, same cost); "vtk" keeps VTK's
+    directional headlight (headlight()). Shading off: the bare colour.
+    Returns (actor, triangle count).
+    """
+    points, triangles = load_mesh(scene_path, mesh, key)
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputData(polydata(points, triangles))
+    mapper.ScalarVisibilityOff()
+    actor = vtk.vtkActor()
+    actor.SetMapper(mapper)
+    actor.SetUserMatrix(to_vtk_matrix(scene_transform(scene_path, key + ".transform", mesh.get("transform"))))
+    prop = actor.GetProperty()
+    color = mesh.get("color", [1.0, 1.0, 1.0])
+    if len(color) != 3:
+        fail(scene_path, key + ".color", f"expected 3 numbers, got {len(color)}")
+    prop.SetColor(*color)
+    prop.SetOpacity(float(mesh.get("opacity", 1.0)))
+    prop.SetInterpolationToFlat()
+    prop.BackfaceCullingOff()
+    prop.FrontfaceCullingOff()
+    shading = mesh.get("shading", {})
+    if shading.get("enabled", True):
+        prop.LightingOn()
+        prop.SetAmbient(shading.get("ambient", 0.3))
+        prop.SetDiffuse(shading.get("diffuse", 0.7))
+        prop.SetSpecular(shading.get("specular", 0.3))
+        prop.SetSpecularPower(shading.get("shininess", 32))
+        prop.SetSpecularColor(1.0, 1.0, 1.0)
+        if lighting == "exact":
+            actor.GetShaderProperty().AddFragmentShaderReplacement(
+                "//VTK::Light::Impl", True, EXACT_LIGHTING, False)
+    else:
+        prop.LightingOff()  # VTK then writes ambient + diffuse colour
+        prop.SetAmbient(1.0)
+        prop.SetDiffuse(0.0)
+        prop.SetSpecular(0.0)
+    return actor, len(triangles)
+
+
+def headlight(renderer):
+    """Replaces VTK's automatic light by one white headlight (directional, along the view axis).
+
+    Two-sided lighting on: VTK turns each flat normal toward the camera.
+    """
+    renderer.AutomaticLightCreationOff()
+    renderer.RemoveAllLights()
+    light = vtk.vtkLight()
+    light.SetLightTypeToHeadlight()
+    light.SetColor(1.0, 1.0, 1.0)
+    light.SetIntensity(1.0)
+    renderer.AddLight(light)
+    renderer.TwoSidedLightingOn()
+    return light
 
 
 # ----------------------------------------------------------------------------

@@ -54,6 +54,7 @@ int run_bench(const BenchOptions& o) {
     std::vector<double> gpu_ms, wall_ms;
     std::vector<std::uint64_t> samples;
     std::uint64_t total_samples = 0, total_rays = 0, programs = 0, switches = 0, cells = 0;
+    std::uint64_t fragments = 0, max_depth = 0;
     for (int i = 0; i < o.frames; ++i) {
         const Camera camera = orbit(scene.camera, o.orbit_deg * double(i) / double(o.frames));
         const Frame frame = renderer->render(camera);
@@ -67,6 +68,8 @@ int run_bench(const BenchOptions& o) {
         programs += frame.stats.programs_compiled;
         switches += frame.stats.program_switches;
         cells += frame.stats.cells;
+        fragments += frame.stats.fragments;
+        max_depth = std::max<std::uint64_t>(max_depth, frame.stats.max_depth);
     }
     const Summary gpu = summarize(gpu_ms), wall = summarize(wall_ms);
     const double mean_samples = double(total_samples) / double(o.frames);
@@ -96,6 +99,8 @@ int run_bench(const BenchOptions& o) {
                                {"rays_per_frame", double(total_rays) / double(o.frames)},
                                {"programs_compiled", programs},
                                {"cells_per_frame", double(cells) / double(o.frames)},
+                               {"fragments_per_frame", double(fragments) / double(o.frames)},
+                               {"max_depth_complexity", max_depth},
                                {"program_switches_per_frame", double(switches) / double(o.frames)},
                                {"load_ms", load_ms},
                                {"setup_ms", setup_ms},

@@ -43,6 +43,10 @@ int run_render(const RenderOptions& o) {
                                {"programs_compiled", st.programs_compiled},
                                {"program_switches", st.program_switches},
                                {"cells", st.cells},
+                               {"fragments", st.fragments},
+                               {"max_depth_complexity", st.max_depth},
+                               {"fills", st.fills},
+                               {"fragments_dropped", st.dropped},
                                {"load_ms", load_ms},
                                {"setup_ms", setup_ms},
                            });
@@ -54,6 +58,8 @@ int run_render(const RenderOptions& o) {
     std::cout << o.output << ": " << scene.width << "x" << scene.height << ", " << renderer->name()
               << ", " << st.wall_ms << " ms wall, " << st.gpu_ms << " ms GPU, " << st.samples
               << " samples";
+    if (st.fragments > 0)
+        std::cout << ", " << st.fragments << " fragments (deepest pixel " << st.max_depth << ")";
     if (st.cells > 0)
         std::cout << ", " << st.cells << " cells, " << st.programs_compiled
                   << " shader variants compiled, " << st.program_switches << " program switches";

@@ -35,6 +35,7 @@ Command add_info_command(CLI::App& app);
 Command add_diff_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_bsp_command(CLI::App& app);
+Command add_dch_command(CLI::App& app);
 
 // --- shared helpers (cli_common.cpp) ---
 

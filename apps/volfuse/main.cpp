@@ -13,8 +13,8 @@ int main(int argc, char** argv) {
     CLI::App app{"volfuse: fused rendering of many overlapping volumes on OpenGL 4.5", "volfuse"};
     app.require_subcommand(1);
     const std::vector<Command> commands = {add_render_command(app), add_info_command(app),
-                                           add_diff_command(app), add_bench_command(app),
-                                           add_bsp_command(app)};
+                                           add_diff_command(app),   add_bench_command(app),
+                                           add_bsp_command(app),    add_dch_command(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -42,9 +42,8 @@ constexpr double kMinBondLength = 0.4; // angstroms; closer pairs are not bonds
 
 } // namespace
 
-TriangleMesh make_spheres(const std::vector<glm::dvec3>& centres,
-                          const std::vector<double>& radii, int subdivisions,
-                          const std::vector<glm::vec3>& colors) {
+TriangleMesh make_spheres(const std::vector<glm::dvec3>& centres, const std::vector<double>& radii,
+                          int subdivisions, const std::vector<glm::vec3>& colors) {
     assert(radii.size() == centres.size() && "make_spheres(): one radius per centre");
     assert((colors.empty() || colors.size() == centres.size()) &&
            "make_spheres(): one colour per centre or none");
@@ -139,7 +138,9 @@ std::vector<std::pair<int, int>> covalent_bonds(const std::vector<glm::dvec3>& p
     return bonds;
 }
 
-double element_radius(std::string_view symbol) { return find_element(symbol).covalent_radius; }
+double element_radius(std::string_view symbol) {
+    return find_element(symbol).covalent_radius;
+}
 
 glm::vec3 element_color(std::string_view symbol) {
     const unsigned rgb = find_element(symbol).rgb;

@@ -17,9 +17,8 @@ namespace volfuse::geometry {
 // vertex and triangle count, in the order of `centres`. `radii` has one entry per
 // centre. `colors`, when not empty, has one entry per centre and fills mesh.colors.
 // Normals are filled in.
-TriangleMesh make_spheres(const std::vector<glm::dvec3>& centres,
-                          const std::vector<double>& radii, int subdivisions,
-                          const std::vector<glm::vec3>& colors = {});
+TriangleMesh make_spheres(const std::vector<glm::dvec3>& centres, const std::vector<double>& radii,
+                          int subdivisions, const std::vector<glm::vec3>& colors = {});
 
 // One closed cylinder (a two-point tube, tubes.hpp append_tube()) per segment from
 // `first` to `second`; segments of (near) zero length are left out. `colors`, when not

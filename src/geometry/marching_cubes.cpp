@@ -140,9 +140,9 @@ TriangleMesh marching_cubes(const Volume& volume, double iso, const glm::dmat4& 
             lo[axis] = std::max(p[axis] - 1, 0);
             hi[axis] = std::min(p[axis] + 1, dims[axis] - 1);
             if (hi[axis] > lo[axis])
-                g[axis] = (double(volume.at(hi.x, hi.y, hi.z)) -
-                           double(volume.at(lo.x, lo.y, lo.z))) /
-                          double(hi[axis] - lo[axis]);
+                g[axis] =
+                    (double(volume.at(hi.x, hi.y, hi.z)) - double(volume.at(lo.x, lo.y, lo.z))) /
+                    double(hi[axis] - lo[axis]);
         }
         return g;
     };
@@ -184,6 +184,8 @@ TriangleMesh marching_cubes(const Volume& volume, double iso, const glm::dmat4& 
         } else {
             position[axis] += 0.5; // on the volume's box
         }
+        assert(mesh.positions.size() < std::size_t(std::numeric_limits<int>::max()) &&
+               "marching_cubes(): more than 2^31 vertices");
         slot = int(mesh.positions.size());
         mesh.positions.push_back(position);
         outward.push_back(normal);
@@ -204,8 +206,8 @@ TriangleMesh marching_cubes(const Volume& volume, double iso, const glm::dmat4& 
                 }
                 if (mask == 0 || mask == 255)
                     continue;
-                for (int l = table.first[std::size_t(mask)];
-                     l < table.first[std::size_t(mask) + 1]; ++l) {
+                for (int l = table.first[std::size_t(mask)]; l < table.first[std::size_t(mask) + 1];
+                     ++l) {
                     const Loop& loop = table.loops[std::size_t(l)];
                     unsigned vertex[12];
                     for (int v = 0; v < loop.size; ++v) {

@@ -120,7 +120,9 @@ bool append_tube(TriangleMesh& mesh, const std::vector<glm::dvec3>& line, double
     mesh.positions.push_back(frames.back().point);
     mesh.normals.push_back(frames.back().tangent);
 
-    auto vertex = [&](unsigned ring, unsigned k) { return base + ring * ring_size + k % ring_size; };
+    auto vertex = [&](unsigned ring, unsigned k) {
+        return base + ring * ring_size + k % ring_size;
+    };
     for (unsigned i = 0; i + 1 < rings; ++i)
         for (unsigned k = 0; k < ring_size; ++k) {
             const unsigned a = vertex(i, k), b = vertex(i, k + 1), c = vertex(i + 1, k + 1),

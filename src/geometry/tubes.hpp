@@ -42,8 +42,7 @@ std::vector<LineFrame> transport_frames(const std::vector<glm::dvec3>& line);
 // mitring), so sharp bends pinch the tube, and a line turning back on itself gives a
 // tube that overlaps itself. Returns false and leaves `mesh` as it was when the line
 // has fewer than 2 distinct points. radius > 0, sides >= 3.
-bool append_tube(TriangleMesh& mesh, const std::vector<glm::dvec3>& line, double radius,
-                 int sides);
+bool append_tube(TriangleMesh& mesh, const std::vector<glm::dvec3>& line, double radius, int sides);
 
 // One closed tube per line (see append_tube()); lines with fewer than 2 distinct points
 // are left out. Positions are in the lines' own space and units.

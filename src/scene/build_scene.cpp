@@ -2,6 +2,7 @@
 // transfer functions and applies the defaults that depend on the data: the value window (the
 // data range) and the camera (framing the union of the volumes' world boxes), as
 // docs/scene-format.md states them.
+#include <algorithm>
 #include <limits>
 #include <map>
 #include <memory>
@@ -9,9 +10,14 @@
 
 #include <volfuse/error.hpp>
 #include <volfuse/io.hpp>
+#include <volfuse/lines.hpp>
 #include <volfuse/mesh.hpp>
+#include <volfuse/molecule.hpp>
 
+#include "geometry/atoms.hpp"
+#include "geometry/marching_cubes.hpp"
 #include "geometry/shapes.hpp"
+#include "geometry/tubes.hpp"
 #include "scene_desc.hpp"
 
 namespace volfuse::scene {
@@ -151,6 +157,125 @@ Camera make_camera(const CameraDesc& c, const Box3& box, const std::string& sour
     return camera;
 }
 
+void place(SceneMesh& m, const Appearance& look) {
+    m.transform = look.transform;
+    m.color = look.color;
+    m.opacity = look.opacity;
+    m.shading = look.shading;
+}
+
+fs::path resolve(const std::string& file, const fs::path& base_dir, const std::string& source,
+                 const std::string& key) {
+    const fs::path path = fs::path(file).is_absolute() ? fs::path(file) : base_dir / file;
+    std::error_code ec;
+    if (!fs::exists(path, ec))
+        throw InputError(source, key + ": no such file: " + path.string());
+    return path;
+}
+
+SceneMesh make_lines_mesh(const LinesDesc& d, const fs::path& base_dir, const std::string& source) {
+    LineSet set;
+    try {
+        set = load_lines(resolve(d.file, base_dir, source, d.path + ".file"));
+    } catch (const InputError& e) {
+        throw InputError(source, d.path + ".file: " + e.what());
+    }
+    if (d.max_lines > 0 && set.lines.size() > d.max_lines) {
+        const std::size_t every = (set.lines.size() + d.max_lines - 1) / d.max_lines;
+        std::vector<std::vector<glm::dvec3>> kept;
+        for (std::size_t i = 0; i < set.lines.size(); i += every)
+            kept.push_back(std::move(set.lines[i]));
+        set.lines = std::move(kept);
+    }
+    SceneMesh m;
+    m.name = d.name;
+    m.mesh =
+        std::make_shared<const TriangleMesh>(geometry::make_tubes(set.lines, d.radius, d.sides));
+    if (m.mesh->triangles.empty())
+        throw InputError(source, d.path + ": no streamline has two distinct points");
+    place(m, d.look);
+    return m;
+}
+
+// One mesh per element (CPK colours) unless the scene gives a colour; bonds (from the file
+// and by distance) as sticks coloured by the element of each half.
+std::vector<SceneMesh> make_molecule_meshes(const MoleculeDesc& d, const fs::path& base_dir,
+                                            const std::string& source) {
+    Molecule mol;
+    try {
+        mol = load_molecule(resolve(d.file, base_dir, source, d.path + ".file"));
+    } catch (const InputError& e) {
+        throw InputError(source, d.path + ".file: " + e.what());
+    }
+    if (mol.atoms.empty())
+        throw InputError(source, d.path + ".file: the file holds no atoms");
+    std::vector<glm::dvec3> positions;
+    std::vector<double> radii;
+    for (const Atom& a : mol.atoms) {
+        positions.push_back(a.position);
+        radii.push_back(geometry::element_radius(a.element));
+    }
+    std::vector<std::pair<int, int>> bonds = geometry::covalent_bonds(positions, radii);
+    bonds.insert(bonds.end(), mol.bonds.begin(), mol.bonds.end());
+    std::sort(bonds.begin(), bonds.end());
+    bonds.erase(std::unique(bonds.begin(), bonds.end()), bonds.end());
+    std::map<std::string, std::pair<std::vector<glm::dvec3>, std::vector<double>>> atoms;
+    std::map<std::string, std::vector<std::pair<glm::dvec3, glm::dvec3>>> sticks;
+    const bool by_element = !d.look.color_given;
+    const double scale = d.style == MoleculeStyle::Spheres ? 1.0 : d.atom_scale;
+    for (std::size_t i = 0; i < mol.atoms.size(); ++i) {
+        auto& group = atoms[by_element ? mol.atoms[i].element : ""];
+        group.first.push_back(positions[i]);
+        group.second.push_back(radii[i] * scale);
+    }
+    if (d.style != MoleculeStyle::Spheres)
+        for (const auto& [a, b] : bonds) {
+            const glm::dvec3 mid = 0.5 * (positions[std::size_t(a)] + positions[std::size_t(b)]);
+            sticks[by_element ? mol.atoms[std::size_t(a)].element : ""].emplace_back(
+                positions[std::size_t(a)], mid);
+            sticks[by_element ? mol.atoms[std::size_t(b)].element : ""].emplace_back(
+                mid, positions[std::size_t(b)]);
+        }
+    std::vector<SceneMesh> out;
+    auto emit = [&](const std::string& element, TriangleMesh mesh, const char* part) {
+        if (mesh.triangles.empty())
+            return;
+        SceneMesh m;
+        m.name = d.name + "/" + part + (element.empty() ? "" : "/" + element);
+        m.mesh = std::make_shared<const TriangleMesh>(std::move(mesh));
+        place(m, d.look);
+        if (by_element)
+            m.color = glm::dvec3(geometry::element_color(element));
+        out.push_back(std::move(m));
+    };
+    if (d.style != MoleculeStyle::Sticks)
+        for (const auto& [element, group] : atoms)
+            emit(element, geometry::make_spheres(group.first, group.second, d.subdivisions),
+                 "atoms");
+    for (const auto& [element, segments] : sticks)
+        emit(element, geometry::make_cylinders(segments, d.bond_radius, 8), "bonds");
+    return out;
+}
+
+SceneMesh make_isosurface(const IsosurfaceDesc& d, const Scene& scene, const std::string& source) {
+    const auto it = std::find_if(scene.volumes.begin(), scene.volumes.end(),
+                                 [&](const SceneVolume& v) { return v.name == d.volume; });
+    if (it == scene.volumes.end())
+        throw InputError(source, d.path + ".volume: no volume is named \"" + d.volume + "\"");
+    SceneMesh m;
+    m.name = d.name;
+    m.mesh = std::make_shared<const TriangleMesh>(
+        geometry::marching_cubes(*it->volume, d.value, it->world_from_index()));
+    if (m.mesh->triangles.empty())
+        throw InputError(source, d.path + ".value: the volume never crosses " +
+                                     std::to_string(d.value) + " (its range is " +
+                                     std::to_string(it->volume->min_value) + " .. " +
+                                     std::to_string(it->volume->max_value) + ")");
+    place(m, d.look);
+    m.transform = glm::dmat4(1.0); // marching_cubes gave world positions
+    return m;
+}
+
 } // namespace
 
 Scene build_scene(const SceneDesc& desc, const fs::path& base_dir, const Progress& progress) {
@@ -187,12 +312,16 @@ Scene build_scene(const SceneDesc& desc, const fs::path& base_dir, const Progres
         m.mesh = make_mesh(d, base_dir, desc.source);
         if (m.mesh->triangles.empty())
             throw InputError(desc.source, d.path + ": the mesh has no triangles");
-        m.transform = d.transform;
-        m.color = d.color;
-        m.opacity = d.opacity;
-        m.shading = d.shading;
+        place(m, d.look);
         scene.meshes.push_back(std::move(m));
     }
+    for (const LinesDesc& d : desc.lines)
+        scene.meshes.push_back(make_lines_mesh(d, base_dir, desc.source));
+    for (const MoleculeDesc& d : desc.molecules)
+        for (SceneMesh& m : make_molecule_meshes(d, base_dir, desc.source))
+            scene.meshes.push_back(std::move(m));
+    for (const IsosurfaceDesc& d : desc.isosurfaces)
+        scene.meshes.push_back(make_isosurface(d, scene, desc.source));
     if (progress)
         progress(1.0);
     scene.camera = make_camera(desc.camera, union_box(scene.volumes, scene.meshes), desc.source);

@@ -253,6 +253,24 @@ VolumeDesc parse_volume(const JsonValue& v) {
     return d;
 }
 
+// The appearance keys shared by all geometry; `o` must allow them.
+Appearance parse_appearance(const JsonObject& o) {
+    Appearance a;
+    if (auto p = o.get("transform"))
+        a.transform = parse_transform(*p);
+    if (auto p = o.get("color")) {
+        if (p->json().is_array() && p->json().size() == 4)
+            p->fail("expected [r, g, b]; the opacity is the key \"opacity\"");
+        a.color = glm::dvec3(colour(*p));
+        a.color_given = true;
+    }
+    if (auto p = o.get("opacity"))
+        a.opacity = p->number_in(0.0, 1.0);
+    if (auto p = o.get("shading"))
+        a.shading = parse_shading(*p, a.shading);
+    return a;
+}
+
 ShapeDesc parse_shape(const JsonValue& v) {
     const JsonObject o(v, {"kind", "size", "radius", "length", "segments", "subdivisions"});
     ShapeDesc s;
@@ -309,18 +327,65 @@ MeshDesc parse_mesh(const JsonValue& v) {
         d.name = p->non_empty_string();
     else
         d.name = d.file ? default_name(*d.file) : "shape";
-    if (auto p = o.get("transform"))
-        d.transform = parse_transform(*p);
-    if (auto p = o.get("color")) {
-        const glm::dvec4 c = colour(*p);
-        if (p->json().size() == 4)
-            p->fail("expected [r, g, b]; the opacity is the key \"opacity\"");
-        d.color = glm::dvec3(c);
+    d.look = parse_appearance(o);
+    return d;
+}
+
+LinesDesc parse_lines(const JsonValue& v) {
+    const JsonObject o(v, {"name", "file", "radius", "sides", "max_lines", "transform", "color",
+                           "opacity", "shading"});
+    LinesDesc d;
+    d.path = v.path();
+    d.file = o.require("file").non_empty_string();
+    d.name = o.has("name") ? o.require("name").non_empty_string() : default_name(d.file);
+    if (auto p = o.get("radius"))
+        d.radius = p->number_in(0.0, kInf, true);
+    if (auto p = o.get("sides"))
+        d.sides = int(p->integer_in(3, 64));
+    if (auto p = o.get("max_lines"))
+        d.max_lines = std::size_t(p->integer_in(0, 1LL << 40));
+    d.look = parse_appearance(o);
+    return d;
+}
+
+MoleculeDesc parse_molecule(const JsonValue& v) {
+    const JsonObject o(v, {"name", "file", "style", "bond_radius", "atom_scale", "subdivisions",
+                           "transform", "color", "opacity", "shading"});
+    MoleculeDesc d;
+    d.path = v.path();
+    d.file = o.require("file").non_empty_string();
+    d.name = o.has("name") ? o.require("name").non_empty_string() : default_name(d.file);
+    if (auto p = o.get("style")) {
+        const std::string s = p->string();
+        if (s == "sticks")
+            d.style = MoleculeStyle::Sticks;
+        else if (s == "spheres")
+            d.style = MoleculeStyle::Spheres;
+        else if (s == "ball-and-stick")
+            d.style = MoleculeStyle::BallAndStick;
+        else
+            p->fail("expected \"sticks\", \"spheres\" or \"ball-and-stick\", got \"" + s + "\"");
     }
-    if (auto p = o.get("opacity"))
-        d.opacity = p->number_in(0.0, 1.0);
-    if (auto p = o.get("shading"))
-        d.shading = parse_shading(*p, d.shading);
+    if (auto p = o.get("bond_radius"))
+        d.bond_radius = p->number_in(0.0, kInf, true);
+    if (auto p = o.get("atom_scale"))
+        d.atom_scale = p->number_in(0.0, kInf, true);
+    if (auto p = o.get("subdivisions"))
+        d.subdivisions = int(p->integer_in(0, 4));
+    d.look = parse_appearance(o);
+    return d;
+}
+
+IsosurfaceDesc parse_isosurface(const JsonValue& v) {
+    const JsonObject o(v, {"name", "volume", "value", "transform", "color", "opacity", "shading"});
+    IsosurfaceDesc d;
+    d.path = v.path();
+    d.volume = o.require("volume").non_empty_string();
+    d.value = o.require("value").number();
+    d.name = o.has("name") ? o.require("name").non_empty_string() : d.volume + "-iso";
+    if (o.has("transform"))
+        o.require("transform").fail("an isosurface sits where its volume is; place the volume");
+    d.look = parse_appearance(o);
     return d;
 }
 
@@ -376,7 +441,8 @@ RenderSettings parse_render(const JsonValue& v) {
 
 SceneDesc parse_scene_desc(const nlohmann::json& document, const std::string& source) {
     const JsonValue root(document, "", source);
-    const JsonObject o(root, {"camera", "image", "volumes", "clip_planes", "meshes", "render"});
+    const JsonObject o(root, {"camera", "image", "volumes", "clip_planes", "meshes", "lines",
+                              "molecules", "isosurfaces", "render"});
     SceneDesc desc;
     desc.source = source;
     if (auto p = o.get("camera"))
@@ -391,8 +457,18 @@ SceneDesc parse_scene_desc(const nlohmann::json& document, const std::string& so
     if (auto p = o.get("meshes"))
         for (const JsonValue& e : p->elements())
             desc.meshes.push_back(parse_mesh(e));
-    if (desc.volumes.empty() && desc.meshes.empty())
-        root.fail("expected at least one volume or mesh (keys \"volumes\", \"meshes\")");
+    if (auto p = o.get("lines"))
+        for (const JsonValue& e : p->elements())
+            desc.lines.push_back(parse_lines(e));
+    if (auto p = o.get("molecules"))
+        for (const JsonValue& e : p->elements())
+            desc.molecules.push_back(parse_molecule(e));
+    if (auto p = o.get("isosurfaces"))
+        for (const JsonValue& e : p->elements())
+            desc.isosurfaces.push_back(parse_isosurface(e));
+    if (desc.volumes.empty() && desc.meshes.empty() && desc.lines.empty() && desc.molecules.empty())
+        root.fail("expected at least one volume or mesh (keys \"volumes\", \"meshes\", "
+                  "\"lines\", \"molecules\")");
     if (auto p = o.get("render"))
         desc.render = parse_render(*p);
     return desc;

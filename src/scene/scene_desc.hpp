@@ -63,15 +63,50 @@ struct ShapeDesc {
     int subdivisions = 2; // sphere: 0..6
 };
 
+// The appearance of a mesh (and of the geometry made from lines, molecules, volumes).
+struct Appearance {
+    glm::dmat4 transform{1.0};
+    glm::dvec3 color{1.0};
+    bool color_given = false;
+    double opacity = 1.0;
+    Shading shading{true};
+};
+
 struct MeshDesc {
     std::string path;                // "meshes[i]"
     std::string name;                // never empty
     std::optional<std::string> file; // a mesh file, or
     std::optional<ShapeDesc> shape;  // a generated shape (exactly one of the two)
-    glm::dmat4 transform{1.0};
-    glm::dvec3 color{1.0};
-    double opacity = 1.0;
-    Shading shading{true};
+    Appearance look;
+};
+
+// Geometry made on the CPU at load time (DESIGN.md §1: triangles only inside renderers):
+// streamlines as tubes, molecules as spheres and sticks, isosurfaces by marching cubes.
+// Each becomes one or more SceneMesh entries with the common appearance keys.
+struct LinesDesc {
+    std::string path, name, file;
+    double radius = 0.5; // tube radius, world units
+    int sides = 6;
+    std::size_t max_lines = 0; // 0: all; else every k-th line so that at most this many
+    Appearance look;
+};
+
+enum class MoleculeStyle { Sticks, Spheres, BallAndStick };
+
+struct MoleculeDesc {
+    std::string path, name, file;
+    MoleculeStyle style = MoleculeStyle::BallAndStick;
+    double bond_radius = 0.15; // Å
+    double atom_scale = 0.3;   // sphere radius = covalent radius * scale (spheres: 1)
+    int subdivisions = 1;
+    Appearance look; // no colour given: one mesh per element in CPK colours
+};
+
+struct IsosurfaceDesc {
+    std::string path, name;
+    std::string volume; // the volume's name in this scene
+    double value = 0.0; // in the volume's value units
+    Appearance look;
 };
 
 struct SceneDesc {
@@ -83,6 +118,9 @@ struct SceneDesc {
     std::vector<VolumeDesc> volumes;    // at least one
     std::vector<ClipPlane> clip_planes; // top level: clip every volume
     std::vector<MeshDesc> meshes;
+    std::vector<LinesDesc> lines;
+    std::vector<MoleculeDesc> molecules;
+    std::vector<IsosurfaceDesc> isosurfaces;
     RenderSettings render;
 };
 

@@ -11,3 +11,5 @@ add_dependencies(volfuse_run_cli volfuse)
 volfuse_test(bsp_cli_test LABEL cpu SOURCES bsp_cli_test.cpp
              LIBS volfuse_run_cli volfuse_core nlohmann_json::nlohmann_json)
 target_compile_definitions(bsp_cli_test PRIVATE VOLFUSE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+volfuse_test(dch_cli_gltest LABEL gl SOURCES dch_cli_gltest.cpp
+             LIBS volfuse_run_cli volfuse_core nlohmann_json::nlohmann_json)

@@ -19,3 +19,10 @@ foreach(name mesh mesh_formats mesh_damaged)
     volfuse_test(io_${name}_test LABEL cpu SOURCES ${name}_test.cpp
         LIBS volfuse_io volfuse_io_test_files)
 endforeach()
+
+# Streamline readers (TrackVis .trk, MRtrix .tck) and molecule readers (PDB, mmCIF): real files,
+# synthetic files in every variant, and damaged files.
+foreach(name lines molecule)
+    volfuse_test(io_${name}_test LABEL cpu SOURCES ${name}_test.cpp
+        LIBS volfuse_io volfuse_io_test_files)
+endforeach()

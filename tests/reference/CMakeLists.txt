@@ -8,3 +8,7 @@ volfuse_test(reference_test LABEL cpu
 volfuse_test(reference_data_test LABEL cpu
     SOURCES reference_data_test.cpp
     LIBS volfuse_reference volfuse_io)
+# The triangle BVH against brute force (random soups, degenerate cases, the bunny).
+volfuse_test(bvh_test LABEL cpu
+    SOURCES bvh_test.cpp
+    LIBS volfuse_reference volfuse_io)

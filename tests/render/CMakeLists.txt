@@ -7,4 +7,4 @@ volfuse_test(cell_raycast_gltest LABEL gl SOURCES cell_raycast_gltest.cpp scenes
 volfuse_test(cell_slice_gltest LABEL gl SOURCES cell_slice_gltest.cpp scenes.cpp
              LIBS volfuse_render volfuse_geometry volfuse_io)
 volfuse_test(abuffer_gltest LABEL gl SOURCES abuffer_gltest.cpp scenes.cpp
-             LIBS volfuse_render volfuse_geometry)
+             LIBS volfuse_render volfuse_geometry volfuse_io)

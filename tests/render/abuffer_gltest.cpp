@@ -10,9 +10,13 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include <volfuse/io.hpp>
+#include <volfuse/lines.hpp>
 #include <volfuse/renderer.hpp>
 
+#include "geometry/marching_cubes.hpp"
 #include "geometry/shapes.hpp"
+#include "geometry/tubes.hpp"
 #include "scenes.hpp"
 #include "testing.hpp"
 
@@ -157,6 +161,53 @@ TEST(ABuffer, OrthographicAndEyeInsideAVolume) {
     scene.camera.eye = {6.0, 9.0, 18.0}; // inside the volume, outside the sphere
     EXPECT_TRUE(images_match("abuffer-eye-inside", render("abuffer", scene).image,
                              render("reference", scene).image, kReference));
+}
+
+TEST(ABuffer, NestedIsosurfacesInsideAVolume) {
+    auto v = blob_volume({40, 40, 40}, {1.0, 1.0, 1.0}, 13);
+    Scene scene = small(test_scene({centred_volume(v, {0, 1, 1}, 20.0, {0.6, 0.8, 1.0}, 0.2)}), 96);
+    const SceneVolume& sv = scene.volumes[0];
+    const glm::dvec3 colours[2] = {{1.0, 0.5, 0.2}, {1.0, 1.0, 0.4}};
+    const double values[2] = {0.35, 0.6};
+    for (int i = 0; i < 2; ++i) {
+        SceneMesh m = mesh(geometry::marching_cubes(*sv.volume, values[i], sv.world_from_index()),
+                           glm::dmat4(1.0), colours[i], 0.35);
+        ASSERT_GT(m.mesh->triangles.size(), 100u);
+        scene.meshes.push_back(std::move(m));
+    }
+    const Frame f = render("abuffer", scene);
+    EXPECT_GE(f.stats.max_depth, 6u);
+    EXPECT_TRUE(
+        images_match("abuffer-isosurfaces", f.image, render("reference", scene).image, kReference));
+}
+
+TEST(ABuffer, FibreTubesThroughAnMri) {
+    const auto head = data_path("mricron/ch2.nii.gz");
+    const auto tracts = data_path("dipy_bundles/sub_1/AF_L.trk");
+    VOLFUSE_REQUIRE_DATA(head);
+    VOLFUSE_REQUIRE_DATA(tracts);
+    SceneVolume sv;
+    sv.name = "colin27/3";
+    sv.volume = std::make_shared<const Volume>(downsample(load_volume(head), 3));
+    sv.window_lo = 0.0;
+    sv.window_hi = 255.0;
+    sv.tf = TransferFunction::preset("mri-brain", 4.0);
+    Scene scene = small(test_scene({sv}), 96);
+    scene.camera.eye = {-385.0, 370.0, 135.0};
+    scene.camera.target = {0.0, -15.0, 0.0};
+    scene.camera.up = {0.0, 0.0, 1.0};
+    scene.camera.fov_y_deg = 30.0;
+    scene.render.step = 1.0;
+    LineSet lines = load_lines(tracts);
+    std::vector<std::vector<glm::dvec3>> some;
+    for (std::size_t i = 0; i < lines.lines.size(); i += 10) // every 10th streamline
+        some.push_back(lines.lines[i]);
+    scene.meshes.push_back(
+        mesh(geometry::make_tubes(some, 0.8, 6), glm::dmat4(1.0), {1.0, 0.8, 0.2}, 0.5));
+    const Frame f = render("abuffer", scene);
+    EXPECT_EQ(f.stats.dropped, 0u);
+    EXPECT_TRUE(
+        images_match("abuffer-fibres", f.image, render("reference", scene).image, kReference));
 }
 
 TEST(ABuffer, DepthComplexityCounts) {

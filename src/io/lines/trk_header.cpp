@@ -3,6 +3,7 @@
 // streamlines.trk, which is what most tractography tools write and read against.
 #include "io/lines/trk_header.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <string_view>
@@ -170,6 +171,8 @@ TrkHeader read_trk_header(std::span<const std::uint8_t> bytes, const std::string
 
     const char* order = reinterpret_cast<const char*>(bytes.data() + kVoxelOrder);
     header.voxel_order = std::string(order, strnlen(order, 4));
+    while (!header.voxel_order.empty() && header.voxel_order.back() == ' ')
+        header.voxel_order.pop_back();
     if (header.voxel_order.empty())
         header.voxel_order = "LPS"; // TrackVis's default, as nibabel assumes
     parse_voxel_order(header.voxel_order, field(file, kVoxelOrder, "voxel_order"));
