@@ -25,22 +25,6 @@ namespace {
 
 constexpr ImageTolerance kReference{40.0, 0.02, 4.0 / 255.0};
 
-Frame render(const std::string& renderer, const Scene& scene) {
-    auto r = make_renderer(renderer);
-    r->set_scene(scene);
-    return r->render(scene.camera);
-}
-
-SceneMesh mesh(TriangleMesh m, const glm::dmat4& transform, glm::dvec3 colour, double opacity) {
-    SceneMesh sm;
-    sm.name = "mesh";
-    sm.mesh = std::make_shared<const TriangleMesh>(std::move(m));
-    sm.transform = transform;
-    sm.color = colour;
-    sm.opacity = opacity;
-    return sm;
-}
-
 // `count` concentric spheres: 2 * count layers along rays through the centre.
 std::vector<SceneMesh> nested_spheres(int count, double outer, double opacity) {
     std::vector<SceneMesh> meshes;
@@ -48,7 +32,8 @@ std::vector<SceneMesh> nested_spheres(int count, double outer, double opacity) {
         const double r = outer * double(count - i) / double(count);
         const glm::dvec3 colour(0.3 + 0.7 * double(i % 3 == 0), 0.3 + 0.7 * double(i % 3 == 1),
                                 0.3 + 0.7 * double(i % 3 == 2));
-        meshes.push_back(mesh(geometry::make_sphere(r, 2), glm::dmat4(1.0), colour, opacity));
+        meshes.push_back(
+            placed_mesh(geometry::make_sphere(r, 2), glm::dmat4(1.0), colour, opacity));
     }
     return meshes;
 }
@@ -65,12 +50,12 @@ TEST(ABuffer, MeshCrossingTwoVolumes) {
                               centred_volume(b, {1, 1, 0}, 50.0, {0.2, 0.6, 1.0}, 0.5)});
     scene.volumes[1].clip_planes.push_back({{0, 0, 5}, glm::normalize(glm::dvec3(0.2, 0, -1))});
     // A translucent torus-like shape is not at hand; two boxes and a cylinder cross both.
-    scene.meshes.push_back(mesh(geometry::make_cylinder(5.0, 90.0, 16),
-                                glm::rotate(glm::dmat4(1.0), 1.2, glm::dvec3(1, 0.3, 0)),
-                                {0.9, 0.3, 0.2}, 0.4));
-    scene.meshes.push_back(mesh(geometry::make_box({30, 6, 30}),
-                                glm::rotate(glm::dmat4(1.0), 0.4, glm::dvec3(0, 1, 1)),
-                                {0.2, 0.9, 0.4}, 0.3));
+    scene.meshes.push_back(placed_mesh(geometry::make_cylinder(5.0, 90.0, 16),
+                                       glm::rotate(glm::dmat4(1.0), 1.2, glm::dvec3(1, 0.3, 0)),
+                                       {0.9, 0.3, 0.2}, 0.4));
+    scene.meshes.push_back(placed_mesh(geometry::make_box({30, 6, 30}),
+                                       glm::rotate(glm::dmat4(1.0), 0.4, glm::dvec3(0, 1, 1)),
+                                       {0.2, 0.9, 0.4}, 0.3));
     const Frame actual = render("abuffer", scene);
     EXPECT_EQ(actual.stats.fills, 1u);
     EXPECT_GE(actual.stats.max_depth, 8u);
@@ -103,8 +88,8 @@ TEST(ABuffer, HundredsOfCoplanarFragments) {
     Scene scene = small(test_scene({}), 64);
     scene.background = {0, 0, 0, 1};
     for (int i = 0; i < 300; ++i)
-        scene.meshes.push_back(
-            mesh(geometry::make_box({40, 40, 1e-3}), glm::dmat4(1.0), {0.8, 0.6, 0.2}, 0.01));
+        scene.meshes.push_back(placed_mesh(geometry::make_box({40, 40, 1e-3}), glm::dmat4(1.0),
+                                           {0.8, 0.6, 0.2}, 0.01));
     scene.render.abuffer.arrays = {8};
     scene.render.abuffer.paging = true;
     const Frame paged = render("abuffer", scene);
@@ -154,7 +139,7 @@ TEST(ABuffer, OrthographicAndEyeInsideAVolume) {
                                    Projection::Orthographic),
                         96);
     scene.meshes.push_back(
-        mesh(geometry::make_sphere(10.0, 2), glm::dmat4(1.0), {0.3, 0.5, 1.0}, 0.5));
+        placed_mesh(geometry::make_sphere(10.0, 2), glm::dmat4(1.0), {0.3, 0.5, 1.0}, 0.5));
     EXPECT_TRUE(images_match("abuffer-ortho", render("abuffer", scene).image,
                              render("reference", scene).image, kReference));
     scene.camera.projection = Projection::Perspective;
@@ -170,8 +155,9 @@ TEST(ABuffer, NestedIsosurfacesInsideAVolume) {
     const glm::dvec3 colours[2] = {{1.0, 0.5, 0.2}, {1.0, 1.0, 0.4}};
     const double values[2] = {0.35, 0.6};
     for (int i = 0; i < 2; ++i) {
-        SceneMesh m = mesh(geometry::marching_cubes(*sv.volume, values[i], sv.world_from_index()),
-                           glm::dmat4(1.0), colours[i], 0.35);
+        SceneMesh m =
+            placed_mesh(geometry::marching_cubes(*sv.volume, values[i], sv.world_from_index()),
+                        glm::dmat4(1.0), colours[i], 0.35);
         ASSERT_GT(m.mesh->triangles.size(), 100u);
         scene.meshes.push_back(std::move(m));
     }
@@ -203,7 +189,7 @@ TEST(ABuffer, FibreTubesThroughAnMri) {
     for (std::size_t i = 0; i < lines.lines.size(); i += 10) // every 10th streamline
         some.push_back(lines.lines[i]);
     scene.meshes.push_back(
-        mesh(geometry::make_tubes(some, 0.8, 6), glm::dmat4(1.0), {1.0, 0.8, 0.2}, 0.5));
+        placed_mesh(geometry::make_tubes(some, 0.8, 6), glm::dmat4(1.0), {1.0, 0.8, 0.2}, 0.5));
     const Frame f = render("abuffer", scene);
     EXPECT_EQ(f.stats.dropped, 0u);
     EXPECT_TRUE(

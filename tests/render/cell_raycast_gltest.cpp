@@ -26,12 +26,6 @@ namespace {
 constexpr ImageTolerance kReference{40.0, 0.02, 4.0 / 255.0};
 constexpr ImageTolerance kSplit{50.0, 0.0, 2.0 / 255.0};
 
-Frame render(const std::string& renderer, const Scene& scene) {
-    auto r = make_renderer(renderer);
-    r->set_scene(scene);
-    return r->render(scene.camera);
-}
-
 void expect_matches_reference(const std::string& name, const Scene& scene) {
     const Frame actual = render("cell-raycast", scene);
     const Frame expected = render("reference", scene);
@@ -41,17 +35,6 @@ void expect_matches_reference(const std::string& name, const Scene& scene) {
     for (const glm::vec4& p : expected.image.pixels)
         lit += std::abs(p.r - float(scene.background.r)) > 0.1f;
     EXPECT_GT(lit, int(expected.image.pixels.size() / 20)) << name << ": scene is nearly empty";
-}
-
-// A convex mesh placed in world space.
-SceneMesh mesh(TriangleMesh m, const glm::dmat4& transform, glm::dvec3 colour, double opacity) {
-    SceneMesh sm;
-    sm.name = "mesh";
-    sm.mesh = std::make_shared<const TriangleMesh>(std::move(m));
-    sm.transform = transform;
-    sm.color = colour;
-    sm.opacity = opacity;
-    return sm;
 }
 
 SceneVolume clipped(SceneVolume v, glm::dvec3 point, glm::dvec3 normal) {
@@ -125,19 +108,19 @@ TEST(CellRaycast, ConvexMeshCrossingAVolume) {
     Scene scene = test_scene({centred_volume(v, {0, 1, 1}, 15.0, {0.9, 0.8, 0.5}, 0.4)});
     const glm::dmat4 tilt = glm::rotate(glm::dmat4(1.0), glm::radians(70.0), glm::dvec3(1, 0.2, 0));
     scene.meshes.push_back(
-        mesh(geometry::make_cylinder(6.0, 80.0, 12), tilt, {0.9, 0.3, 0.2}, 0.35));
-    scene.meshes.push_back(mesh(geometry::make_sphere(7.0, 1),
-                                glm::translate(glm::dmat4(1.0), glm::dvec3(-12, 8, 4)),
-                                {0.2, 0.5, 1.0}, 0.5));
+        placed_mesh(geometry::make_cylinder(6.0, 80.0, 12), tilt, {0.9, 0.3, 0.2}, 0.35));
+    scene.meshes.push_back(placed_mesh(geometry::make_sphere(7.0, 1),
+                                       glm::translate(glm::dmat4(1.0), glm::dvec3(-12, 8, 4)),
+                                       {0.2, 0.5, 1.0}, 0.5));
     expect_matches_reference("cell-mesh", scene);
 }
 
 TEST(CellRaycast, OpaqueMeshEndsRays) {
     auto v = blob_volume({40, 40, 40}, {1.0, 1.0, 1.0}, 52);
     Scene scene = test_scene({centred_volume(v, {0, 1, 0}, 0.0, {0.8, 0.9, 0.6}, 0.5)});
-    scene.meshes.push_back(mesh(geometry::make_box({14, 50, 14}),
-                                glm::rotate(glm::dmat4(1.0), 0.5, glm::dvec3(0, 0, 1)),
-                                {1.0, 0.8, 0.2}, 1.0));
+    scene.meshes.push_back(placed_mesh(geometry::make_box({14, 50, 14}),
+                                       glm::rotate(glm::dmat4(1.0), 0.5, glm::dvec3(0, 0, 1)),
+                                       {1.0, 0.8, 0.2}, 1.0));
     expect_matches_reference("cell-opaque-mesh", scene);
 }
 
@@ -197,34 +180,7 @@ TEST(CellRaycast, ThreeSkullsOfColin27) {
     // at 2, 3 and 4 mm (box averages of the 1 mm file), small image so the reference is quick.
     const auto path = data_path("mricron/ch2.nii.gz");
     VOLFUSE_REQUIRE_DATA(path);
-    const Volume head = load_volume(path);
-    Scene scene = test_scene({});
-    scene.width = scene.height = 80;
-    scene.camera.eye = {-420.0, 380.0, 160.0};
-    scene.camera.target = {20.0, -10.0, 10.0};
-    scene.camera.up = {0.0, 0.0, 1.0};
-    scene.camera.fov_y_deg = 38.0;
-    scene.render.step = 1.0;
-    const int factors[3] = {2, 3, 4};
-    const glm::dvec3 colours[3] = {{1.0, 0.8, 0.6}, {0.5, 0.7, 1.0}, {0.6, 1.0, 0.6}};
-    const glm::dvec3 offsets[3] = {{0, 0, 0}, {45, 20, 10}, {-20, 50, -15}};
-    const glm::dvec3 axes[3] = {{0, 0, 1}, {0, 1, 1}, {1, 0, 1}};
-    for (int i = 0; i < 3; ++i) {
-        SceneVolume sv;
-        sv.name = "colin27/" + std::to_string(factors[i]);
-        sv.volume = std::make_shared<const Volume>(downsample(head, factors[i]));
-        sv.transform = glm::translate(glm::dmat4(1.0), offsets[i]) *
-                       glm::rotate(glm::dmat4(1.0), glm::radians(25.0 * i), axes[i]);
-        sv.window_lo = 0.0;
-        sv.window_hi = 255.0;
-        sv.tf = TransferFunction({{0.0, {colours[i], 0.0}},
-                                  {0.15, {colours[i], 0.0}},
-                                  {0.4, {colours[i], 0.01}},
-                                  {0.6, {glm::dvec3(1.0), 0.05}},
-                                  {1.0, {glm::dvec3(1.0), 0.1}}},
-                                 1.0);
-        scene.volumes.push_back(std::move(sv));
-    }
+    const Scene scene = three_skulls_scene(load_volume(path));
     expect_matches_reference("cell-three-skulls", scene);
 }
 

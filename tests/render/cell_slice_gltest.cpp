@@ -48,12 +48,6 @@ Scene small_scene(std::vector<SceneVolume> volumes,
     return scene;
 }
 
-Frame render(const std::string& renderer, const Scene& scene) {
-    auto r = make_renderer(renderer);
-    r->set_scene(scene);
-    return r->render(scene.camera);
-}
-
 void expect_matches_reference(const std::string& name, const Scene& scene,
                               const ImageTolerance& tolerance = kReference) {
     const Frame actual = render("cell-slice", scene);
@@ -209,34 +203,7 @@ TEST(CellSlice, ThreeSkullsOfColin27) {
     // three rotated copies of the Colin27 head at 2, 3 and 4 mm, a small image.
     const auto path = data_path("mricron/ch2.nii.gz");
     VOLFUSE_REQUIRE_DATA(path);
-    const Volume head = load_volume(path);
-    Scene scene = test_scene({});
-    scene.width = scene.height = 80;
-    scene.camera.eye = {-420.0, 380.0, 160.0};
-    scene.camera.target = {20.0, -10.0, 10.0};
-    scene.camera.up = {0.0, 0.0, 1.0};
-    scene.camera.fov_y_deg = 38.0;
-    scene.render.step = 1.0;
-    const int factors[3] = {2, 3, 4};
-    const glm::dvec3 colours[3] = {{1.0, 0.8, 0.6}, {0.5, 0.7, 1.0}, {0.6, 1.0, 0.6}};
-    const glm::dvec3 offsets[3] = {{0, 0, 0}, {45, 20, 10}, {-20, 50, -15}};
-    const glm::dvec3 axes[3] = {{0, 0, 1}, {0, 1, 1}, {1, 0, 1}};
-    for (int i = 0; i < 3; ++i) {
-        SceneVolume sv;
-        sv.name = "colin27/" + std::to_string(factors[i]);
-        sv.volume = std::make_shared<const Volume>(downsample(head, factors[i]));
-        sv.transform = glm::translate(glm::dmat4(1.0), offsets[i]) *
-                       glm::rotate(glm::dmat4(1.0), glm::radians(25.0 * i), axes[i]);
-        sv.window_lo = 0.0;
-        sv.window_hi = 255.0;
-        sv.tf = TransferFunction({{0.0, {colours[i], 0.0}},
-                                  {0.15, {colours[i], 0.0}},
-                                  {0.4, {colours[i], 0.01}},
-                                  {0.6, {glm::dvec3(1.0), 0.05}},
-                                  {1.0, {glm::dvec3(1.0), 0.1}}},
-                                 1.0);
-        scene.volumes.push_back(std::move(sv));
-    }
+    const Scene scene = three_skulls_scene(load_volume(path));
     // Real data has sharp edges (skull, skin), where the midpoint rule errs more than on the
     // blobs (measured 73 dB), still within kReference.
     expect_matches_reference("slice-three-skulls", scene);

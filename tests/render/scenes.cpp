@@ -75,4 +75,52 @@ Scene test_scene(std::vector<SceneVolume> volumes, Projection projection) {
     return scene;
 }
 
+Frame render(const std::string& renderer, const Scene& scene) {
+    auto r = make_renderer(renderer);
+    r->set_scene(scene);
+    return r->render(scene.camera);
+}
+
+SceneMesh placed_mesh(TriangleMesh mesh, const glm::dmat4& transform, glm::dvec3 colour,
+                      double opacity) {
+    SceneMesh sm;
+    sm.name = "mesh";
+    sm.mesh = std::make_shared<const TriangleMesh>(std::move(mesh));
+    sm.transform = transform;
+    sm.color = colour;
+    sm.opacity = opacity;
+    return sm;
+}
+
+Scene three_skulls_scene(const Volume& head) {
+    Scene scene = test_scene({});
+    scene.width = scene.height = 80;
+    scene.camera.eye = {-420.0, 380.0, 160.0};
+    scene.camera.target = {20.0, -10.0, 10.0};
+    scene.camera.up = {0.0, 0.0, 1.0};
+    scene.camera.fov_y_deg = 38.0;
+    scene.render.step = 1.0;
+    const int factors[3] = {2, 3, 4};
+    const glm::dvec3 colours[3] = {{1.0, 0.8, 0.6}, {0.5, 0.7, 1.0}, {0.6, 1.0, 0.6}};
+    const glm::dvec3 offsets[3] = {{0, 0, 0}, {45, 20, 10}, {-20, 50, -15}};
+    const glm::dvec3 axes[3] = {{0, 0, 1}, {0, 1, 1}, {1, 0, 1}};
+    for (int i = 0; i < 3; ++i) {
+        SceneVolume sv;
+        sv.name = "colin27/" + std::to_string(factors[i]);
+        sv.volume = std::make_shared<const Volume>(downsample(head, factors[i]));
+        sv.transform = glm::translate(glm::dmat4(1.0), offsets[i]) *
+                       glm::rotate(glm::dmat4(1.0), glm::radians(25.0 * i), axes[i]);
+        sv.window_lo = 0.0;
+        sv.window_hi = 255.0;
+        sv.tf = TransferFunction({{0.0, {colours[i], 0.0}},
+                                  {0.15, {colours[i], 0.0}},
+                                  {0.4, {colours[i], 0.01}},
+                                  {0.6, {glm::dvec3(1.0), 0.05}},
+                                  {1.0, {glm::dvec3(1.0), 0.1}}},
+                                 1.0);
+        scene.volumes.push_back(std::move(sv));
+    }
+    return scene;
+}
+
 } // namespace volfuse::testing

@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include <volfuse/renderer.hpp>
 #include <volfuse/scene.hpp>
 
 namespace volfuse::testing {
@@ -18,5 +19,16 @@ SceneVolume centred_volume(std::shared_ptr<const Volume> volume, glm::dvec3 axis
 
 // A 128x128 scene looking at the origin from +z-ish, exact (no early termination), step 0.5.
 Scene test_scene(std::vector<SceneVolume> volumes, Projection projection = Projection::Perspective);
+
+// One frame of `scene` through its camera with a renderer made by name.
+Frame render(const std::string& renderer, const Scene& scene);
+
+// A mesh placed in world space with a colour and opacity (shading on).
+SceneMesh placed_mesh(TriangleMesh mesh, const glm::dmat4& transform, glm::dvec3 colour,
+                      double opacity);
+
+// The thesis' three-skulls scene on real data: three rotated copies of the Colin27 head
+// (`head`, the 1 mm file) at 2, 3 and 4 mm, an 80x80 image, step 1.
+Scene three_skulls_scene(const Volume& head);
 
 } // namespace volfuse::testing

@@ -15,6 +15,7 @@
 #include "gl/objects.hpp"
 #include "gl/program.hpp"
 #include "gl/timer.hpp"
+#include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
 #include "render/common/gpu_volume.hpp"
 #include "render/common/ray_bounds.hpp"
@@ -389,14 +390,8 @@ Frame ABufferRenderer::render(const Camera& camera) {
     frame.stats.max_depth = depth.empty() ? 0 : *std::max_element(depth.begin(), depth.end());
     frame.stats.rays = std::uint64_t(
         std::count_if(depth.begin(), depth.end(), [](std::uint32_t d) { return d > 0; }));
-    frame.stats.gpu_ms = timer_.elapsed_ms();
-    frame.stats.programs_compiled = programs_.compiled();
-    frame.stats.program_switches = programs_.switches();
-    frame.stats.wall_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    if (GLenum err = glGetError(); err != GL_NO_ERROR)
-        throw GlError("abuffer: OpenGL error " + std::to_string(err) + " during the frame");
+    finish_frame(frame, timer_, programs_, start, "abuffer");
     return frame;
 }
 

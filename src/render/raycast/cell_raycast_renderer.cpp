@@ -16,6 +16,7 @@
 #include "gl/program.hpp"
 #include "gl/timer.hpp"
 #include "render/common/cell_programs.hpp"
+#include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
 #include "render/common/ray_bounds.hpp"
 
@@ -241,13 +242,7 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     frame.stats.samples = counters[0];
     frame.stats.rays = counters[1];
     frame.stats.cells = queue.size();
-    frame.stats.gpu_ms = timer_.elapsed_ms();
-    frame.stats.programs_compiled = programs_.compiled();
-    frame.stats.program_switches = programs_.switches();
-    frame.stats.wall_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (GLenum err = glGetError(); err != GL_NO_ERROR)
-        throw GlError("cell-raycast: OpenGL error " + std::to_string(err) + " during the frame");
+    finish_frame(frame, timer_, programs_, start, "cell-raycast");
     return frame;
 }
 

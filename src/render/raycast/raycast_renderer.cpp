@@ -15,6 +15,7 @@
 #include "gl/objects.hpp"
 #include "gl/program.hpp"
 #include "gl/timer.hpp"
+#include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
 #include "render/common/gpu_volume.hpp"
 #include "render/common/ray_bounds.hpp"
@@ -134,13 +135,7 @@ Frame RaycastRenderer::render(const Camera& camera) {
     glGetNamedBufferSubData(stats_.id(), 0, sizeof(counters), counters);
     frame.stats.samples = counters[0];
     frame.stats.rays = counters[1];
-    frame.stats.gpu_ms = timer_.elapsed_ms();
-    frame.stats.programs_compiled = programs_.compiled();
-    frame.stats.program_switches = programs_.switches();
-    frame.stats.wall_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (GLenum err = glGetError(); err != GL_NO_ERROR)
-        throw GlError("raycast: OpenGL error " + std::to_string(err) + " during the frame");
+    finish_frame(frame, timer_, programs_, start, "raycast");
     return frame;
 }
 

@@ -15,6 +15,7 @@
 #include "gl/program.hpp"
 #include "gl/timer.hpp"
 #include "render/common/cell_programs.hpp"
+#include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
 #include "render/slice/slab_polygon.hpp"
 
@@ -371,13 +372,7 @@ Frame CellSliceRenderer::render(const Camera& camera) {
     glGetNamedBufferSubData(stats_.id(), 0, sizeof(samples), &samples);
     frame.stats.samples = samples;
     frame.stats.cells = draws.size();
-    frame.stats.gpu_ms = timer_.elapsed_ms();
-    frame.stats.programs_compiled = programs_.compiled();
-    frame.stats.program_switches = programs_.switches();
-    frame.stats.wall_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (GLenum err = glGetError(); err != GL_NO_ERROR)
-        throw GlError("cell-slice: OpenGL error " + std::to_string(err) + " during the frame");
+    finish_frame(frame, timer_, programs_, start, "cell-slice");
     return frame;
 }
 

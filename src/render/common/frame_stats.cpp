@@ -1,0 +1,22 @@
+// Frame statistics shared by the GL renderers (see frame_stats.hpp).
+#include "render/common/frame_stats.hpp"
+
+#include <string>
+
+#include <volfuse/error.hpp>
+
+namespace volfuse::render {
+
+void finish_frame(Frame& frame, const gl::GpuTimer& timer, const gl::ProgramCache& programs,
+                  std::chrono::steady_clock::time_point start, const char* renderer) {
+    frame.stats.gpu_ms = timer.elapsed_ms();
+    frame.stats.programs_compiled = programs.compiled();
+    frame.stats.program_switches = programs.switches();
+    frame.stats.wall_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (GLenum err = glGetError(); err != GL_NO_ERROR)
+        throw GlError(std::string(renderer) + ": OpenGL error " + std::to_string(err) +
+                      " during the frame");
+}
+
+} // namespace volfuse::render
