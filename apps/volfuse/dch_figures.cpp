@@ -71,6 +71,56 @@ void outline_rect(Image& image, int x0, int y0, int x1, int y1, const glm::vec4&
     draw_line(image, {x1 - 1, y0}, {x1 - 1, y1 - 1}, colour);
 }
 
+// The histogram's legend at (x, y), text scale 2: a table of the groups (depth range, pixels,
+// share of the pixels with fragments) with their bar colours, then the threshold line.
+void draw_legend(Image& image, int x, int y, const std::vector<std::uint64_t>& histogram,
+                 const std::vector<DepthGroup>& groups, bool paging) {
+    constexpr int s = 2, swatch = 14;
+    const int th = text_height(s), row_h = th + 8, tx = x + swatch + 10;
+    std::uint64_t covered = 0;
+    for (const DepthGroup& g : groups)
+        covered += g.pixels;
+    // Columns of a fixed-width font: the range left-aligned, the numbers right-aligned.
+    std::vector<std::array<std::string, 3>> rows = {{"0", with_commas(histogram[0]), "-"}};
+    for (const DepthGroup& g : groups) {
+        char share[16];
+        std::snprintf(share, sizeof share, "%.1f%%",
+                      covered ? 100.0 * double(g.pixels) / double(covered) : 0.0);
+        rows.push_back({group_label(g), with_commas(g.pixels), share});
+    }
+    std::size_t w0 = 5, w1 = 6, w2 = 5; // at least the headers "depth", "pixels", "share"
+    for (const auto& r : rows) {
+        w0 = std::max(w0, r[0].size());
+        w1 = std::max(w1, r[1].size());
+        w2 = std::max(w2, r[2].size());
+    }
+    const auto line = [&](const std::string& a, const std::string& b, const std::string& c) {
+        return a + std::string(w0 - a.size() + 2 + w1 - b.size(), ' ') + b +
+               std::string(2 + w2 - c.size(), ' ') + c;
+    };
+    draw_text(image, x, y, "ppAO groups", kInk, s);
+    y += row_h + 4;
+    draw_text(image, tx, y, line("depth", "pixels", "share"), kThreshold, s);
+    y += row_h;
+    for (std::size_t i = 0; i < rows.size(); ++i, y += row_h) {
+        const int mid = y + kGlyphAscent * s / 2;
+        fill_rect(image, x, mid - swatch / 2, x + swatch, mid + swatch / 2,
+                  i == 0 ? kBackgroundBar : group_colour(i - 1));
+        draw_text(image, tx, y, line(rows[i][0], rows[i][1], rows[i][2]), kInk, s);
+    }
+    y += 10;
+    const std::string beyond =
+        group_label(groups.back()) + (paging ? ": in pages (ppDP)" : ": cut (no paging)");
+    draw_text(image, tx, y, "share: of the pixels", kThreshold, s);
+    draw_text(image, tx, y + th + 4, "with fragments", kThreshold, s);
+    draw_text(image, tx, y + 2 * (th + 4) + 10, beyond, kThreshold, s);
+    y += 3 * (th + 4) + 10;
+    y += 10;
+    draw_dashed_line(image, {x + swatch / 2, y - 2}, {x + swatch / 2, y + th}, kThreshold, 4, 3);
+    draw_text(image, tx, y, "ppAO threshold", kInk, s);
+    draw_text(image, tx, y + th + 4, "(render.abuffer.arrays)", kThreshold, s);
+}
+
 } // namespace
 
 std::vector<std::uint64_t> depth_histogram(const std::vector<std::uint32_t>& depth) {
@@ -179,7 +229,8 @@ Image histogram_figure(const std::vector<std::uint64_t>& histogram,
     // The plot box [left, right) x [top, bottom]: y = pixels on log10 from 0.5 (so a bar of
     // one pixel shows) up to a power of ten; x = depth from -0.5 to the larger of the
     // deepest pixel and the largest threshold, plus 0.5, one bar per depth.
-    const int left = 16 + th + 12 + text_width("100k", s) + 10, right = kHistogramWidth - 24;
+    const int left = 16 + th + 12 + text_width("100k", s) + 10,
+              right = kHistogramWidth - kLegendWidth;
     const int top = 60, bottom = kHistogramHeight - 78;
     const std::uint64_t most = *std::max_element(histogram.begin(), histogram.end());
     const double y_lo = std::log10(0.5);
@@ -199,7 +250,7 @@ Image histogram_figure(const std::vector<std::uint64_t>& histogram,
         const int y = y_of(std::pow(10.0, k));
         draw_line(image, {left, y}, {right - 1, y}, kGrid);
         const std::string label = decade_label(k);
-        text_at_middle(image, left - 10 - text_width(label, s), y, label, kInk, s);
+        text_at_middle(image, left - 12 - text_width(label, s), y, label, kInk, s);
         draw_line(image, {left - 7, y}, {left - 1, y}, kInk);
         for (int m = 2; m <= 9 && k < decades; ++m) {
             const int ym = y_of(m * std::pow(10.0, k));
@@ -219,11 +270,16 @@ Image histogram_figure(const std::vector<std::uint64_t>& histogram,
         fill_rect(image, x0, y_of(double(histogram[d])), x1, bottom + 1,
                   d == 0 ? kBackgroundBar : group_colour(g));
     }
-    for (int a : settings.arrays) { // the ppAO thresholds, between depth a and a + 1
+    int label_end = 0; // the ppAO thresholds, between depth a and a + 1, labels not touching
+    for (int a : settings.arrays) {
         const int x = x_of(a + 0.5);
         draw_dashed_line(image, {x, top}, {x, bottom}, kThreshold, 8, 5);
         const std::string label = std::to_string(a);
-        draw_text(image, x - text_width(label, s) / 2, top - th - 4, label, kThreshold, s);
+        const int label_x = x - text_width(label, s) / 2;
+        if (label_x < label_end + 2 * s)
+            continue;
+        draw_text(image, label_x, top - th - 4, label, kThreshold, s);
+        label_end = label_x + text_width(label, s);
     }
 
     // Axes, depth ticks (1, 2 or 5 times a power of ten, at most ten steps) and titles.
@@ -247,41 +303,7 @@ Image histogram_figure(const std::vector<std::uint64_t>& histogram,
     draw_text(image, 16, top + (bottom - top - text_width(y_title, s)) / 2, y_title, kInk, s,
               TextDirection::Up);
 
-    // The legend, top right inside the plot: one row a group, then the threshold line.
-    std::uint64_t covered = 0;
-    for (const DepthGroup& g : groups)
-        covered += g.pixels;
-    std::vector<std::string> rows;
-    rows.push_back("0 (background)  " + with_commas(histogram[0]) + " px");
-    for (const DepthGroup& g : groups) {
-        char share[32];
-        std::snprintf(share, sizeof share, "  %.1f%%",
-                      covered ? 100.0 * double(g.pixels) / double(covered) : 0.0);
-        std::string row = group_label(g) + "  " + with_commas(g.pixels) + " px" + share;
-        if (g.beyond)
-            row += settings.paging ? " (ppDP pages)" : " (cut)";
-        rows.push_back(row);
-    }
-    rows.push_back("ppAO thresholds (% of pixels with fragments)");
-    int text_w = 0;
-    for (const std::string& r : rows)
-        text_w = std::max(text_w, text_width(r, s));
-    const int row_h = th + 6, pad = 10, swatch = 14;
-    const int box_w = pad + swatch + 8 + text_w + pad, box_h = pad + int(rows.size()) * row_h + 4;
-    const int bx = right - 12 - box_w, by = top + 12;
-    fill_rect(image, bx, by, bx + box_w, by + box_h, kWhite);
-    outline_rect(image, bx, by, bx + box_w, by + box_h, kOutline);
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        const int y = by + pad + int(i) * row_h, mid = y + kGlyphAscent * s / 2;
-        const int sx = bx + pad;
-        if (i + 1 == rows.size())
-            draw_dashed_line(image, {sx + swatch / 2, y - 2}, {sx + swatch / 2, y + th - 2},
-                             kThreshold, 4, 3);
-        else
-            fill_rect(image, sx, mid - swatch / 2, sx + swatch, mid + swatch / 2,
-                      i == 0 ? kBackgroundBar : group_colour(i - 1));
-        draw_text(image, sx + swatch + 8, y, rows[i], kInk, s);
-    }
+    draw_legend(image, right + 36, top, histogram, groups, settings.paging);
     return image;
 }
 

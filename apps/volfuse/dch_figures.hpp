@@ -40,8 +40,10 @@ int depth_panel_width(int height);
 
 // The DCH as a bar plot: pixels on a log scale against depth, bars coloured by ppAO group,
 // the thresholds (settings.arrays) as dashed lines, a legend of the groups, and `title`.
-inline constexpr int kHistogramWidth = 960;
+// The figure is kHistogramWidth x kHistogramHeight, the legend in its right kLegendWidth.
+inline constexpr int kHistogramWidth = 1200;
 inline constexpr int kHistogramHeight = 540;
+inline constexpr int kLegendWidth = 370;
 Image histogram_figure(const std::vector<std::uint64_t>& histogram,
                        const std::vector<DepthGroup>& groups, const ABufferSettings& settings,
                        const std::string& title);

@@ -116,7 +116,7 @@ TEST(DchCli, NestedSpheresHistogramFiguresAndJson) {
     expect_colour(depth, 50 + 30, 50, volfuse::viridis(0.5f));
     expect_colour(depth, 3, 3, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     const volfuse::Image plot = volfuse::read_png(prefix + "-histogram.png");
-    EXPECT_EQ(plot.width, 960);
+    EXPECT_EQ(plot.width, 1200);
     EXPECT_EQ(plot.height, 540);
 }
 
