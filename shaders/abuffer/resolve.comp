@@ -14,7 +14,7 @@
 // are dropped (the fixed-array configurations).
 //
 // Defines: ARRAY_SIZE, PAGED, NUM_VOLUMES (0..32, the active set is one uint), NUM_CLIPS,
-// SHADED_MASK, PERSPECTIVE, EARLY_TERMINATION, TF_SIZE, COMPUTE_STAGE.
+// SHADED_MASK, ANY_SHADED (SHADED_MASK != 0), PERSPECTIVE, EARLY_TERMINATION, TF_SIZE, COMPUTE_STAGE.
 #include "abuffer/abuffer_common.glsl"
 #include "common/pixel_ray.glsl"
 #include "common/shading.glsl"
@@ -53,6 +53,7 @@ uniform float u_step;
 #if NUM_VOLUMES > 0
 layout(binding = 0) uniform sampler1DArray u_tf; // layer i: volume i's (rgb, sigma)
 layout(binding = 1) uniform sampler2DArray u_bounds; // layer i: volume i's (first, -last) occupied t
+layout(binding = 2) uniform sampler1DArray u_tf_step; // layer i: (alpha_d rgb, alpha_d), d = u_step
 uniform bool u_trim_start; // false when the eye is near the occupied region
 layout(binding = 3) uniform sampler3D u_volume[NUM_VOLUMES];
 uniform mat4 u_tex_from_world[NUM_VOLUMES];
@@ -104,6 +105,11 @@ bool saturated(vec4 acc) {
     return EARLY_TERMINATION != 0 && acc.a >= 0.99;
 }
 
+#if NUM_VOLUMES > 0
+void mixed_step(int k, float a, float b, uint mask, vec3 view_dir, inout vec4 acc,
+                inout uint count);
+#endif
+
 // Integrates [a, b] through the volumes in `mask`. Steps outside every active volume's
 // occupied stretch (which carry no extinction) are skipped, and so are the volumes whose
 // stretch misses [a, b]; the weights of the steps still come from [a, b].
@@ -123,29 +129,58 @@ void march(float a, float b, uint mask, vec3 view_dir, inout vec4 acc, inout uin
         return;
     const int k0 = int(floor(max(a, lo) / u_step));
     const int k1 = max(int(ceil(min(b, hi) / u_step)), k0);
-    for (int k = k0; k < k1 && !saturated(acc); ++k) {
-        const float lo = float(k) * u_step;
-        const float w = (min(lo + u_step, b) - max(lo, a)) / u_step;
-        const float t = lo + 0.5 * u_step;
-        float sum_sigma = 0.0;
-        vec3 sum_emission = vec3(0.0);
-        for (int i = 0; i < NUM_VOLUMES; ++i)
-            if (((mask >> i) & 1u) != 0u) {
-                const vec3 p = g_o[i] + t * g_d[i];
-                vec4 tf = textureLod(u_tf, vec2(classify_s(i, p) * kTfScale + kTfOffset, float(i)),
-                                     0.0);
-                if (((SHADED_MASK >> i) & 1u) != 0u)
-                    tf.rgb = shade(u_shading[i], tf.rgb, gradient(i, p), view_dir);
-                sum_sigma += tf.a;
-                sum_emission += tf.a * tf.rgb;
-            }
-        const float alpha = 1.0 - exp(-sum_sigma * w * u_step);
-        const float f = sum_sigma > 1e-6 ? alpha / sum_sigma : w * u_step;
-        acc += (1.0 - acc.a) * vec4(sum_emission * f, alpha);
-        count += uint(bitCount(mask));
+    int k = k0;
+#if NUM_VOLUMES == 1 && !ANY_SHADED
+    // Steps wholly inside [a, b]: the opacity-corrected table and an incremental position,
+    // no exp or division. Only for scenes of one volume: the same fast path written once
+    // per volume in sibling branches came out wrong on llvmpipe where neighbouring pixels
+    // took different branches (each branch alone was right).
+    const int inner0 = clamp(int(ceil(a / u_step)), k0, k1);
+    const int inner1 = clamp(int(floor(b / u_step)), inner0, k1);
+    for (; k < inner0 && !saturated(acc); ++k)
+        mixed_step(k, a, b, mask, view_dir, acc, count);
+    vec3 p = g_o[0] + ((float(k) + 0.5) * u_step) * g_d[0];
+    const vec3 dp = u_step * g_d[0];
+    const vec2 m = u_value_map[0] * kTfScale + vec2(0.0, kTfOffset);
+    const int first = k;
+    for (; k < inner1 && !saturated(acc); ++k, p += dp) {
+        const float u =
+            clamp(textureLod(u_volume[0], p, 0.0).r * m.x + m.y, kTfOffset, 1.0 - kTfOffset);
+        acc += (1.0 - acc.a) * textureLod(u_tf_step, vec2(u, 0.0), 0.0);
     }
+    count += uint(k - first);
+#endif
+    for (; k < k1 && !saturated(acc); ++k)
+        mixed_step(k, a, b, mask, view_dir, acc, count);
 #endif
 }
+
+#if NUM_VOLUMES > 0
+// Step k of [a, b] through the volumes in `mask`: its extinction weighted by the share of
+// the step inside [a, b], extinctions added, emission extinction-weighted.
+void mixed_step(int k, float a, float b, uint mask, vec3 view_dir, inout vec4 acc,
+                inout uint count) {
+    const float lo = float(k) * u_step;
+    const float w = (min(lo + u_step, b) - max(lo, a)) / u_step;
+    const float t = lo + 0.5 * u_step;
+    float sum_sigma = 0.0;
+    vec3 sum_emission = vec3(0.0);
+    for (int i = 0; i < NUM_VOLUMES; ++i)
+        if (((mask >> i) & 1u) != 0u) {
+            const vec3 p = g_o[i] + t * g_d[i];
+            vec4 tf =
+                textureLod(u_tf, vec2(classify_s(i, p) * kTfScale + kTfOffset, float(i)), 0.0);
+            if (((SHADED_MASK >> i) & 1u) != 0u)
+                tf.rgb = shade(u_shading[i], tf.rgb, gradient(i, p), view_dir);
+            sum_sigma += tf.a;
+            sum_emission += tf.a * tf.rgb;
+        }
+    const float alpha = 1.0 - exp(-sum_sigma * w * u_step);
+    const float f = sum_sigma > 1e-6 ? alpha / sum_sigma : w * u_step;
+    acc += (1.0 - acc.a) * vec4(sum_emission * f, alpha);
+    count += uint(bitCount(mask));
+}
+#endif
 
 // (t, index) keys: t >= 0, so its float bits order as unsigned integers.
 bool key_less(uint ta, uint ia, uint tb, uint ib) {

@@ -16,6 +16,7 @@
 
 #include "geometry/atoms.hpp"
 #include "geometry/marching_cubes.hpp"
+#include "geometry/ribbon.hpp"
 #include "geometry/shapes.hpp"
 #include "geometry/tubes.hpp"
 #include "scene_desc.hpp"
@@ -49,7 +50,7 @@ private:
             const std::string key = procedural_key(*v.procedural);
             auto& slot = volumes_[key];
             if (!slot)
-                slot = std::make_shared<const Volume>(make_procedural(*v.procedural));
+                slot = std::make_shared<const Volume>(make_procedural_volume(v, progress));
             return slot;
         }
         const fs::path file =
@@ -70,6 +71,24 @@ private:
             }
         }
         return slot;
+    }
+
+    // A procedural volume; the potential kind loads its molecule (relative to the scene).
+    Volume make_procedural_volume(const VolumeDesc& v, const Progress& progress) const {
+        const ProceduralSpec& spec = *v.procedural;
+        if (spec.kind != ProceduralKind::Potential)
+            return make_procedural(spec);
+        const fs::path file = fs::path(spec.molecule).is_absolute() ? fs::path(spec.molecule)
+                                                                    : base_dir_ / spec.molecule;
+        const std::string where = v.path + ".procedural.molecule";
+        std::error_code ec;
+        if (!fs::exists(file, ec))
+            throw InputError(desc_.source, where + ": no such file: " + file.string());
+        try {
+            return make_potential(spec, load_molecule(file, progress));
+        } catch (const InputError& e) {
+            throw InputError(desc_.source, where + ": " + e.what());
+        }
     }
 
     const SceneDesc& desc_;
@@ -197,6 +216,60 @@ SceneMesh make_lines_mesh(const LinesDesc& d, const fs::path& base_dir, const st
     return m;
 }
 
+// One backbone ribbon per chain (thesis of seed 003's Protein scene): C-alphas in file
+// order, the carbonyl O of each residue for the flat side, secondary structure from the
+// file's HELIX/SHEET records or, when it has none, from the C-alpha rule. Chains are
+// coloured from a small palette unless the scene gives a colour.
+std::vector<SceneMesh> make_ribbon_meshes(const MoleculeDesc& d, const Molecule& mol) {
+    std::map<std::string, std::vector<geometry::BackboneResidue>> chains;
+    std::map<std::string, std::vector<int>> numbers;
+    for (const Atom& a : mol.atoms) {
+        if (a.hetero)
+            continue;
+        auto& chain = chains[a.chain_id];
+        auto& nums = numbers[a.chain_id];
+        if (a.name == "CA") {
+            chain.push_back({a.position, std::nullopt, geometry::Secondary::Coil});
+            nums.push_back(a.residue_number);
+        } else if (a.name == "O" && !chain.empty() && nums.back() == a.residue_number) {
+            chain.back().o = a.position;
+        }
+    }
+    static const glm::dvec3 palette[] = {{0.9, 0.35, 0.3},   {0.3, 0.6, 0.95}, {0.95, 0.8, 0.3},
+                                         {0.45, 0.85, 0.45}, {0.8, 0.5, 0.9},  {0.95, 0.6, 0.3}};
+    std::vector<SceneMesh> out;
+    for (auto& [id, chain] : chains) {
+        const std::vector<int>& nums = numbers[id];
+        if (mol.structure.empty()) {
+            std::vector<glm::dvec3> ca;
+            for (const geometry::BackboneResidue& r : chain)
+                ca.push_back(r.ca);
+            const std::vector<geometry::Secondary> ss = geometry::guess_secondary(ca);
+            for (std::size_t i = 0; i < chain.size(); ++i)
+                chain[i].secondary = ss[i];
+        } else {
+            for (const SecondaryStructure& e : mol.structure)
+                if (e.chain_id == id)
+                    for (std::size_t i = 0; i < chain.size(); ++i)
+                        if (nums[i] >= e.first && nums[i] <= e.last)
+                            chain[i].secondary = e.kind == SecondaryStructure::Helix
+                                                     ? geometry::Secondary::Helix
+                                                     : geometry::Secondary::Sheet;
+        }
+        TriangleMesh mesh = geometry::make_ribbon(chain);
+        if (mesh.triangles.empty())
+            continue;
+        SceneMesh m;
+        m.name = d.name + "/ribbon/" + (id.empty() ? std::string("-") : id);
+        m.mesh = std::make_shared<const TriangleMesh>(std::move(mesh));
+        place(m, d.look);
+        if (!d.look.color_given)
+            m.color = palette[out.size() % std::size(palette)];
+        out.push_back(std::move(m));
+    }
+    return out;
+}
+
 // One mesh per element (CPK colours) unless the scene gives a colour; bonds (from the file
 // and by distance) as sticks coloured by the element of each half.
 std::vector<SceneMesh> make_molecule_meshes(const MoleculeDesc& d, const fs::path& base_dir,
@@ -209,6 +282,12 @@ std::vector<SceneMesh> make_molecule_meshes(const MoleculeDesc& d, const fs::pat
     }
     if (mol.atoms.empty())
         throw InputError(source, d.path + ".file: the file holds no atoms");
+    if (d.style == MoleculeStyle::Ribbon) {
+        std::vector<SceneMesh> ribbons = make_ribbon_meshes(d, mol);
+        if (ribbons.empty())
+            throw InputError(source, d.path + ": no chain has two C-alpha atoms for a ribbon");
+        return ribbons;
+    }
     std::vector<glm::dvec3> positions;
     std::vector<double> radii;
     for (const Atom& a : mol.atoms) {

@@ -115,14 +115,27 @@ glm::dmat4 parse_transform(const JsonValue& v) {
 }
 
 ProceduralSpec parse_procedural(const JsonValue& v) {
-    const JsonObject o(v, {"kind", "size", "spacing", "value", "seed"});
+    const JsonObject o(v, {"kind", "size", "spacing", "value", "seed", "molecule", "margin"});
     ProceduralSpec spec;
     const JsonValue kind = o.require("kind");
     const std::string name = kind.string();
     const std::optional<ProceduralKind> k = procedural_kind_from_name(name);
     if (!k)
-        kind.fail("expected \"sphere\", \"ramp\", \"constant\" or \"blobs\", got \"" + name + "\"");
+        kind.fail(
+            "expected \"sphere\", \"ramp\", \"constant\", \"blobs\" or \"potential\", got \"" +
+            name + "\"");
     spec.kind = *k;
+    if (spec.kind == ProceduralKind::Potential) {
+        spec.molecule = o.require("molecule").non_empty_string();
+        if (auto p = o.get("margin"))
+            spec.margin = p->number_in(0.0, 1e6);
+        if (auto p = o.get("spacing"))
+            p->fail("not used by \"potential\" (the spacing follows from the atoms and size)");
+    } else {
+        for (const char* key : {"molecule", "margin"})
+            if (auto p = o.get(key))
+                p->fail("only allowed with \"kind\": \"potential\"");
+    }
     if (auto p = o.get("size")) {
         const std::vector<JsonValue> e = p->elements();
         if (e.size() != 3)
@@ -363,8 +376,11 @@ MoleculeDesc parse_molecule(const JsonValue& v) {
             d.style = MoleculeStyle::Spheres;
         else if (s == "ball-and-stick")
             d.style = MoleculeStyle::BallAndStick;
+        else if (s == "ribbon")
+            d.style = MoleculeStyle::Ribbon;
         else
-            p->fail("expected \"sticks\", \"spheres\" or \"ball-and-stick\", got \"" + s + "\"");
+            p->fail("expected \"sticks\", \"spheres\", \"ball-and-stick\" or \"ribbon\", got \"" +
+                    s + "\"");
     }
     if (auto p = o.get("bond_radius"))
         d.bond_radius = p->number_in(0.0, kInf, true);

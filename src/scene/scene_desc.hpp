@@ -91,7 +91,7 @@ struct LinesDesc {
     Appearance look;
 };
 
-enum class MoleculeStyle { Sticks, Spheres, BallAndStick };
+enum class MoleculeStyle { Sticks, Spheres, BallAndStick, Ribbon };
 
 struct MoleculeDesc {
     std::string path, name, file;

@@ -202,8 +202,8 @@ TEST(SceneLoader, WrongTypesAndRangesNameTheirPath) {
         {R"({"volumes": [{"file": "procedural"}]})",
          "t.json: volumes[0]: missing required key \"procedural\""},
         {R"({"volumes": [{"file": "procedural", "procedural": {"kind": "cube"}}]})",
-         "t.json: volumes[0].procedural.kind: expected \"sphere\", \"ramp\", \"constant\" or "
-         "\"blobs\", got \"cube\""},
+         "t.json: volumes[0].procedural.kind: expected \"sphere\", \"ramp\", \"constant\", "
+         "\"blobs\" or \"potential\", got \"cube\""},
         {R"({"volumes": [{"file": "procedural", "procedural": {"kind": "ramp", "size": [4, 4, 4096]}}]})",
          "t.json: volumes[0].procedural.size[2]: expected an integer in [1, 2048], got 4096"},
         {R"({"volumes": [{"file": "a.nrrd", "procedural": {"kind": "ramp"}}]})",

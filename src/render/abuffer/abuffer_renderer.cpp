@@ -28,7 +28,7 @@ constexpr GLuint kFragmentBytes = 16;
 // of the paged resolve walks the pixel's list (L iterations) and shifts up to ARRAY_SIZE
 // entries per insertion, so the page size is chosen with L * (size + 1) below this.
 constexpr std::uint64_t kLlvmpipeLoopBudget = 60000;
-constexpr int kFirstVolumeUnit = 3; // resolve.comp: unit 0 the TFs, 3.. the volumes
+constexpr int kFirstVolumeUnit = 3; // resolve.comp: units 0-2 the TFs and ray bounds, 3.. volumes
 
 struct DrawRange {
     GLint first = 0;
@@ -55,13 +55,13 @@ private:
     gl::GlContext& context_ = gl::GlContext::instance();
     const Scene* scene_ = nullptr;
     std::vector<GpuVolume> volumes_;
-    gl::Texture tf_;
+    gl::Texture tf_, tf_step_;
     gl::Buffer vbo_;
     gl::VertexArray vao_;
     std::vector<DrawRange> mesh_draws_, volume_draws_;
     gl::Texture heads_, depth_;
     FrameTarget output_;
-    RayBounds ray_bounds_; // per-volume occupied stretches of each pixel's ray
+    RayBounds ray_bounds_;     // per-volume occupied stretches of each pixel's ray
     gl::Framebuffer fill_fbo_; // no attachments: the fill writes buffers and images only
     gl::Buffer pool_, counter_, pixel_lists_, groups_, stats_, page_states_;
     std::uint64_t capacity_ = 0;
@@ -93,6 +93,7 @@ void ABufferRenderer::set_scene(const Scene& scene) {
         volumes_.push_back(upload_volume(*sv.volume));
     if (!scene.volumes.empty()) {
         tf_ = upload_transfer_functions(scene.volumes);
+        tf_step_ = upload_step_transfer_functions(scene.volumes, scene.render.step);
         ray_bounds_ = RayBounds(scene, "abuffer");
     }
 
@@ -279,6 +280,7 @@ void ABufferRenderer::resolve(const Camera& camera) {
     if (!volumes_.empty()) {
         glBindTextureUnit(0, tf_.id());
         glBindTextureUnit(1, ray_bounds_.texture());
+        glBindTextureUnit(2, tf_step_.id());
     }
     for (std::size_t i = 0; i < volumes_.size(); ++i)
         glBindTextureUnit(GLuint(kFirstVolumeUnit + int(i)), volumes_[i].texture.id());
@@ -311,7 +313,7 @@ void ABufferRenderer::resolve(const Camera& camera) {
              {"COMPUTE_STAGE 1", define("ARRAY_SIZE", size), define("PAGED", paged ? 1 : 0),
               define("NUM_VOLUMES", long(scene.volumes.size())),
               define("NUM_CLIPS", long(clips.planes.size())),
-              "SHADED_MASK " + std::to_string(shaded) + "u",
+              "SHADED_MASK " + std::to_string(shaded) + "u", define("ANY_SHADED", shaded ? 1 : 0),
               define("PERSPECTIVE", perspective ? 1 : 0),
               define("EARLY_TERMINATION", scene.render.early_termination ? 1 : 0),
               define("TF_SIZE", TransferFunction::kTableSize)}});
