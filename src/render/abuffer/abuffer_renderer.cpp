@@ -6,6 +6,7 @@
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 #include <limits>
+#include <set>
 #include <string>
 
 #include <volfuse/error.hpp>
@@ -18,6 +19,7 @@
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
 #include "render/common/gpu_volume.hpp"
+#include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/ray_bounds.hpp"
 
 namespace volfuse::render {
@@ -67,6 +69,8 @@ private:
     std::uint64_t capacity_ = 0;
     GLint max_block_bytes_ = 0;
     int width_ = 0, height_ = 0;
+    ClipUniforms clips_;
+    std::set<GLuint> configured_; // resolve programs holding this scene's volume uniforms
     gl::ProgramCache programs_;
     gl::GpuTimer timer_;
     Box3 bounds_;
@@ -167,6 +171,8 @@ void ABufferRenderer::set_scene(const Scene& scene) {
     glNamedBufferStorage(page_states_.id(), GLsizeiptr(32 * std::size_t(width_) * height_), nullptr,
                          0);
     glGetIntegerv(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &max_block_bytes_);
+    clips_ = clip_uniforms(scene.volumes);
+    configured_.clear();
     capacity_ = 0;
     resize_pool(ab.initial_pool ? ab.initial_pool : 4 * std::uint64_t(width_) * height_);
 }
@@ -288,11 +294,6 @@ void ABufferRenderer::resolve(const Camera& camera) {
     for (std::size_t i = 0; i < scene.volumes.size(); ++i)
         if (scene.volumes[i].shading.enabled)
             shaded |= 1u << i;
-    const ClipUniforms clips = clip_uniforms(scene.volumes);
-    const CameraBasis basis = camera_basis(camera);
-    const double aspect = double(width_) / double(height_);
-    const double half =
-        perspective ? std::tan(glm::radians(camera.fov_y_deg) * 0.5) : camera.height * 0.5;
     const GLintptr args_offset = GLintptr((4 + 4 * groups + 15) / 16 * 16);
     const bool loop_limit = context_.renderer().find("llvmpipe") != std::string::npos;
     for (int g = 0; g < groups; ++g) {
@@ -312,7 +313,7 @@ void ABufferRenderer::resolve(const Camera& camera) {
              "abuffer/resolve.comp",
              {"COMPUTE_STAGE 1", define("ARRAY_SIZE", size), define("PAGED", paged ? 1 : 0),
               define("NUM_VOLUMES", long(scene.volumes.size())),
-              define("NUM_CLIPS", long(clips.planes.size())),
+              define("NUM_CLIPS", long(clips_.planes.size())),
               "SHADED_MASK " + std::to_string(shaded) + "u", define("ANY_SHADED", shaded ? 1 : 0),
               define("PERSPECTIVE", perspective ? 1 : 0),
               define("EARLY_TERMINATION", scene.render.early_termination ? 1 : 0),
@@ -323,15 +324,13 @@ void ABufferRenderer::resolve(const Camera& camera) {
         glUniform1ui(loc("u_stride"), stride);
         glUniform1f(loc("u_step"), float(scene.render.step));
         glUniform1i(loc("u_trim_start"), trim_start ? 1 : 0);
-        glUniform2f(loc("u_image_size"), float(width_), float(height_));
-        glUniform3fv(loc("u_eye"), 1, glm::value_ptr(glm::vec3(camera.eye)));
-        glUniform3fv(loc("u_right"), 1, glm::value_ptr(glm::vec3(basis.right * half * aspect)));
-        glUniform3fv(loc("u_up"), 1, glm::value_ptr(glm::vec3(basis.up * half)));
-        glUniform3fv(loc("u_forward"), 1, glm::value_ptr(glm::vec3(basis.forward)));
-        for (std::size_t i = 0; i < volumes_.size(); ++i)
-            set_volume_uniforms(program, int(i), scene.volumes[i], volumes_[i],
-                                kFirstVolumeUnit + int(i));
-        set_clip_uniforms(program, clips);
+        set_pixel_ray_uniforms(program, camera, width_, height_);
+        if (configured_.insert(program).second) { // scene constants, once per program
+            for (std::size_t i = 0; i < volumes_.size(); ++i)
+                set_volume_uniforms(program, int(i), scene.volumes[i], volumes_[i],
+                                    kFirstVolumeUnit + int(i));
+            set_clip_uniforms(program, clips_);
+        }
         // A page of exactly `size` fragments cannot tell it was the last: a pixel of
         // k * size fragments finishes on page k + 1, which finds nothing more.
         const GLuint pages = paged ? max_depth / GLuint(size) + 1 : 1;

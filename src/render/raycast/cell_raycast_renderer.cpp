@@ -18,6 +18,7 @@
 #include "render/common/cell_programs.hpp"
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
+#include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/ray_bounds.hpp"
 
 namespace volfuse::render {
@@ -136,21 +137,13 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     const double near_margin = perspective ? 2.0 * near_plane : 0.0;
     const glm::mat4 view_proj(projection_matrix(camera, width, height, near_plane, far_plane) *
                               view_matrix(camera));
-    const double aspect = double(width) / double(height);
-    const double half =
-        perspective ? std::tan(glm::radians(camera.fov_y_deg) * 0.5) : camera.height * 0.5;
     const std::string persp = std::string("PERSPECTIVE ") + (perspective ? "1" : "0");
     const std::string meshes = "NUM_MESHES " + std::to_string(scene.meshes.size());
     const std::string et =
         std::string("EARLY_TERMINATION ") + (scene.render.early_termination ? "1" : "0");
     auto set_camera = [&](GLuint program) {
         auto loc = [&](const char* n) { return glGetUniformLocation(program, n); };
-        glProgramUniform2f(program, loc("u_image_size"), float(width), float(height));
-        glProgramUniform3fv(program, loc("u_eye"), 1, glm::value_ptr(glm::vec3(camera.eye)));
-        glProgramUniform3fv(program, loc("u_right"), 1,
-                            glm::value_ptr(glm::vec3(basis.right * half * aspect)));
-        glProgramUniform3fv(program, loc("u_up"), 1, glm::value_ptr(glm::vec3(basis.up * half)));
-        glProgramUniform3fv(program, loc("u_forward"), 1, glm::value_ptr(glm::vec3(basis.forward)));
+        set_pixel_ray_uniforms(program, camera, width, height);
         glProgramUniformMatrix4fv(program, loc("u_view_proj"), 1, GL_FALSE,
                                   glm::value_ptr(view_proj));
         glProgramUniform1f(program, loc("u_step"), float(scene.render.step));

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <glm/gtc/type_ptr.hpp>
 #include <limits>
+#include <set>
 #include <string>
 
 #include <volfuse/error.hpp>
@@ -18,6 +19,7 @@
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
 #include "render/common/gpu_volume.hpp"
+#include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/ray_bounds.hpp"
 
 namespace volfuse::render {
@@ -55,6 +57,8 @@ public:
         glNamedBufferStorage(stats_.id(), 2 * sizeof(GLuint), nullptr,
                              GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
         empty_vao_ = gl::create_vertex_array();
+        clips_ = clip_uniforms(scene.volumes);
+        configured_.clear();
     }
 
     Frame render(const Camera& camera) override;
@@ -69,6 +73,8 @@ private:
     FrameTarget color_;
     gl::Buffer stats_;
     gl::VertexArray empty_vao_;
+    ClipUniforms clips_;
+    std::set<GLuint> configured_; // programs holding this scene's volume and clip uniforms
     gl::ProgramCache programs_;
     gl::GpuTimer timer_;
 };
@@ -91,7 +97,6 @@ Frame RaycastRenderer::render(const Camera& camera) {
     for (int i = 0; i < n; ++i)
         if (scene.volumes[std::size_t(i)].shading.enabled)
             shaded_mask |= 1u << i;
-    const ClipUniforms clips = clip_uniforms(scene.volumes);
     const GLuint program = programs_.get(
         {"common/fullscreen.vert",
          "raycast/raycast.frag",
@@ -99,31 +104,24 @@ Frame RaycastRenderer::render(const Camera& camera) {
           std::string("PERSPECTIVE ") + (perspective ? "1" : "0"),
           std::string("EARLY_TERMINATION ") + (scene.render.early_termination ? "1" : "0"),
           "TF_SIZE " + std::to_string(TransferFunction::kTableSize),
-          "NUM_CLIPS " + std::to_string(clips.planes.size())}});
+          "NUM_CLIPS " + std::to_string(clips_.planes.size())}});
     programs_.use(program);
     glBindFramebuffer(GL_FRAMEBUFFER, color_.fbo());
     auto loc = [&](const char* uniform) { return glGetUniformLocation(program, uniform); };
-    set_clip_uniforms(program, clips);
-    const CameraBasis basis = camera_basis(camera);
-    const double aspect = double(width) / double(height);
-    const double half =
-        perspective ? std::tan(glm::radians(camera.fov_y_deg) * 0.5) : camera.height * 0.5;
-    glUniform2f(loc("u_image_size"), float(width), float(height));
-    glUniform3fv(loc("u_eye"), 1, glm::value_ptr(glm::vec3(camera.eye)));
-    glUniform3fv(loc("u_right"), 1, glm::value_ptr(glm::vec3(basis.right * half * aspect)));
-    glUniform3fv(loc("u_up"), 1, glm::value_ptr(glm::vec3(basis.up * half)));
-    glUniform3fv(loc("u_forward"), 1, glm::value_ptr(glm::vec3(basis.forward)));
+    if (configured_.insert(program).second) { // scene constants, once per program
+        set_clip_uniforms(program, clips_);
+        for (int i = 0; i < n; ++i)
+            set_volume_uniforms(program, i, scene.volumes[std::size_t(i)], volumes_[std::size_t(i)],
+                                kFirstVolumeUnit + i);
+    }
+    set_pixel_ray_uniforms(program, camera, width, height);
     glUniform1f(loc("u_step"), float(scene.render.step));
     glUniform1i(loc("u_trim_start"), bounds_.trim_start(camera) ? 1 : 0);
     glBindTextureUnit(0, tf_.id());
     glBindTextureUnit(1, tf_step_.id());
     glBindTextureUnit(2, bounds_.texture());
-    for (int i = 0; i < n; ++i) {
-        const SceneVolume& sv = scene.volumes[std::size_t(i)];
-        const GpuVolume& gv = volumes_[std::size_t(i)];
-        glBindTextureUnit(GLuint(kFirstVolumeUnit + i), gv.texture.id());
-        set_volume_uniforms(program, i, sv, gv, kFirstVolumeUnit + i);
-    }
+    for (int i = 0; i < n; ++i)
+        glBindTextureUnit(GLuint(kFirstVolumeUnit + i), volumes_[std::size_t(i)].texture.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, stats_.id());
     glBindVertexArray(empty_vao_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -17,6 +17,7 @@
 #include "render/common/cell_programs.hpp"
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
+#include "render/common/pixel_ray_uniforms.hpp"
 #include "render/slice/slab_polygon.hpp"
 
 namespace volfuse::render {
@@ -268,13 +269,7 @@ Frame CellSliceRenderer::render(const Camera& camera) {
         view_matrix(camera));
     auto set_camera = [&](GLuint program) {
         auto loc = [&](const char* n) { return glGetUniformLocation(program, n); };
-        glProgramUniform2f(program, loc("u_image_size"), float(width), float(height));
-        glProgramUniform3fv(program, loc("u_eye"), 1, glm::value_ptr(glm::vec3(camera.eye)));
-        glProgramUniform3fv(program, loc("u_right"), 1,
-                            glm::value_ptr(glm::vec3(basis.right * half_height_ * aspect_)));
-        glProgramUniform3fv(program, loc("u_up"), 1,
-                            glm::value_ptr(glm::vec3(basis.up * half_height_)));
-        glProgramUniform3fv(program, loc("u_forward"), 1, glm::value_ptr(glm::vec3(basis.forward)));
+        set_pixel_ray_uniforms(program, camera, width, height);
         glProgramUniformMatrix4fv(program, loc("u_view_proj"), 1, GL_FALSE,
                                   glm::value_ptr(view_proj));
         glProgramUniform1f(program, loc("u_step"), float(step_));
