@@ -62,19 +62,11 @@ def build(args, scene):
     meshes = scene.get("meshes", [])
     if not meshes:
         vs.fail(args.scene, "meshes", "expected at least one mesh (without meshes: bench/vtk_raycast.py)")
-    image, data_to_world, slope, intercept = vs.load_volume(args.scene, vols[0], "volumes[0]")
-    prop, window = vs.volume_property(args.scene, vols[0], "volumes[0]", image, slope, intercept)
     step = vs.render_settings(scene, TAG)
-    mapper = vtk.vtkGPUVolumeRayCastMapper()
-    mapper.SetInputData(image)
-    vs.configure_mapper(mapper, step)
-    volume = vtk.vtkVolume()
-    volume.SetMapper(mapper)
-    volume.SetProperty(prop)
-    volume.SetUserMatrix(vs.to_vtk_matrix(data_to_world))
+    volume, window, box = vs.single_volume(args.scene, vols[0], "volumes[0]", step)
 
     renderer, ren_win = vs.make_window(scene, volume)
-    boxes = [vs.world_box(image, data_to_world)]
+    boxes = [box]
     triangles = 0
     for n, mesh in enumerate(meshes):
         actor, count = vs.mesh_actor(args.scene, mesh, f"meshes[{n}]", args.lighting)

@@ -26,7 +26,6 @@ transfer function. Anything else stops with a message naming the key. Several
 volumes: bench/vtk_multivolume.py.
 """
 
-import vtk
 
 import vtk_scene as vs
 
@@ -40,21 +39,10 @@ def main(argv):
     if len(vols) != 1:
         vs.fail(args.scene, "volumes", f"expected exactly one volume for the VTK peer, got {len(vols)} "
                 "(several: bench/vtk_multivolume.py)")
-    image, data_to_world, slope, intercept = vs.load_volume(args.scene, vols[0], "volumes[0]")
-    prop, window = vs.volume_property(args.scene, vols[0], "volumes[0]", image, slope, intercept)
-
     step = vs.render_settings(scene, TAG)
-    mapper = vtk.vtkGPUVolumeRayCastMapper()
-    mapper.SetInputData(image)
-    vs.configure_mapper(mapper, step)
-
-    volume = vtk.vtkVolume()
-    volume.SetMapper(mapper)
-    volume.SetProperty(prop)
-    volume.SetUserMatrix(vs.to_vtk_matrix(data_to_world))
+    volume, window, box = vs.single_volume(args.scene, vols[0], "volumes[0]", step)
 
     renderer, ren_win = vs.make_window(scene, volume)
-    box = vs.world_box(image, data_to_world)
     frame_ms, gl = vs.time_orbit(args, scene, renderer, ren_win, box, TAG)
     vs.report(args, scene, step, frame_ms, gl, TAG,
               {"renderer": "vtkGPUVolumeRayCastMapper", "window": list(window)})

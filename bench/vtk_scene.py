@@ -553,6 +553,21 @@ def render_settings(scene, tag):
     return float(render.get("step", 0.5))
 
 
+def single_volume(scene_path, vol, key, step):
+    """One scene volume through its own vtkGPUVolumeRayCastMapper, placed as volfuse places
+    it: (the vtkVolume, the value window, its world box)."""
+    image, data_to_world, slope, intercept = load_volume(scene_path, vol, key)
+    prop, window = volume_property(scene_path, vol, key, image, slope, intercept)
+    mapper = vtk.vtkGPUVolumeRayCastMapper()
+    mapper.SetInputData(image)
+    configure_mapper(mapper, step)
+    volume = vtk.vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    volume.SetUserMatrix(to_vtk_matrix(data_to_world))
+    return volume, window, world_box(image, data_to_world)
+
+
 def world_box(image, data_to_world):
     """The world bounds of the box spanning index [-0.5, n - 0.5] (volfuse's box)."""
     dims = image.GetDimensions()
