@@ -4,7 +4,9 @@
 #pragma once
 
 #include <epoxy/gl.h>
+#include <glm/glm.hpp>
 #include <utility>
+#include <vector>
 
 namespace volfuse::gl {
 
@@ -84,6 +86,25 @@ inline Query create_query(GLenum target) {
     GLuint id = 0;
     glCreateQueries(target, 1, &id);
     return Query(id);
+}
+
+// Vertices holding only a position (attribute 0, three floats), immutable.
+struct PositionBuffer {
+    Buffer vbo;
+    VertexArray vao;
+};
+// `positions` may be empty (GL buffers may not be: one unused vertex is stored then).
+inline PositionBuffer create_position_buffer(std::vector<glm::vec3> positions) {
+    if (positions.empty())
+        positions.emplace_back(0.0f);
+    PositionBuffer b{create_buffer(), create_vertex_array()};
+    glNamedBufferStorage(b.vbo.id(), GLsizeiptr(positions.size() * sizeof(glm::vec3)),
+                         positions.data(), 0);
+    glVertexArrayVertexBuffer(b.vao.id(), 0, b.vbo.id(), 0, sizeof(glm::vec3));
+    glEnableVertexArrayAttrib(b.vao.id(), 0);
+    glVertexArrayAttribFormat(b.vao.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(b.vao.id(), 0, 0);
+    return b;
 }
 
 } // namespace volfuse::gl

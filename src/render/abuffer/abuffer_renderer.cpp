@@ -58,8 +58,7 @@ private:
     const Scene* scene_ = nullptr;
     std::vector<GpuVolume> volumes_;
     gl::Texture tf_, tf_step_;
-    gl::Buffer vbo_;
-    gl::VertexArray vao_;
+    gl::PositionBuffer geometry_; // mesh triangles, then the volume boxes' faces
     std::vector<DrawRange> mesh_draws_, volume_draws_;
     gl::Texture heads_, depth_;
     FrameTarget output_;
@@ -131,16 +130,7 @@ void ABufferRenderer::set_scene(const Scene& scene) {
         d.count = GLsizei(vertices.size()) - d.first;
         volume_draws_.push_back(d);
     }
-    if (vertices.empty())
-        vertices.emplace_back(0.0f);
-    vbo_ = gl::create_buffer();
-    glNamedBufferStorage(vbo_.id(), GLsizeiptr(vertices.size() * sizeof(glm::vec3)),
-                         vertices.data(), 0);
-    vao_ = gl::create_vertex_array();
-    glVertexArrayVertexBuffer(vao_.id(), 0, vbo_.id(), 0, sizeof(glm::vec3));
-    glEnableVertexArrayAttrib(vao_.id(), 0);
-    glVertexArrayAttribFormat(vao_.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);
-    glVertexArrayAttribBinding(vao_.id(), 0, 0);
+    geometry_ = gl::create_position_buffer(std::move(vertices));
 
     auto image = [&] {
         gl::Texture t = gl::create_texture(GL_TEXTURE_2D);
@@ -206,7 +196,7 @@ std::uint64_t ABufferRenderer::fill(const Camera& camera, const glm::mat4& view_
     glBindImageTexture(1, depth_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, pool_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, counter_.id());
-    glBindVertexArray(vao_.id());
+    glBindVertexArray(geometry_.vao.id());
     const std::string persp = define("PERSPECTIVE", perspective ? 1 : 0);
     for (int faces = 0; faces < 2; ++faces) {
         const GLuint program = programs_.get(

@@ -40,16 +40,7 @@ RayBounds::RayBounds(const Scene& scene, const std::string& owner)
         union_.lo = glm::min(union_.lo, b.lo);
         union_.hi = glm::max(union_.hi, b.hi);
     }
-    if (triangles.empty()) // GL buffers may not be empty; nothing is drawn from this one
-        triangles.emplace_back(0.0f);
-    vbo_ = gl::create_buffer();
-    glNamedBufferStorage(vbo_.id(), GLsizeiptr(triangles.size() * sizeof(glm::vec3)),
-                         triangles.data(), 0);
-    vao_ = gl::create_vertex_array();
-    glVertexArrayVertexBuffer(vao_.id(), 0, vbo_.id(), 0, sizeof(glm::vec3));
-    glEnableVertexArrayAttrib(vao_.id(), 0);
-    glVertexArrayAttribFormat(vao_.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);
-    glVertexArrayAttribBinding(vao_.id(), 0, 0);
+    mesh_ = gl::create_position_buffer(std::move(triangles));
 }
 
 bool RayBounds::trim_start(const Camera& camera) const {
@@ -90,7 +81,7 @@ void RayBounds::draw(const Camera& camera, gl::ProgramCache& programs) {
     glUniform3fv(glGetUniformLocation(program, "u_eye"), 1, glm::value_ptr(glm::vec3(camera.eye)));
     glUniform3fv(glGetUniformLocation(program, "u_forward"), 1,
                  glm::value_ptr(glm::vec3(camera_basis(camera).forward)));
-    glBindVertexArray(vao_.id());
+    glBindVertexArray(mesh_.vao.id());
     const float far_t = std::numeric_limits<float>::max();
     const float clear[] = {far_t, far_t, 0, 0}; // no face: first t = +inf, last t = -inf
     for (std::size_t v = 0; v < first_.size(); ++v) {

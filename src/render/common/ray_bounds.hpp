@@ -34,9 +34,8 @@ public:
 private:
     gl::Texture texture_;
     gl::Framebuffer fbo_;
-    gl::Buffer vbo_;
-    gl::VertexArray vao_;
-    std::vector<GLint> first_; // per volume: its triangles in vbo_
+    gl::PositionBuffer mesh_;  // every volume's boundary triangles
+    std::vector<GLint> first_; // per volume: its triangles in mesh_
     std::vector<GLsizei> count_;
     Box3 union_;
     int width_ = 0, height_ = 0;
