@@ -21,24 +21,45 @@ layout(std430, binding = 4) buffer Groups {
 };
 uniform uint u_stride;
 const uint kGroupSize[NUM_GROUPS] = uint[](GROUP_SIZES);
+#if !WRITE_ARGS
+shared uint s_count[NUM_GROUPS]; // this workgroup's pixels per group
+shared uint s_base[NUM_GROUPS];  // where they start in the group's list
+shared uint s_max;
+#endif
 
 void main() {
 #if WRITE_ARGS
     for (int g = 0; g < NUM_GROUPS; ++g)
         group_args[g] = uvec4((group_count[g] + 63u) / 64u, 1u, 1u, 0u);
 #else
+    // Each workgroup reserves one contiguous run per group, so the resolve's invocations
+    // take neighbouring pixels together (one atomic per pixel on the global counters
+    // interleaves the tiles that the driver's threads classify at once).
+    const uint local = gl_LocalInvocationIndex;
+    if (local < uint(NUM_GROUPS))
+        s_count[local] = 0u;
+    if (local == 0u)
+        s_max = 0u;
+    barrier();
     const ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(pixel, imageSize(u_depth))))
-        return;
-    const uint depth = imageLoad(u_depth, pixel).r;
-    if (depth == 0u)
-        return;
+    const uint depth =
+        all(lessThan(pixel, imageSize(u_depth))) ? imageLoad(u_depth, pixel).r : 0u;
     int g = NUM_GROUPS - 1;
     for (int i = NUM_GROUPS - 2; i >= 0; --i)
         if (depth <= kGroupSize[i])
             g = i;
-    atomicMax(max_depth, depth);
-    const uint slot = atomicAdd(group_count[g], 1u);
-    pixel_list[uint(g) * u_stride + slot] = uint(pixel.x) | (uint(pixel.y) << 16);
+    uint slot = 0u;
+    if (depth > 0u) {
+        slot = atomicAdd(s_count[g], 1u);
+        atomicMax(s_max, depth);
+    }
+    barrier();
+    if (local < uint(NUM_GROUPS) && s_count[local] > 0u)
+        s_base[local] = atomicAdd(group_count[local], s_count[local]);
+    if (local == 0u && s_max > 0u)
+        atomicMax(max_depth, s_max);
+    barrier();
+    if (depth > 0u)
+        pixel_list[uint(g) * u_stride + s_base[g] + slot] = uint(pixel.x) | (uint(pixel.y) << 16);
 #endif
 }

@@ -88,18 +88,27 @@ inline Query create_query(GLenum target) {
     return Query(id);
 }
 
-// Vertices holding only a position (attribute 0, three floats), immutable.
+// Vertices holding only a position (attribute 0, three floats), immutable, with an
+// optional index buffer (GL_UNSIGNED_INT, bound to the vertex array).
 struct PositionBuffer {
     Buffer vbo;
+    Buffer ibo; // 0 when drawn without indices
     VertexArray vao;
 };
 // `positions` may be empty (GL buffers may not be: one unused vertex is stored then).
-inline PositionBuffer create_position_buffer(std::vector<glm::vec3> positions) {
+inline PositionBuffer create_position_buffer(std::vector<glm::vec3> positions,
+                                             const std::vector<GLuint>& indices = {}) {
     if (positions.empty())
         positions.emplace_back(0.0f);
-    PositionBuffer b{create_buffer(), create_vertex_array()};
+    PositionBuffer b{create_buffer(), Buffer(), create_vertex_array()};
     glNamedBufferStorage(b.vbo.id(), GLsizeiptr(positions.size() * sizeof(glm::vec3)),
                          positions.data(), 0);
+    if (!indices.empty()) {
+        b.ibo = create_buffer();
+        glNamedBufferStorage(b.ibo.id(), GLsizeiptr(indices.size() * sizeof(GLuint)),
+                             indices.data(), 0);
+        glVertexArrayElementBuffer(b.vao.id(), b.ibo.id());
+    }
     glVertexArrayVertexBuffer(b.vao.id(), 0, b.vbo.id(), 0, sizeof(glm::vec3));
     glEnableVertexArrayAttrib(b.vao.id(), 0);
     glVertexArrayAttribFormat(b.vao.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);

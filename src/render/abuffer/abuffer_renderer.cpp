@@ -32,10 +32,15 @@ constexpr GLuint kFragmentBytes = 16;
 constexpr std::uint64_t kLlvmpipeLoopBudget = 60000;
 constexpr int kFirstVolumeUnit = 3; // resolve.comp: units 0-2 the TFs and ray bounds, 3.. volumes
 
-struct DrawRange {
+struct DrawRange { // of the index buffer
     GLint first = 0;
     GLsizei count = 0;
 };
+
+void draw(const DrawRange& range) {
+    glDrawElements(GL_TRIANGLES, range.count, GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(std::uintptr_t(range.first) * sizeof(GLuint)));
+}
 
 std::string define(const char* name, long long value) {
     return std::string(name) + " " + std::to_string(value);
@@ -100,9 +105,10 @@ void ABufferRenderer::set_scene(const Scene& scene) {
         ray_bounds_ = RayBounds(scene, "abuffer");
     }
 
-    // Every triangle in world space: the meshes, then each volume's box cut by its clip
-    // planes (faces counter-clockwise from outside, so front faces are entries).
+    // Every triangle in world space, indexed: the meshes, then each volume's box cut by its
+    // clip planes (faces counter-clockwise from outside, so front faces are entries).
     std::vector<glm::vec3> vertices;
+    std::vector<GLuint> indices;
     bounds_ = Box3{glm::dvec3(std::numeric_limits<double>::infinity()),
                    glm::dvec3(-std::numeric_limits<double>::infinity())};
     auto add = [&](const glm::dvec3& p) {
@@ -113,24 +119,31 @@ void ABufferRenderer::set_scene(const Scene& scene) {
     mesh_draws_.clear();
     volume_draws_.clear();
     for (const SceneMesh& m : scene.meshes) {
-        DrawRange d{GLint(vertices.size()), 0};
+        const auto base = GLuint(vertices.size());
+        for (std::size_t v = 0; v < m.mesh->positions.size(); ++v)
+            add(m.world_position(std::uint32_t(v)));
+        DrawRange d{GLint(indices.size()), 0};
         for (const glm::uvec3& t : m.mesh->triangles)
             for (int c = 0; c < 3; ++c)
-                add(m.world_position(t[c]));
-        d.count = GLsizei(vertices.size()) - d.first;
+                indices.push_back(base + t[c]);
+        d.count = GLsizei(indices.size()) - d.first;
         mesh_draws_.push_back(d);
     }
     for (const SceneVolume& sv : scene.volumes) {
-        DrawRange d{GLint(vertices.size()), 0};
+        DrawRange d{GLint(indices.size()), 0};
         const fusion::ConvexPolyhedron shape = fusion::volume_shape(sv);
-        for (const fusion::Face& f : shape.faces())
+        for (const fusion::Face& f : shape.faces()) {
+            const auto base = GLuint(vertices.size());
+            for (const glm::dvec3& p : f.vertices)
+                add(p);
             for (std::size_t i = 1; i + 1 < f.vertices.size(); ++i)
                 for (std::size_t v : {std::size_t(0), i, i + 1})
-                    add(f.vertices[v]);
-        d.count = GLsizei(vertices.size()) - d.first;
+                    indices.push_back(base + GLuint(v));
+        }
+        d.count = GLsizei(indices.size()) - d.first;
         volume_draws_.push_back(d);
     }
-    geometry_ = gl::create_position_buffer(std::move(vertices));
+    geometry_ = gl::create_position_buffer(std::move(vertices), indices);
 
     auto image = [&] {
         gl::Texture t = gl::create_texture(GL_TEXTURE_2D);
@@ -215,12 +228,12 @@ std::uint64_t ABufferRenderer::fill(const Camera& camera, const glm::mat4& view_
                             float(mesh.shading.diffuse), float(mesh.shading.specular),
                             float(mesh.shading.shininess));
                 glUniform1i(loc("u_shaded"), mesh.shading.enabled ? 1 : 0);
-                glDrawArrays(GL_TRIANGLES, mesh_draws_[m].first, mesh_draws_[m].count);
+                draw(mesh_draws_[m]);
             }
         } else {
             for (std::size_t v = 0; v < volume_draws_.size(); ++v) {
                 glUniform1i(loc("u_volume"), GLint(v));
-                glDrawArrays(GL_TRIANGLES, volume_draws_[v].first, volume_draws_[v].count);
+                draw(volume_draws_[v]);
             }
         }
     }
