@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <volfuse/image.hpp>
@@ -55,6 +57,7 @@ int run_bench(const BenchOptions& o) {
     std::vector<std::uint64_t> samples;
     std::uint64_t total_samples = 0, total_rays = 0, programs = 0, switches = 0, cells = 0;
     std::uint64_t fragments = 0, max_depth = 0;
+    std::vector<std::pair<std::string, std::vector<double>>> stage_ms; // in the frames' order
     for (int i = 0; i < o.frames; ++i) {
         const Camera camera = orbit(scene.camera, o.orbit_deg * double(i) / double(o.frames));
         const Frame frame = renderer->render(camera);
@@ -70,6 +73,13 @@ int run_bench(const BenchOptions& o) {
         cells += frame.stats.cells;
         fragments += frame.stats.fragments;
         max_depth = std::max<std::uint64_t>(max_depth, frame.stats.max_depth);
+        for (const auto& [name, ms] : frame.stats.stages) {
+            auto it = std::find_if(stage_ms.begin(), stage_ms.end(),
+                                   [&](const auto& s) { return s.first == name; });
+            if (it == stage_ms.end())
+                it = stage_ms.insert(stage_ms.end(), {name, {}});
+            it->second.push_back(ms);
+        }
     }
     const Summary gpu = summarize(gpu_ms), wall = summarize(wall_ms);
     const double mean_samples = double(total_samples) / double(o.frames);
@@ -79,6 +89,16 @@ int run_bench(const BenchOptions& o) {
                 o.orbit_deg, o.warmup);
     std::printf("gpu ms:   median %.3f  min %.3f  max %.3f\n", gpu.median, gpu.min, gpu.max);
     std::printf("wall ms:  median %.3f  min %.3f  max %.3f\n", wall.median, wall.min, wall.max);
+    nlohmann::ordered_json stages_json = nlohmann::ordered_json::object();
+    if (!stage_ms.empty()) {
+        std::printf("stage gpu ms (median):");
+        for (const auto& [name, ms] : stage_ms) {
+            const Summary s = summarize(ms);
+            std::printf("  %s %.3f", name.c_str(), s.median);
+            stages_json[name] = to_json(s);
+        }
+        std::printf("\n");
+    }
     std::printf("samples per frame: %.0f (mean)\n", mean_samples);
     if (cells > 0)
         std::printf("cells per frame: %.1f, program switches per frame: %.1f\n",
@@ -94,6 +114,7 @@ int run_bench(const BenchOptions& o) {
                                {"warmup", o.warmup},
                                {"orbit_deg", o.orbit_deg},
                                {"gpu_ms", to_json(gpu)},
+                               {"stage_gpu_ms", stages_json},
                                {"wall_ms", to_json(wall)},
                                {"samples_per_frame", mean_samples},
                                {"rays_per_frame", double(total_rays) / double(o.frames)},

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <volfuse/camera.hpp>
@@ -25,6 +26,8 @@ struct RenderStats {
     std::uint64_t fills = 0;             // A-buffer fill passes (> 1 when the pool grew)
     std::uint64_t dropped = 0;           // A-buffer fragments a fixed array left out
     std::uint32_t max_depth = 0;         // A-buffer: the largest fragment count of a pixel
+    // GPU ms per stage of the frame, in order (A-buffer: bounds, fill, classify, resolve).
+    std::vector<std::pair<std::string, double>> stages;
 };
 
 struct Frame {

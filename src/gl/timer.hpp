@@ -3,6 +3,10 @@
 // with the time since boot).
 #pragma once
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "objects.hpp"
 
 namespace volfuse::gl {
@@ -22,6 +26,52 @@ public:
 
 private:
     Query start_, end_;
+};
+
+// GPU time per named stage of a frame: begin(), then mark(stage) at the end of each stage
+// (a name marked twice adds up); read() waits for the results.
+class StageTimer {
+public:
+    void begin() {
+        used_ = 0;
+        names_.clear();
+        stamp();
+    }
+    void mark(std::string stage) {
+        names_.push_back(std::move(stage));
+        stamp();
+    }
+    std::vector<std::pair<std::string, double>> read() const {
+        std::vector<std::pair<std::string, double>> stages;
+        GLuint64 last = 0;
+        for (std::size_t i = 0; i < used_; ++i) {
+            GLuint64 t = 0;
+            glGetQueryObjectui64v(queries_[i].id(), GL_QUERY_RESULT, &t);
+            if (i > 0) {
+                const std::string& name = names_[i - 1];
+                const double ms = double(t - last) * 1e-6;
+                auto it = stages.begin();
+                while (it != stages.end() && it->first != name)
+                    ++it;
+                if (it == stages.end())
+                    stages.emplace_back(name, ms);
+                else
+                    it->second += ms;
+            }
+            last = t;
+        }
+        return stages;
+    }
+
+private:
+    void stamp() {
+        if (used_ == queries_.size())
+            queries_.push_back(create_query(GL_TIMESTAMP));
+        glQueryCounter(queries_[used_++].id(), GL_TIMESTAMP);
+    }
+    std::vector<Query> queries_;
+    std::vector<std::string> names_;
+    std::size_t used_ = 0;
 };
 
 } // namespace volfuse::gl

@@ -214,5 +214,23 @@ TEST(ABuffer, DepthComplexityCounts) {
     EXPECT_EQ(sum, f.stats.fragments);
 }
 
+TEST(ABuffer, StageTimesAddUpToTheFrame) {
+    // The volume and a mesh: every stage runs. The stages are consecutive stretches of
+    // the frame's GPU time, so they add up to it (timestamps in ns, rounded to ms here).
+    auto v = blob_volume({24, 24, 24}, {1.0, 1.0, 1.0}, 5);
+    Scene scene = small(test_scene({centred_volume(v, {0, 1, 0}, 20.0, {0.9, 0.8, 0.5}, 0.4)}), 64);
+    scene.meshes.push_back(nested_spheres(1, 30.0, 0.5).front());
+    const Frame f = render("abuffer", scene);
+    std::vector<std::string> names;
+    double total = 0.0;
+    for (const auto& [name, ms] : f.stats.stages) {
+        names.push_back(name);
+        EXPECT_GE(ms, 0.0) << name;
+        total += ms;
+    }
+    EXPECT_EQ(names, (std::vector<std::string>{"bounds", "fill", "classify", "resolve"}));
+    EXPECT_NEAR(total, f.stats.gpu_ms, 0.01);
+}
+
 } // namespace
 } // namespace volfuse::testing

@@ -77,6 +77,7 @@ private:
     std::set<GLuint> configured_; // resolve programs holding this scene's volume uniforms
     gl::ProgramCache programs_;
     gl::GpuTimer timer_;
+    gl::StageTimer stage_timer_;
     Box3 bounds_;
 };
 
@@ -275,6 +276,8 @@ void ABufferRenderer::resolve(const Camera& camera) {
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
     }
 
+    stage_timer_.mark("classify");
+
     // Each group with its own array size; the last pages when paging is on.
     const float clear[4] = {0, 0, 0, 0};
     glClearTexImage(output_.texture(), 0, GL_RGBA, GL_FLOAT, clear);
@@ -361,9 +364,11 @@ Frame ABufferRenderer::render(const Camera& camera) {
     glNamedBufferSubData(stats_.id(), 0, sizeof(zero), zero);
 
     timer_.begin();
+    stage_timer_.begin();
     if (!volumes_.empty()) {
         glViewport(0, 0, width_, height_);
         ray_bounds_.draw(camera, programs_);
+        stage_timer_.mark("bounds");
     }
     Frame frame;
     std::uint64_t produced = fill(camera, view_proj);
@@ -375,7 +380,9 @@ Frame ABufferRenderer::render(const Camera& camera) {
         if (produced > capacity_)
             throw GlError("abuffer: the second fill produced more fragments than the first");
     }
+    stage_timer_.mark("fill");
     resolve(camera);
+    stage_timer_.mark("resolve");
     timer_.end();
 
     frame.image = output_.read_image(scene.background);
@@ -391,6 +398,7 @@ Frame ABufferRenderer::render(const Camera& camera) {
     frame.stats.samples = counters[0];
     frame.stats.dropped = counters[1];
     frame.stats.fragments = produced;
+    frame.stats.stages = stage_timer_.read();
     frame.stats.max_depth = depth.empty() ? 0 : *std::max_element(depth.begin(), depth.end());
     frame.stats.rays = std::uint64_t(
         std::count_if(depth.begin(), depth.end(), [](std::uint32_t d) { return d > 0; }));
