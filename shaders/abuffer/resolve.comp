@@ -6,7 +6,7 @@
 // the cell raycaster does), and geometry is blended at its depth.
 //
 // PAGED (ppDP): each dispatch resolves one page per pixel, the next ARRAY_SIZE fragments
-// after the last key taken, and carries colour, opacity, the active set, t and the last
+// after the last key taken (selected through a max-heap, then heap-sorted), and carries colour, opacity, the active set, t and the last
 // key to the next dispatch in a per-pixel state, until a page comes back short: no depth
 // limit. (One page per dispatch, not a loop over pages: llvmpipe ends any shader
 // invocation after 65535 loop iterations in all, silently, which deep pixels would pass.)
@@ -187,11 +187,40 @@ bool key_less(uint ta, uint ia, uint tb, uint ib) {
     return ta < tb || (ta == tb && ia < ib);
 }
 
+// The page's keys: t bits and pool index.
+uint g_key_t[ARRAY_SIZE];
+uint g_key_i[ARRAY_SIZE];
+
+#if PAGED
+// Puts key (t, i) at the root of the max-heap g_key[0, size) in place of the root, and
+// sifts it down to where it belongs.
+void heap_sift_down(int size, uint t, uint i) {
+    int j = 0;
+    for (int c = 1; c < size; c = 2 * j + 1) {
+        if (c + 1 < size && key_less(g_key_t[c], g_key_i[c], g_key_t[c + 1], g_key_i[c + 1]))
+            ++c;
+        if (!key_less(t, i, g_key_t[c], g_key_i[c]))
+            break;
+        g_key_t[j] = g_key_t[c];
+        g_key_i[j] = g_key_i[c];
+        j = c;
+    }
+    g_key_t[j] = t;
+    g_key_i[j] = i;
+}
+#endif
+
 void main() {
     if (gl_GlobalInvocationID.x >= group_count[u_group])
         return;
     const uint packed_pixel = pixel_list[u_group * u_stride + gl_GlobalInvocationID.x];
     const ivec2 pixel = ivec2(packed_pixel & 0xffffu, packed_pixel >> 16);
+#if PAGED
+    const uint slot = gl_GlobalInvocationID.x;
+    const bool first_page = u_page == 0u;
+    if (!first_page && page_state[slot].last_i == kEnd)
+        return; // finished on an earlier page
+#endif
     vec3 origin, dir;
     pixel_ray_at(vec2(pixel) + 0.5, origin, dir);
     const vec3 view_dir = -dir;
@@ -208,55 +237,71 @@ void main() {
 #endif
     const uint head = imageLoad(u_heads, pixel).r;
 
-    uint key_t[ARRAY_SIZE];
-    uint key_i[ARRAY_SIZE];
     vec4 acc = vec4(0.0);
     float prev_t = 0.0;
     uint count = 0u, lost = 0u;
 #if PAGED
-    const uint slot = gl_GlobalInvocationID.x;
-    const bool first_page = u_page == 0u;
     uint last_t = 0u, last_i = 0u;
     if (!first_page) {
         const PageState st = page_state[slot];
-        if (st.last_i == kEnd)
-            return; // finished on an earlier page
         acc = st.acc;
         prev_t = st.prev_t;
         mask = st.mask;
         last_t = st.last_t;
         last_i = st.last_i;
     }
-#endif
-    // The page: the ARRAY_SIZE smallest keys (after the last one taken, when paging).
+    // The page: the ARRAY_SIZE smallest keys after the last one taken, through a max-heap
+    // (a page walks the whole list, and deep lists in rasterisation order would make an
+    // insertion sort shift most of the array per fragment), then sorted in place.
     int n = 0;
     for (uint f = head; f != kEnd; f = pool[f].next) {
         const uint t = pool[f].t_bits;
-#if PAGED
         if (!first_page && !key_less(last_t, last_i, t, f))
             continue;
-        if (n == ARRAY_SIZE && !key_less(t, f, key_t[n - 1], key_i[n - 1]))
-            continue;
-        int j = n < ARRAY_SIZE ? n++ : n - 1; // the largest falls off a full array
+        if (n < ARRAY_SIZE) {
+            int j = n++;
+            for (; j > 0; j = (j - 1) / 2) {
+                const int parent = (j - 1) / 2;
+                if (!key_less(g_key_t[parent], g_key_i[parent], t, f))
+                    break;
+                g_key_t[j] = g_key_t[parent];
+                g_key_i[j] = g_key_i[parent];
+            }
+            g_key_t[j] = t;
+            g_key_i[j] = f;
+        } else if (key_less(t, f, g_key_t[0], g_key_i[0])) {
+            heap_sift_down(n, t, f);
+        }
+    }
+    for (int end = n - 1; end > 0; --end) { // the largest to the end, one by one
+        const uint t = g_key_t[end], i = g_key_i[end];
+        g_key_t[end] = g_key_t[0];
+        g_key_i[end] = g_key_i[0];
+        heap_sift_down(end, t, i);
+    }
 #else
+    // The first ARRAY_SIZE fragments met in the list, by insertion; the rest are lost.
+    int n = 0;
+    for (uint f = head; f != kEnd; f = pool[f].next) {
         if (n == ARRAY_SIZE) {
             ++lost;
             continue;
         }
+        const uint t = pool[f].t_bits;
         int j = n++;
-#endif
-        for (; j > 0 && key_less(t, f, key_t[j - 1], key_i[j - 1]); --j) {
-            key_t[j] = key_t[j - 1];
-            key_i[j] = key_i[j - 1];
+        for (; j > 0 && key_less(t, f, g_key_t[j - 1], g_key_i[j - 1]); --j) {
+            g_key_t[j] = g_key_t[j - 1];
+            g_key_i[j] = g_key_i[j - 1];
         }
-        key_t[j] = t;
-        key_i[j] = f;
+        g_key_t[j] = t;
+        g_key_i[j] = f;
     }
+#endif
     for (int j = 0; j < n && !saturated(acc); ++j) {
-        const float t = uintBitsToFloat(key_t[j]);
+        const float t = uintBitsToFloat(g_key_t[j]);
         march(prev_t, t, mask, view_dir, acc, count);
         prev_t = max(prev_t, t);
-        const Fragment frag = pool[key_i[j]];
+        const Fragment frag = pool[g_key_i[j]];
         const vec2 ba = unpackHalf2x16(frag.ba);
         if (ba.y >= 0.0) {
             acc += (1.0 - acc.a) * vec4(unpackHalf2x16(frag.rg), ba);
@@ -271,7 +316,7 @@ void main() {
 #if PAGED
     const bool more = n == ARRAY_SIZE && !saturated(acc);
     page_state[slot] =
-        PageState(acc, prev_t, mask, more ? key_t[n - 1] : 0u, more ? key_i[n - 1] : kEnd);
+        PageState(acc, prev_t, mask, more ? g_key_t[n - 1] : 0u, more ? g_key_i[n - 1] : kEnd);
     atomicAdd(samples, count);
     if (more)
         return;

@@ -27,9 +27,19 @@ namespace {
 
 constexpr GLuint kFragmentBytes = 16;
 // llvmpipe ends a shader invocation after 65535 loop iterations in all, silently. One page
-// of the paged resolve walks the pixel's list (L iterations) and shifts up to ARRAY_SIZE
-// entries per insertion, so the page size is chosen with L * (size + 1) below this.
+// of the paged resolve walks the pixel's list and sifts each fragment through a heap of the
+// page size, then sorts the heap, so the page size is chosen with page_loop_iterations
+// below this.
 constexpr std::uint64_t kLlvmpipeLoopBudget = 60000;
+
+// Loop iterations of one page of `size` over a list of `fragments` in resolve.comp, at most:
+// (1 + heap depth) per fragment, (1 + heap depth) per heap-sort step, one per resolve step.
+std::uint64_t page_loop_iterations(std::uint64_t fragments, std::uint64_t size) {
+    std::uint64_t depth = 0;
+    while ((std::uint64_t(1) << depth) < size + 1)
+        ++depth;
+    return fragments * (depth + 1) + size * (depth + 2);
+}
 constexpr int kFirstVolumeUnit = 3; // resolve.comp: units 0-2 the TFs and ray bounds, 3.. volumes
 
 struct DrawRange { // of the index buffer
@@ -306,10 +316,9 @@ void ABufferRenderer::resolve(const Camera& camera) {
         const bool paged = ab.paging && g == groups - 1;
         int size = ab.arrays[std::size_t(g)];
         if (paged && loop_limit) {
-            while (size > 1 &&
-                   std::uint64_t(max_depth) * std::uint64_t(size + 1) > kLlvmpipeLoopBudget)
+            while (size > 1 && page_loop_iterations(max_depth, size) > kLlvmpipeLoopBudget)
                 size /= 2;
-            if (std::uint64_t(max_depth) * std::uint64_t(size + 1) > kLlvmpipeLoopBudget)
+            if (page_loop_iterations(max_depth, size) > kLlvmpipeLoopBudget)
                 throw GlError("abuffer: a pixel has " + std::to_string(max_depth) +
                               " fragments, more than llvmpipe's loop limit lets one resolve "
                               "page walk");
