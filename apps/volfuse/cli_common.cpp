@@ -111,6 +111,8 @@ nlohmann::ordered_json run_stats_json(const Scene& scene, const Renderer& render
         {"width", scene.width},
         {"height", scene.height},
     };
+    if (renderer.name() != "reference")
+        j["gl_device"] = gl_device();
     for (const auto& [key, value] : rest.items())
         j[key] = value;
     return j;

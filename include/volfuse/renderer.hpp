@@ -50,6 +50,9 @@ public:
 
 // Renderer names the CLI accepts.
 std::vector<std::string> renderer_names();
+// The OpenGL device the GL renderers draw on: GL_RENDERER, GL_VERSION and the EGL platform.
+// Makes the process's context if there is none yet; throws GlError when that fails.
+std::string gl_device();
 // Makes a renderer by name; throws InputError for an unknown name and GlError when a GL renderer
 // cannot get an OpenGL 4.5 context.
 std::unique_ptr<Renderer> make_renderer(std::string_view name);

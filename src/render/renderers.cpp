@@ -3,6 +3,7 @@
 #include <volfuse/renderer.hpp>
 
 #include "abuffer/abuffer_renderer.hpp"
+#include "gl/context.hpp"
 #include "raycast/cell_raycast_renderer.hpp"
 #include "raycast/raycast_renderer.hpp"
 #include "reference/reference_renderer.hpp"
@@ -12,6 +13,11 @@ namespace volfuse {
 
 std::vector<std::string> renderer_names() {
     return {"raycast", "cell-raycast", "cell-slice", "abuffer", "reference"};
+}
+
+std::string gl_device() {
+    const gl::GlContext& context = gl::GlContext::instance();
+    return context.renderer() + ", " + context.version() + ", EGL " + context.platform();
 }
 
 std::unique_ptr<Renderer> make_renderer(std::string_view name) {
