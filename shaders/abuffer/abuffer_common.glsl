@@ -1,5 +1,5 @@
 // The A-buffer's fragment pool (seed 003 §3): per-pixel linked lists in one storage
-// buffer. A fragment is 16 bytes:
+// buffer, their heads and counts in another. A fragment is 16 bytes:
 //   x: index of the next fragment of the pixel (kEnd at the list's end)
 //   y: t, the ray parameter of the fragment (float bits): distance from the eye, or from
 //      the eye plane for orthographic views, as on the global sampling grid
@@ -22,7 +22,28 @@ layout(std430, binding = 1) buffer Pool {
     Fragment pool[];
 };
 
+// Per pixel, row by row from the bottom: the head of its list and its fragment count
+// (next to each other: the fill's two atomics per fragment touch one cache line).
+struct PixelEntry {
+    uint head;  // kEnd for an empty list
+    uint depth; // fragments the fill produced for the pixel (its depth complexity)
+};
+layout(std430, binding = 6) buffer Pixels {
+    PixelEntry pixels[];
+};
+uniform uvec2 u_size; // the image's width and height
+
+uint pixel_index(ivec2 pixel) {
+    return uint(pixel.y) * u_size.x + uint(pixel.x);
+}
+
+// The pool is cut into FILL_SEGMENTS segments of `capacity` fragments, each with its own
+// counter; a fragment takes the segment of its 64x64 tile (a checkerboard for two), so
+// rasteriser threads working on neighbouring tiles do not write into the same cache lines
+// (llvmpipe: 1.3-1.8x faster fills of millions of fragments with two threads).
 layout(std430, binding = 2) buffer Counter {
-    uint fragment_count; // fragments the fill produced (may exceed the capacity)
-    uint capacity;       // fragments the pool holds
+    uint capacity;         // fragments one segment holds
+    uint capacity_line[15]; // (the rest of its cache line: the counters change, it does not)
+    uint segment_count[];  // at 16 s (64 bytes apart): the fragments segment s was given,
+                           // which may exceed the capacity
 };

@@ -4,11 +4,12 @@
 // invocation writes each group's indirect dispatch arguments.
 // Defines: NUM_GROUPS, GROUP_SIZES (their array sizes, increasing, "8, 16, 32, 64"),
 // WRITE_ARGS (the second pass).
+#include "abuffer/abuffer_common.glsl"
+
 #if WRITE_ARGS
 layout(local_size_x = 1) in;
 #else
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 1, r32ui) uniform readonly uimage2D u_depth;
 #endif
 
 layout(std430, binding = 3) buffer PixelLists {
@@ -42,8 +43,7 @@ void main() {
         s_max = 0u;
     barrier();
     const ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-    const uint depth =
-        all(lessThan(pixel, imageSize(u_depth))) ? imageLoad(u_depth, pixel).r : 0u;
+    const uint depth = all(lessThan(uvec2(pixel), u_size)) ? pixels[pixel_index(pixel)].depth : 0u;
     int g = NUM_GROUPS - 1;
     for (int i = NUM_GROUPS - 2; i >= 0; --i)
         if (depth <= kGroupSize[i])

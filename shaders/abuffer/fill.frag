@@ -1,8 +1,8 @@
 // The A-buffer fill (seed 003 §3.1): every fragment of the shaded geometry and of the
 // volume boxes (front faces: entries, back faces: exits) is appended to its pixel's list
-// and counted. Fragments beyond the pool's capacity are counted but not stored, so the
-// renderer sees the overflow and fills again with a pool of the counted size.
-// Defines: PERSPECTIVE, VOLUME_FACES (1: the draw is volume u_volume's box).
+// and counted. Fragments beyond their pool segment's capacity are counted but not stored,
+// so the renderer sees the overflow and fills again with segments of the counted size.
+// Defines: PERSPECTIVE, VOLUME_FACES (1: the draw is volume u_volume's box), FILL_SEGMENTS.
 #include "abuffer/abuffer_common.glsl"
 #include "common/shading.glsl"
 
@@ -16,8 +16,6 @@ uniform vec4 u_material; // rgb, opacity
 uniform vec4 u_shading;  // ambient, diffuse, specular, shininess
 uniform bool u_shaded;
 #endif
-layout(binding = 0, r32ui) uniform coherent uimage2D u_heads;
-layout(binding = 1, r32ui) uniform uimage2D u_depth; // fragments per pixel
 
 void main() {
 #if PERSPECTIVE
@@ -41,11 +39,14 @@ void main() {
                               : u_material.rgb;
     const vec4 c = vec4(rgb * u_material.a, u_material.a);
 #endif
-    const ivec2 pixel = ivec2(gl_FragCoord.xy);
-    imageAtomicAdd(u_depth, pixel, 1u);
-    const uint index = atomicAdd(fragment_count, 1u);
-    if (index < capacity) {
-        const uint next = imageAtomicExchange(u_heads, pixel, index);
+    const uint p = pixel_index(ivec2(gl_FragCoord.xy));
+    atomicAdd(pixels[p].depth, 1u);
+    const uvec2 tile = uvec2(gl_FragCoord.xy) / 64u;
+    const uint segment = (tile.x + tile.y) % uint(FILL_SEGMENTS);
+    const uint slot = atomicAdd(segment_count[16u * segment], 1u);
+    if (slot < capacity) {
+        const uint index = segment * capacity + slot;
+        const uint next = atomicExchange(pixels[p].head, index);
         pool[index] =
             Fragment(next, floatBitsToUint(max(t, 0.0)), packHalf2x16(c.rg), packHalf2x16(c.ba));
     }

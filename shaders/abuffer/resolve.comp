@@ -21,7 +21,6 @@
 
 layout(local_size_x = 64) in;
 
-layout(binding = 0, r32ui) uniform readonly uimage2D u_heads;
 layout(binding = 2, rgba32f) uniform writeonly image2D u_output;
 layout(std430, binding = 3) buffer PixelLists {
     uint pixel_list[];
@@ -235,7 +234,7 @@ void main() {
     }
     mask = origin_mask(origin);
 #endif
-    const uint head = imageLoad(u_heads, pixel).r;
+    const uint head = pixels[pixel_index(pixel)].head;
 
     vec4 acc = vec4(0.0);
     float prev_t = 0.0;

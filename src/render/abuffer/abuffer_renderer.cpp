@@ -26,6 +26,15 @@ namespace volfuse::render {
 namespace {
 
 constexpr GLuint kFragmentBytes = 16;
+// abuffer_common.glsl: the pool's segments, one per checkerboard colour of 64x64 tiles.
+constexpr int kFillSegments = 2;
+constexpr GLsizeiptr kCounterBytes = 64 + 64 * kFillSegments; // capacity, then one line each
+
+// What a fill produced: fragments in all, and in its fullest pool segment.
+struct FillCount {
+    std::uint64_t total = 0;
+    std::uint64_t fullest = 0;
+};
 // llvmpipe ends a shader invocation after 65535 loop iterations in all, silently. One page
 // of the paged resolve walks the pixel's list and sifts each fragment through a heap of the
 // page size, then sorts the heap, so the page size is chosen with page_loop_iterations
@@ -63,9 +72,9 @@ public:
     Frame render(const Camera& camera) override;
 
 private:
-    // Fills the lists; returns the fragment count (may exceed the capacity).
-    std::uint64_t fill(const Camera& camera, const glm::mat4& view_proj);
-    void resize_pool(std::uint64_t fragments);
+    // Fills the lists; the counts may exceed the segments' capacity.
+    FillCount fill(const Camera& camera, const glm::mat4& view_proj);
+    void resize_pool(std::uint64_t segment_fragments);
     void resolve(const Camera& camera);
 
     // First member: the context must exist before any GL object below is made.
@@ -75,12 +84,12 @@ private:
     gl::Texture tf_, tf_step_;
     gl::PositionBuffer geometry_; // mesh triangles, then the volume boxes' faces
     std::vector<DrawRange> mesh_draws_, volume_draws_;
-    gl::Texture heads_, depth_;
+    gl::Buffer pixels_; // abuffer_common.glsl's PixelEntry per pixel: list head, depth
     FrameTarget output_;
     RayBounds ray_bounds_;     // per-volume occupied stretches of each pixel's ray
     gl::Framebuffer fill_fbo_; // no attachments: the fill writes buffers and images only
     gl::Buffer pool_, counter_, pixel_lists_, groups_, stats_, page_states_;
-    std::uint64_t capacity_ = 0;
+    std::uint64_t segment_capacity_ = 0; // fragments per pool segment
     GLint max_block_bytes_ = 0;
     int width_ = 0, height_ = 0;
     ClipUniforms clips_;
@@ -156,19 +165,15 @@ void ABufferRenderer::set_scene(const Scene& scene) {
     }
     geometry_ = gl::create_position_buffer(std::move(vertices), indices);
 
-    auto image = [&] {
-        gl::Texture t = gl::create_texture(GL_TEXTURE_2D);
-        glTextureStorage2D(t.id(), 1, GL_R32UI, width_, height_);
-        return t;
-    };
-    heads_ = image();
-    depth_ = image();
+    pixels_ = gl::create_buffer();
+    glNamedBufferStorage(pixels_.id(), GLsizeiptr(8 * std::size_t(width_) * std::size_t(height_)),
+                         nullptr, GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
     output_ = FrameTarget(width_, height_, GL_RGBA32F, "abuffer");
     fill_fbo_ = gl::create_framebuffer();
     glNamedFramebufferParameteri(fill_fbo_.id(), GL_FRAMEBUFFER_DEFAULT_WIDTH, width_);
     glNamedFramebufferParameteri(fill_fbo_.id(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, height_);
     counter_ = gl::create_buffer();
-    glNamedBufferStorage(counter_.id(), 2 * sizeof(GLuint), nullptr,
+    glNamedBufferStorage(counter_.id(), kCounterBytes, nullptr,
                          GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
     stats_ = gl::create_buffer();
     glNamedBufferStorage(stats_.id(), 2 * sizeof(GLuint), nullptr,
@@ -187,49 +192,54 @@ void ABufferRenderer::set_scene(const Scene& scene) {
     glGetIntegerv(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &max_block_bytes_);
     clips_ = clip_uniforms(scene.volumes);
     configured_.clear();
-    capacity_ = 0;
-    resize_pool(ab.initial_pool ? ab.initial_pool : 4 * std::uint64_t(width_) * height_);
+    segment_capacity_ = 0;
+    const std::uint64_t initial =
+        ab.initial_pool ? ab.initial_pool : 4 * std::uint64_t(width_) * height_;
+    resize_pool((initial + kFillSegments - 1) / kFillSegments);
 }
 
-void ABufferRenderer::resize_pool(std::uint64_t fragments) {
+void ABufferRenderer::resize_pool(std::uint64_t segment_fragments) {
     const std::uint64_t limit = std::uint64_t(max_block_bytes_) / kFragmentBytes;
+    const std::uint64_t fragments = std::max<std::uint64_t>(segment_fragments, 1) * kFillSegments;
     if (fragments > limit)
         throw GlError("abuffer: the frame needs " + std::to_string(fragments) +
                       " fragments, the driver's storage blocks hold at most " +
                       std::to_string(limit) + " (" + std::to_string(max_block_bytes_ >> 20) +
                       " MiB); use a smaller image or fewer layers");
-    capacity_ = std::max<std::uint64_t>(fragments, 1);
+    segment_capacity_ = fragments / kFillSegments;
     pool_ = gl::create_buffer();
-    glNamedBufferStorage(pool_.id(), GLsizeiptr(capacity_ * kFragmentBytes), nullptr, 0);
+    glNamedBufferStorage(pool_.id(), GLsizeiptr(fragments * kFragmentBytes), nullptr, 0);
 }
 
-std::uint64_t ABufferRenderer::fill(const Camera& camera, const glm::mat4& view_proj) {
+FillCount ABufferRenderer::fill(const Camera& camera, const glm::mat4& view_proj) {
     const Scene& scene = *scene_;
     const bool perspective = camera.projection == Projection::Perspective;
-    const GLuint end = 0xffffffffu, zero = 0;
-    glClearTexImage(heads_.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &end);
-    glClearTexImage(depth_.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
-    const GLuint counter[2] = {0, GLuint(capacity_)};
-    glNamedBufferSubData(counter_.id(), 0, sizeof(counter), counter);
+    const GLuint empty[2] = {0xffffffffu, 0}; // no list, no fragments
+    glClearNamedBufferData(pixels_.id(), GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, empty);
+    std::vector<GLuint> counter(std::size_t(kCounterBytes) / sizeof(GLuint), 0);
+    counter[0] = GLuint(segment_capacity_);
+    glNamedBufferSubData(counter_.id(), 0, kCounterBytes, counter.data());
     glBindFramebuffer(GL_FRAMEBUFFER, fill_fbo_.id());
     glViewport(0, 0, width_, height_);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
-    glBindImageTexture(0, heads_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
-    glBindImageTexture(1, depth_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, pixels_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, pool_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, counter_.id());
     glBindVertexArray(geometry_.vao.id());
     const std::string persp = define("PERSPECTIVE", perspective ? 1 : 0);
     for (int faces = 0; faces < 2; ++faces) {
         const GLuint program = programs_.get(
-            {"abuffer/fill.vert", "abuffer/fill.frag", {persp, define("VOLUME_FACES", faces)}});
+            {"abuffer/fill.vert",
+             "abuffer/fill.frag",
+             {persp, define("VOLUME_FACES", faces), define("FILL_SEGMENTS", kFillSegments)}});
         programs_.use(program);
         auto loc = [&](const char* n) { return glGetUniformLocation(program, n); };
         glUniformMatrix4fv(loc("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
         glUniform3fv(loc("u_eye"), 1, glm::value_ptr(glm::vec3(camera.eye)));
         glUniform3fv(loc("u_forward"), 1, glm::value_ptr(glm::vec3(camera_basis(camera).forward)));
+        glUniform2ui(loc("u_size"), GLuint(width_), GLuint(height_));
         if (faces == 0) {
             for (std::size_t m = 0; m < mesh_draws_.size(); ++m) {
                 const SceneMesh& mesh = scene.meshes[m];
@@ -250,8 +260,14 @@ std::uint64_t ABufferRenderer::fill(const Camera& camera, const glm::mat4& view_
     }
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                     GL_BUFFER_UPDATE_BARRIER_BIT);
-    GLuint produced = 0;
-    glGetNamedBufferSubData(counter_.id(), 0, sizeof(produced), &produced);
+    std::vector<GLuint> counts(std::size_t(kCounterBytes) / sizeof(GLuint));
+    glGetNamedBufferSubData(counter_.id(), 0, kCounterBytes, counts.data());
+    FillCount produced;
+    for (int s = 0; s < kFillSegments; ++s) {
+        const std::uint64_t n = counts[16 + 16 * std::size_t(s)];
+        produced.total += n;
+        produced.fullest = std::max(produced.fullest, n);
+    }
     return produced;
 }
 
@@ -272,13 +288,13 @@ void ABufferRenderer::resolve(const Camera& camera) {
     glNamedBufferSubData(groups_.id(), 0, GLsizeiptr(zeros.size() * 4), zeros.data());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, pixel_lists_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, groups_.id());
-    glBindImageTexture(1, depth_.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32UI);
     for (int pass = 0; pass < 2; ++pass) {
         std::vector<std::string> d = group_defines;
         d.push_back(define("WRITE_ARGS", pass));
         const GLuint program = programs_.get({"", "abuffer/classify.comp", d});
         programs_.use(program);
         glUniform1ui(glGetUniformLocation(program, "u_stride"), stride);
+        glUniform2ui(glGetUniformLocation(program, "u_size"), GLuint(width_), GLuint(height_));
         if (pass == 0)
             glDispatchCompute(GLuint(width_ + 7) / 8, GLuint(height_ + 7) / 8, 1);
         else
@@ -291,7 +307,6 @@ void ABufferRenderer::resolve(const Camera& camera) {
     // Each group with its own array size; the last pages when paging is on.
     const float clear[4] = {0, 0, 0, 0};
     glClearTexImage(output_.texture(), 0, GL_RGBA, GL_FLOAT, clear);
-    glBindImageTexture(0, heads_.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32UI);
     glBindImageTexture(2, output_.texture(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, stats_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, page_states_.id());
@@ -337,6 +352,7 @@ void ABufferRenderer::resolve(const Camera& camera) {
         auto loc = [&](const char* n) { return glGetUniformLocation(program, n); };
         glUniform1ui(loc("u_group"), GLuint(g));
         glUniform1ui(loc("u_stride"), stride);
+        glUniform2ui(loc("u_size"), GLuint(width_), GLuint(height_));
         glUniform1f(loc("u_step"), float(scene.render.step));
         glUniform1i(loc("u_trim_start"), trim_start ? 1 : 0);
         set_pixel_ray_uniforms(program, camera, width_, height_);
@@ -380,13 +396,13 @@ Frame ABufferRenderer::render(const Camera& camera) {
         stage_timer_.mark("bounds");
     }
     Frame frame;
-    std::uint64_t produced = fill(camera, view_proj);
+    FillCount produced = fill(camera, view_proj);
     frame.stats.fills = 1;
-    if (produced > capacity_) { // overflow: nothing is dropped, the frame is filled again
-        resize_pool(produced + produced / 8);
+    if (produced.fullest > segment_capacity_) { // overflow: nothing is dropped, fill again
+        resize_pool(produced.fullest + produced.fullest / 8);
         produced = fill(camera, view_proj);
         ++frame.stats.fills;
-        if (produced > capacity_)
+        if (produced.fullest > segment_capacity_)
             throw GlError("abuffer: the second fill produced more fragments than the first");
     }
     stage_timer_.mark("fill");
@@ -395,18 +411,21 @@ Frame ABufferRenderer::render(const Camera& camera) {
     timer_.end();
 
     frame.image = output_.read_image(scene.background);
-    std::vector<std::uint32_t> depth(std::size_t(width_) * std::size_t(height_));
-    glGetTextureImage(depth_.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT,
-                      GLsizei(depth.size() * sizeof(std::uint32_t)), depth.data());
-    frame.depth_complexity.resize(depth.size());
-    for (int y = 0; y < height_; ++y) // GL's row 0 is the bottom; the frame's is the top
-        std::copy_n(depth.begin() + std::ptrdiff_t(y) * width_, width_,
-                    frame.depth_complexity.begin() + std::ptrdiff_t(height_ - 1 - y) * width_);
+    const std::size_t n = std::size_t(width_) * std::size_t(height_);
+    std::vector<glm::uvec2> entries(n); // (head, depth)
+    glGetNamedBufferSubData(pixels_.id(), 0, GLsizeiptr(n * sizeof(glm::uvec2)), entries.data());
+    std::vector<std::uint32_t> depth(n);
+    frame.depth_complexity.resize(n);
+    for (std::size_t i = 0; i < n; ++i) { // GL's row 0 is the bottom; the frame's is the top
+        depth[i] = entries[i].y;
+        const std::size_t x = i % std::size_t(width_), y = i / std::size_t(width_);
+        frame.depth_complexity[(std::size_t(height_) - 1 - y) * std::size_t(width_) + x] = depth[i];
+    }
     GLuint counters[2] = {0, 0};
     glGetNamedBufferSubData(stats_.id(), 0, sizeof(counters), counters);
     frame.stats.samples = counters[0];
     frame.stats.dropped = counters[1];
-    frame.stats.fragments = produced;
+    frame.stats.fragments = produced.total;
     frame.stats.stages = stage_timer_.read();
     frame.stats.max_depth = depth.empty() ? 0 : *std::max_element(depth.begin(), depth.end());
     frame.stats.rays = std::uint64_t(
