@@ -6,9 +6,9 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 
 #include <volfuse/fusion.hpp>
+#include <volfuse/parallel.hpp>
 
 #include "fusion/cell_sets.hpp"
 
@@ -160,14 +160,8 @@ Image render_cell_image(const Scene& scene, const Camera& camera, BspScheme sche
                 image.at(x, y) = glm::vec4(glm::dvec4(rgb, acc.a + (1.0 - acc.a) * bg.a));
             }
     };
-    unsigned count = o.threads ? o.threads : std::thread::hardware_concurrency();
-    count = std::clamp(count, 1u, unsigned(o.height));
-    std::vector<std::thread> threads;
-    for (unsigned i = 1; i < count; ++i)
-        threads.emplace_back(work);
-    work();
-    for (std::thread& t : threads)
-        t.join();
+    run_on_threads(worker_count(o.threads, std::size_t(std::max(o.height, 0))),
+                   [&](unsigned) { work(); });
     return image;
 }
 

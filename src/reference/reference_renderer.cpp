@@ -8,9 +8,9 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 #include <volfuse/error.hpp>
+#include <volfuse/parallel.hpp>
 
 #include "reference/ray_integrator.hpp"
 
@@ -100,14 +100,8 @@ Frame ReferenceRenderer::render(const Camera& camera) {
         }
         samples += local_samples;
     };
-    unsigned count = options_.threads ? options_.threads : std::thread::hardware_concurrency();
-    count = std::clamp(count, 1u, unsigned(std::max(height, 1)));
-    std::vector<std::thread> threads;
-    for (unsigned i = 1; i < count; ++i)
-        threads.emplace_back(work, false);
-    work(true);
-    for (std::thread& t : threads)
-        t.join();
+    run_on_threads(worker_count(options_.threads, std::size_t(std::max(height, 0))),
+                   [&](unsigned i) { work(i == 0); }); // the calling thread reports progress
     if (options_.progress)
         options_.progress(1.0);
 

@@ -9,10 +9,10 @@
 #include <limits>
 #include <map>
 #include <sstream>
-#include <thread>
 #include <vector>
 
 #include <volfuse/error.hpp>
+#include <volfuse/parallel.hpp>
 
 namespace volfuse::scene {
 
@@ -242,15 +242,10 @@ Volume make_potential(const ProceduralSpec& spec, const Molecule& molecule) {
                 }
         }
     };
-    const int threads = int(std::clamp(std::thread::hardware_concurrency(), 1u, 16u));
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) {
-        const int k0 = spec.size.z * t / threads, k1 = spec.size.z * (t + 1) / threads;
-        if (k1 > k0)
-            pool.emplace_back(fill_slices, k0, k1);
-    }
-    for (std::thread& th : pool)
-        th.join();
+    const int threads = int(worker_count(0, std::size_t(std::clamp(spec.size.z, 1, 16))));
+    run_on_threads(unsigned(threads), [&](unsigned t) {
+        fill_slices(spec.size.z * int(t) / threads, spec.size.z * (int(t) + 1) / threads);
+    });
     v.compute_range();
     std::ostringstream source;
     source << "procedural:potential " << spec.size.x << 'x' << spec.size.y << 'x' << spec.size.z;

@@ -8,7 +8,8 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
-#include <thread>
+
+#include <volfuse/parallel.hpp>
 
 namespace volfuse {
 namespace {
@@ -204,13 +205,7 @@ std::vector<PreintegrationTable> build_preintegration_tables(const TransferFunct
                                          double(back) / double(size - 1), table.length);
         }
     };
-    const unsigned count = std::clamp(std::thread::hardware_concurrency(), 1u, unsigned(rows));
-    std::vector<std::thread> threads;
-    for (unsigned i = 1; i < count; ++i)
-        threads.emplace_back(work);
-    work();
-    for (std::thread& t : threads)
-        t.join();
+    run_on_threads(worker_count(0, std::size_t(rows)), [&](unsigned) { work(); });
     return tables;
 }
 
