@@ -1,6 +1,6 @@
 """Writes the paper's Table 1 configurations (seed 003) of one scene as scene copies.
 
-Usage: table1_configs.py SCENE OUTDIR NAME
+Usage: table1_configs.py SCENE OUTDIR NAME    (or --names: print the configuration names)
 Writes OUTDIR/NAME-CONFIG.json for each configuration below, with every file path
 made absolute (the copies live elsewhere than the scene) and the renderer set to
 "abuffer". Used by bench/run-table1 and scripts/device-bench.
@@ -9,15 +9,15 @@ import json
 import os
 import sys
 
-# name: (render.abuffer.arrays, render.abuffer.paging)
+# name: (column head, render.abuffer.arrays, render.abuffer.paging), in the table's order
 CONFIGS = {
-    "fixed32": ([32], False),
-    "fixed64": ([64], False),
-    "fixed128": ([128], False),
-    "ppao": ([8, 16, 32, 64, 128], False),
-    "dp8": ([8], True),
-    "dp16": ([16], True),
-    "ppao-ppdp": ([8, 16, 32, 64], True),
+    "fixed32": ("32", [32], False),
+    "fixed64": ("64", [64], False),
+    "fixed128": ("128", [128], False),
+    "ppao": ("128–8 (ppAO)", [8, 16, 32, 64, 128], False),
+    "dp8": ("8* (ppDP)", [8], True),
+    "dp16": ("16* (ppDP)", [16], True),
+    "ppao-ppdp": ("ppAO + ppDP", [8, 16, 32, 64], True),
 }
 
 
@@ -38,7 +38,7 @@ def main(src, out, name):
         for m in scene.get(key, []):
             if "file" in m:
                 m["file"] = absolute(m["file"])
-    for c, (arrays, paging) in CONFIGS.items():
+    for c, (_, arrays, paging) in CONFIGS.items():
         scene.setdefault("render", {})["renderer"] = "abuffer"
         scene["render"]["abuffer"] = {"arrays": arrays, "paging": paging}
         with open(f"{out}/{name}-{c}.json", "w") as f:
@@ -46,6 +46,9 @@ def main(src, out, name):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 4:
+    if sys.argv[1:] == ["--names"]:
+        print(" ".join(CONFIGS))
+    elif len(sys.argv) == 4:
+        main(*sys.argv[1:])
+    else:
         sys.exit(__doc__)
-    main(*sys.argv[1:])

@@ -14,7 +14,7 @@ if len(sys.argv) < 6:
     sys.exit(__doc__)
 out, frames, warmup, size, scenes = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5:]
 configs = list(CONFIGS)
-heads = ["32", "64", "128", "128–8 (ppAO)", "8* (ppDP)", "16* (ppDP)", "ppAO + ppDP"]
+heads = [head for head, _, _ in CONFIGS.values()]
 def diff(name):
     t = open(f"{out}/{name}-diff.txt").read()
     psnr = re.search(r"psnr:\s+(\S+)", t).group(1)

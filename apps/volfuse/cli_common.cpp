@@ -103,6 +103,10 @@ PreparedScene prepare_scene(const std::string& scene_path, bool demo, const std:
     return p;
 }
 
+std::string gl_device_of(const Renderer& renderer) {
+    return renderer.name() == "reference" ? std::string() : gl_device();
+}
+
 nlohmann::ordered_json run_stats_json(const Scene& scene, const Renderer& renderer,
                                       const nlohmann::ordered_json& rest) {
     nlohmann::ordered_json j = {
@@ -111,8 +115,8 @@ nlohmann::ordered_json run_stats_json(const Scene& scene, const Renderer& render
         {"width", scene.width},
         {"height", scene.height},
     };
-    if (renderer.name() != "reference")
-        j["gl_device"] = gl_device();
+    if (const std::string device = gl_device_of(renderer); !device.empty())
+        j["gl_device"] = device;
     for (const auto& [key, value] : rest.items())
         j[key] = value;
     return j;

@@ -87,8 +87,8 @@ int run_bench(const BenchOptions& o) {
     std::printf("%s, %s, %dx%d, %d frames over %g degrees (%d warm-up)\n", scene.source.c_str(),
                 std::string(renderer->name()).c_str(), scene.width, scene.height, o.frames,
                 o.orbit_deg, o.warmup);
-    if (renderer->name() != "reference")
-        std::printf("gl: %s\n", gl_device().c_str());
+    if (const std::string device = gl_device_of(*renderer); !device.empty())
+        std::printf("gl: %s\n", device.c_str());
     std::printf("gpu ms:   median %.3f  min %.3f  max %.3f\n", gpu.median, gpu.min, gpu.max);
     std::printf("wall ms:  median %.3f  min %.3f  max %.3f\n", wall.median, wall.min, wall.max);
     nlohmann::ordered_json stages_json = nlohmann::ordered_json::object();

@@ -69,8 +69,11 @@ struct PreparedScene {
 PreparedScene prepare_scene(const std::string& scene_path, bool demo, const std::string& renderer,
                             const std::string& size);
 
-// The statistics JSON of render and bench: "scene", "renderer", "width", "height", then the
-// members of `rest` (an object) in their order.
+// The GL device `renderer` draws on (gl_device()), or "" for the CPU reference.
+std::string gl_device_of(const Renderer& renderer);
+
+// The statistics JSON of render and bench: "scene", "renderer", "width", "height",
+// "gl_device" (GL renderers), then the members of `rest` (an object) in their order.
 nlohmann::ordered_json run_stats_json(const Scene& scene, const Renderer& renderer,
                                       const nlohmann::ordered_json& rest);
 

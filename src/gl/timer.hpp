@@ -3,6 +3,7 @@
 // with the time since boot).
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -50,9 +51,8 @@ public:
             if (i > 0) {
                 const std::string& name = names_[i - 1];
                 const double ms = double(t - last) * 1e-6;
-                auto it = stages.begin();
-                while (it != stages.end() && it->first != name)
-                    ++it;
+                const auto it = std::find_if(stages.begin(), stages.end(),
+                                             [&](const auto& s) { return s.first == name; });
                 if (it == stages.end())
                     stages.emplace_back(name, ms);
                 else

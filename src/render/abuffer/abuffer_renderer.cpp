@@ -95,8 +95,7 @@ private:
     ClipUniforms clips_;
     std::set<GLuint> configured_; // resolve programs holding this scene's volume uniforms
     gl::ProgramCache programs_;
-    gl::GpuTimer timer_;
-    gl::StageTimer stage_timer_;
+    gl::StageTimer stage_timer_; // its stages add up to the frame's GPU time
     Box3 bounds_;
 };
 
@@ -388,7 +387,6 @@ Frame ABufferRenderer::render(const Camera& camera) {
     const GLuint zero[2] = {0, 0};
     glNamedBufferSubData(stats_.id(), 0, sizeof(zero), zero);
 
-    timer_.begin();
     stage_timer_.begin();
     if (!volumes_.empty()) {
         glViewport(0, 0, width_, height_);
@@ -408,18 +406,18 @@ Frame ABufferRenderer::render(const Camera& camera) {
     stage_timer_.mark("fill");
     resolve(camera);
     stage_timer_.mark("resolve");
-    timer_.end();
 
     frame.image = output_.read_image(scene.background);
     const std::size_t n = std::size_t(width_) * std::size_t(height_);
     std::vector<glm::uvec2> entries(n); // (head, depth)
     glGetNamedBufferSubData(pixels_.id(), 0, GLsizeiptr(n * sizeof(glm::uvec2)), entries.data());
-    std::vector<std::uint32_t> depth(n);
     frame.depth_complexity.resize(n);
     for (std::size_t i = 0; i < n; ++i) { // GL's row 0 is the bottom; the frame's is the top
-        depth[i] = entries[i].y;
+        const std::uint32_t depth = entries[i].y;
         const std::size_t x = i % std::size_t(width_), y = i / std::size_t(width_);
-        frame.depth_complexity[(std::size_t(height_) - 1 - y) * std::size_t(width_) + x] = depth[i];
+        frame.depth_complexity[(std::size_t(height_) - 1 - y) * std::size_t(width_) + x] = depth;
+        frame.stats.max_depth = std::max(frame.stats.max_depth, depth);
+        frame.stats.rays += depth > 0 ? 1 : 0;
     }
     GLuint counters[2] = {0, 0};
     glGetNamedBufferSubData(stats_.id(), 0, sizeof(counters), counters);
@@ -427,11 +425,11 @@ Frame ABufferRenderer::render(const Camera& camera) {
     frame.stats.dropped = counters[1];
     frame.stats.fragments = produced.total;
     frame.stats.stages = stage_timer_.read();
-    frame.stats.max_depth = depth.empty() ? 0 : *std::max_element(depth.begin(), depth.end());
-    frame.stats.rays = std::uint64_t(
-        std::count_if(depth.begin(), depth.end(), [](std::uint32_t d) { return d > 0; }));
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    finish_frame(frame, timer_, programs_, start, "abuffer");
+    double gpu_ms = 0.0;
+    for (const auto& stage : frame.stats.stages)
+        gpu_ms += stage.second;
+    finish_frame(frame, gpu_ms, programs_, start, "abuffer");
     return frame;
 }
 

@@ -7,9 +7,9 @@
 
 namespace volfuse::render {
 
-void finish_frame(Frame& frame, const gl::GpuTimer& timer, const gl::ProgramCache& programs,
+void finish_frame(Frame& frame, double gpu_ms, const gl::ProgramCache& programs,
                   std::chrono::steady_clock::time_point start, const char* renderer) {
-    frame.stats.gpu_ms = timer.elapsed_ms();
+    frame.stats.gpu_ms = gpu_ms;
     frame.stats.programs_compiled = programs.compiled();
     frame.stats.program_switches = programs.switches();
     frame.stats.wall_ms =

@@ -1,4 +1,4 @@
-// The end of every GL renderer's frame: the timer, program and wall-clock statistics,
+// The end of every GL renderer's frame: the GPU time, program and wall-clock statistics,
 // and the check that the frame raised no OpenGL error.
 #pragma once
 
@@ -7,13 +7,13 @@
 #include <volfuse/renderer.hpp>
 
 #include "gl/program.hpp"
-#include "gl/timer.hpp"
 
 namespace volfuse::render {
 
-// Fills frame.stats' gpu_ms (waits for `timer`), programs_compiled, program_switches and
-// wall_ms (since `start`); throws GlError naming `renderer` when GL reports an error.
-void finish_frame(Frame& frame, const gl::GpuTimer& timer, const gl::ProgramCache& programs,
+// Fills frame.stats' gpu_ms (the frame's timer-query time), programs_compiled,
+// program_switches and wall_ms (since `start`); throws GlError naming `renderer` when GL
+// reports an error.
+void finish_frame(Frame& frame, double gpu_ms, const gl::ProgramCache& programs,
                   std::chrono::steady_clock::time_point start, const char* renderer);
 
 } // namespace volfuse::render

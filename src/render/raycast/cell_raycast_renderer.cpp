@@ -235,7 +235,7 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     frame.stats.samples = counters[0];
     frame.stats.rays = counters[1];
     frame.stats.cells = queue.size();
-    finish_frame(frame, timer_, programs_, start, "cell-raycast");
+    finish_frame(frame, timer_.elapsed_ms(), programs_, start, "cell-raycast");
     return frame;
 }
 

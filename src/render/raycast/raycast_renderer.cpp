@@ -133,7 +133,7 @@ Frame RaycastRenderer::render(const Camera& camera) {
     glGetNamedBufferSubData(stats_.id(), 0, sizeof(counters), counters);
     frame.stats.samples = counters[0];
     frame.stats.rays = counters[1];
-    finish_frame(frame, timer_, programs_, start, "raycast");
+    finish_frame(frame, timer_.elapsed_ms(), programs_, start, "raycast");
     return frame;
 }
 

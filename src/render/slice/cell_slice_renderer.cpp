@@ -367,7 +367,7 @@ Frame CellSliceRenderer::render(const Camera& camera) {
     glGetNamedBufferSubData(stats_.id(), 0, sizeof(samples), &samples);
     frame.stats.samples = samples;
     frame.stats.cells = draws.size();
-    finish_frame(frame, timer_, programs_, start, "cell-slice");
+    finish_frame(frame, timer_.elapsed_ms(), programs_, start, "cell-slice");
     return frame;
 }
 
