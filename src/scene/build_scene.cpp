@@ -27,6 +27,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// `file` of the scene's JSON key `key`, relative to the scene's folder unless absolute;
+// throws InputError when it does not exist.
+fs::path resolve(const std::string& file, const fs::path& base_dir, const std::string& source,
+                 const std::string& key) {
+    const fs::path path = fs::path(file).is_absolute() ? fs::path(file) : base_dir / file;
+    std::error_code ec;
+    if (!fs::exists(path, ec))
+        throw InputError(source, key + ": no such file or directory: " + path.string());
+    return path;
+}
+
 // The loaded volumes of one scene by file (canonical path) or procedural spec.
 class VolumeCache {
 public:
@@ -53,12 +64,8 @@ private:
                 slot = std::make_shared<const Volume>(make_procedural_volume(v, progress));
             return slot;
         }
-        const fs::path file =
-            fs::path(v.file).is_absolute() ? fs::path(v.file) : base_dir_ / v.file;
+        const fs::path file = resolve(v.file, base_dir_, desc_.source, v.path + ".file");
         std::error_code ec;
-        if (!fs::exists(file, ec))
-            throw InputError(desc_.source,
-                             v.path + ".file: no such file or directory: " + file.string());
         fs::path key = fs::weakly_canonical(file, ec);
         if (ec)
             key = file.lexically_normal();
@@ -78,12 +85,8 @@ private:
         const ProceduralSpec& spec = *v.procedural;
         if (spec.kind != ProceduralKind::Potential)
             return make_procedural(spec);
-        const fs::path file = fs::path(spec.molecule).is_absolute() ? fs::path(spec.molecule)
-                                                                    : base_dir_ / spec.molecule;
         const std::string where = v.path + ".procedural.molecule";
-        std::error_code ec;
-        if (!fs::exists(file, ec))
-            throw InputError(desc_.source, where + ": no such file: " + file.string());
+        const fs::path file = resolve(spec.molecule, base_dir_, desc_.source, where);
         try {
             return make_potential(spec, load_molecule(file, progress));
         } catch (const InputError& e) {
@@ -112,10 +115,7 @@ std::shared_ptr<const TriangleMesh> make_mesh(const MeshDesc& m, const fs::path&
                 geometry::make_sphere(s.radius, s.subdivisions));
         }
     }
-    const fs::path file = fs::path(*m.file).is_absolute() ? fs::path(*m.file) : base_dir / *m.file;
-    std::error_code ec;
-    if (!fs::exists(file, ec))
-        throw InputError(source, m.path + ".file: no such file: " + file.string());
+    const fs::path file = resolve(*m.file, base_dir, source, m.path + ".file");
     try {
         return std::make_shared<const TriangleMesh>(load_mesh(file));
     } catch (const InputError& e) {
@@ -181,15 +181,6 @@ void place(SceneMesh& m, const Appearance& look) {
     m.color = look.color;
     m.opacity = look.opacity;
     m.shading = look.shading;
-}
-
-fs::path resolve(const std::string& file, const fs::path& base_dir, const std::string& source,
-                 const std::string& key) {
-    const fs::path path = fs::path(file).is_absolute() ? fs::path(file) : base_dir / file;
-    std::error_code ec;
-    if (!fs::exists(path, ec))
-        throw InputError(source, key + ": no such file: " + path.string());
-    return path;
 }
 
 SceneMesh make_lines_mesh(const LinesDesc& d, const fs::path& base_dir, const std::string& source) {
