@@ -97,6 +97,8 @@ private:
     gl::ProgramCache programs_;
     gl::StageTimer stage_timer_; // its stages add up to the frame's GPU time
     Box3 bounds_;
+    std::vector<std::string> group_defines_; // classify.comp's NUM_GROUPS and GROUP_SIZES
+    unsigned shaded_mask_ = 0;               // bit i: scene volume i is shaded
 };
 
 void ABufferRenderer::set_scene(const Scene& scene) {
@@ -190,6 +192,14 @@ void ABufferRenderer::set_scene(const Scene& scene) {
                          0);
     glGetIntegerv(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &max_block_bytes_);
     clips_ = clip_uniforms(scene.volumes);
+    std::string sizes;
+    for (std::size_t g = 0; g < ab.arrays.size(); ++g)
+        sizes += (g ? ", " : "") + std::to_string(ab.arrays[g]) + "u";
+    group_defines_ = {define("NUM_GROUPS", long(ab.arrays.size())), "GROUP_SIZES " + sizes};
+    shaded_mask_ = 0;
+    for (std::size_t i = 0; i < scene.volumes.size(); ++i)
+        if (scene.volumes[i].shading.enabled)
+            shaded_mask_ |= 1u << i;
     configured_.clear();
     segment_capacity_ = 0;
     const std::uint64_t initial =
@@ -278,17 +288,12 @@ void ABufferRenderer::resolve(const Camera& camera) {
     const GLuint stride = GLuint(width_) * GLuint(height_);
 
     // ppAO grouping: pixel lists per group and their dispatch arguments, on the GPU.
-    std::string sizes;
-    for (int g = 0; g < groups; ++g)
-        sizes += (g ? ", " : "") + std::to_string(ab.arrays[std::size_t(g)]) + "u";
-    const std::vector<std::string> group_defines = {define("NUM_GROUPS", groups),
-                                                    "GROUP_SIZES " + sizes};
     std::vector<GLuint> zeros(4 + std::size_t(groups) * 8, 0);
     glNamedBufferSubData(groups_.id(), 0, GLsizeiptr(zeros.size() * 4), zeros.data());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, pixel_lists_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, groups_.id());
     for (int pass = 0; pass < 2; ++pass) {
-        std::vector<std::string> d = group_defines;
+        std::vector<std::string> d = group_defines_;
         d.push_back(define("WRITE_ARGS", pass));
         const GLuint program = programs_.get({"", "abuffer/classify.comp", d});
         programs_.use(program);
@@ -320,10 +325,6 @@ void ABufferRenderer::resolve(const Camera& camera) {
     }
     for (std::size_t i = 0; i < volumes_.size(); ++i)
         glBindTextureUnit(GLuint(kFirstVolumeUnit + int(i)), volumes_[i].texture.id());
-    unsigned shaded = 0;
-    for (std::size_t i = 0; i < scene.volumes.size(); ++i)
-        if (scene.volumes[i].shading.enabled)
-            shaded |= 1u << i;
     const GLintptr args_offset = GLintptr((4 + 4 * groups + 15) / 16 * 16);
     const bool loop_limit = context_.renderer().find("llvmpipe") != std::string::npos;
     for (int g = 0; g < groups; ++g) {
@@ -343,7 +344,8 @@ void ABufferRenderer::resolve(const Camera& camera) {
              {"COMPUTE_STAGE 1", define("ARRAY_SIZE", size), define("PAGED", paged ? 1 : 0),
               define("NUM_VOLUMES", long(scene.volumes.size())),
               define("NUM_CLIPS", long(clips_.planes.size())),
-              "SHADED_MASK " + std::to_string(shaded) + "u", define("ANY_SHADED", shaded ? 1 : 0),
+              "SHADED_MASK " + std::to_string(shaded_mask_) + "u",
+              define("ANY_SHADED", shaded_mask_ ? 1 : 0),
               define("PERSPECTIVE", perspective ? 1 : 0),
               define("EARLY_TERMINATION", scene.render.early_termination ? 1 : 0),
               define("TF_SIZE", TransferFunction::kTableSize)}});
