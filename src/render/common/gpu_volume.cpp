@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <glm/gtc/type_ptr.hpp>
 
 namespace volfuse::render {
@@ -26,8 +25,8 @@ GpuVolume upload_volume(const Volume& v) {
     const GLuint tex = gpu.texture.id();
     const double range = double(v.max_value) - double(v.min_value);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    if (std::getenv("VF_R32F") == nullptr && v.source_type == VoxelType::U8 &&
-        v.min_value >= 0.0f && v.max_value <= 255.0f && all_integers(v)) {
+    if (v.source_type == VoxelType::U8 && v.min_value >= 0.0f && v.max_value <= 255.0f &&
+        all_integers(v)) {
         std::vector<std::uint8_t> texels(v.values.size());
         for (std::size_t i = 0; i < texels.size(); ++i)
             texels[i] = std::uint8_t(v.values[i]);
@@ -35,7 +34,7 @@ GpuVolume upload_volume(const Volume& v) {
         glTextureSubImage3D(tex, 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RED, GL_UNSIGNED_BYTE,
                             texels.data());
         gpu.scale = 255.0;
-    } else if (std::getenv("VF_R32F") == nullptr && range <= 65535.0 && all_integers(v)) {
+    } else if (range <= 65535.0 && all_integers(v)) {
         std::vector<std::uint16_t> texels(v.values.size());
         for (std::size_t i = 0; i < texels.size(); ++i)
             texels[i] = std::uint16_t(double(v.values[i]) - double(v.min_value));
