@@ -29,10 +29,8 @@ layout(std430, binding = 4) buffer Groups {
     uint max_depth;
     uint group_count[];
 };
-layout(std430, binding = 0) buffer Stats {
-    uint samples;
-    uint dropped; // fragments a fixed array left out
-};
+#include "common/stat_counters.glsl"
+const uint kSamples = 0u, kDropped = 1u; // the counters; dropped: fragments a fixed array left out
 #if PAGED
 struct PageState {
     vec4 acc;
@@ -316,14 +314,14 @@ void main() {
     const bool more = n == ARRAY_SIZE && !saturated(acc);
     page_state[slot] =
         PageState(acc, prev_t, mask, more ? g_key_t[n - 1] : 0u, more ? g_key_i[n - 1] : kEnd);
-    atomicAdd(samples, count);
+    add_stat(kSamples, count);
     if (more)
         return;
 #endif
     imageStore(u_output, pixel, acc);
 #if !PAGED
-    atomicAdd(samples, count);
+    add_stat(kSamples, count);
 #endif
     if (lost > 0u)
-        atomicAdd(dropped, lost);
+        add_stat(kDropped, lost);
 }

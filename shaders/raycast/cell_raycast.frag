@@ -29,10 +29,8 @@ uniform bool u_trim_start; // false when the eye is near the occupied region
 uniform float u_cell_id;
 uniform float u_step;
 
-layout(std430, binding = 0) buffer Stats {
-    uint samples;
-    uint segments;
-};
+#include "common/stat_counters.glsl"
+const uint kSamples = 0u, kSegments = 1u; // the counters
 
 layout(location = 0) out vec4 o_color;
 
@@ -118,10 +116,10 @@ void main() {
         acc += (1.0 - acc.a) * cell_mix(weight(k, t_in, t_out), u_step, view_dir);
         advance(dq);
     }
-    atomicAdd(samples, uint(k - k0) * uint(CELL_VOLUMES));
+    add_stat(kSamples, uint(k - k0) * uint(CELL_VOLUMES));
 #endif
     if (!saturated(keep, acc))
         acc += (1.0 - acc.a) * surface_color(exit.w);
-    atomicAdd(segments, 1u);
+    add_stat(kSegments, 1u);
     o_color = acc;
 }

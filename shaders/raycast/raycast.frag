@@ -43,10 +43,8 @@ uniform vec4 u_clip[NUM_CLIPS];       // world plane (n, w): kept where dot(n, p
 uniform int u_clip_volume[NUM_CLIPS]; // the volume each one clips
 #endif
 
-layout(std430, binding = 0) buffer Stats {
-    uint samples;
-    uint rays;
-};
+#include "common/stat_counters.glsl"
+const uint kSamples = 0u, kRays = 1u; // the counters
 
 const float kTfScale = float(TF_SIZE - 1) / float(TF_SIZE);
 const float kTfOffset = 0.5 / float(TF_SIZE);
@@ -183,8 +181,8 @@ void main() {
             acc += (1.0 - acc.a) * sample_single(p, tf_map);
         for (; k < k1 && !terminated(acc); ++k)
             acc += (1.0 - acc.a) * sample_mixed((float(k) + 0.5) * u_step);
-        atomicAdd(samples, uint(k - k0) * uint(NUM_VOLUMES));
-        atomicAdd(rays, 1u);
+        add_stat(kSamples, uint(k - k0) * uint(NUM_VOLUMES));
+        add_stat(kRays, 1u);
     }
     o_color = acc; // the background is composited under at read-back
 }

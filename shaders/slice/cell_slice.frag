@@ -21,9 +21,8 @@ uniform int u_cell_planes;
 uniform vec4 u_cell_plane[MAX_CELL_PLANES]; // outward (n, w): dot(n, p) + w <= 0 inside
 uniform float u_step;                       // slab thickness d, world units
 
-layout(std430, binding = 0) buffer Stats {
-    uint samples; // volume samples taken
-};
+#include "common/stat_counters.glsl"
+const uint kSamples = 0u; // the counter: volume samples taken
 
 layout(location = 0) out vec4 o_color;
 
@@ -53,5 +52,5 @@ void main() {
     if (len <= 0.0)
         return; // the ray misses the cell within this slab
     o_color = cell_sample(origin + ((k + 0.5) * ray_step) * dir, 1.0, len, -dir);
-    atomicAdd(samples, uint(CELL_VOLUMES));
+    add_stat(kSamples, uint(CELL_VOLUMES));
 }

@@ -10,6 +10,7 @@ volfuse_embed_shaders(volfuse_gl ${PROJECT_SOURCE_DIR}/shaders
     raycast/ray_bounds.vert
     raycast/ray_bounds.frag
     common/pixel_ray.glsl
+    common/stat_counters.glsl
     cells/cell_volumes.glsl
     cells/mesh_surface.glsl
     raycast/cell_face.vert

@@ -21,6 +21,7 @@
 #include "render/common/gpu_volume.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/ray_bounds.hpp"
+#include "render/common/stat_counters.hpp"
 
 namespace volfuse::render {
 namespace {
@@ -88,7 +89,8 @@ private:
     FrameTarget output_;
     RayBounds ray_bounds_;     // per-volume occupied stretches of each pixel's ray
     gl::Framebuffer fill_fbo_; // no attachments: the fill writes buffers and images only
-    gl::Buffer pool_, counter_, pixel_lists_, groups_, stats_, page_states_;
+    gl::Buffer pool_, counter_, pixel_lists_, groups_, page_states_;
+    StatCounters stats_;
     std::uint64_t segment_capacity_ = 0; // fragments per pool segment
     GLint max_block_bytes_ = 0;
     int width_ = 0, height_ = 0;
@@ -176,9 +178,7 @@ void ABufferRenderer::set_scene(const Scene& scene) {
     counter_ = gl::create_buffer();
     glNamedBufferStorage(counter_.id(), kCounterBytes, nullptr,
                          GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
-    stats_ = gl::create_buffer();
-    glNamedBufferStorage(stats_.id(), 2 * sizeof(GLuint), nullptr,
-                         GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+    stats_ = StatCounters(2); // resolve.comp: samples, dropped
     const std::size_t groups = ab.arrays.size();
     pixel_lists_ = gl::create_buffer();
     glNamedBufferStorage(pixel_lists_.id(),
@@ -312,7 +312,7 @@ void ABufferRenderer::resolve(const Camera& camera) {
     const float clear[4] = {0, 0, 0, 0};
     glClearTexImage(output_.texture(), 0, GL_RGBA, GL_FLOAT, clear);
     glBindImageTexture(2, output_.texture(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, stats_.id());
+    stats_.bind();
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, page_states_.id());
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, groups_.id());
     GLuint max_depth = 0; // how many pages the paged group needs
@@ -386,8 +386,7 @@ Frame ABufferRenderer::render(const Camera& camera) {
     const double near_plane = perspective ? far_plane * 1e-6 : 0.0;
     const glm::mat4 view_proj(projection_matrix(camera, width_, height_, near_plane, far_plane) *
                               view_matrix(camera));
-    const GLuint zero[2] = {0, 0};
-    glNamedBufferSubData(stats_.id(), 0, sizeof(zero), zero);
+    stats_.clear();
 
     stage_timer_.begin();
     if (!volumes_.empty()) {
@@ -421,8 +420,7 @@ Frame ABufferRenderer::render(const Camera& camera) {
         frame.stats.max_depth = std::max(frame.stats.max_depth, depth);
         frame.stats.rays += depth > 0 ? 1 : 0;
     }
-    GLuint counters[2] = {0, 0};
-    glGetNamedBufferSubData(stats_.id(), 0, sizeof(counters), counters);
+    const std::vector<std::uint64_t> counters = stats_.read();
     frame.stats.samples = counters[0];
     frame.stats.dropped = counters[1];
     frame.stats.fragments = produced.total;

@@ -20,6 +20,7 @@
 #include "render/common/frame_target.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/ray_bounds.hpp"
+#include "render/common/stat_counters.hpp"
 
 namespace volfuse::render {
 namespace {
@@ -55,7 +56,8 @@ private:
     gl::GlContext& context_ = gl::GlContext::instance();
     std::optional<CellScene> cells_;
     std::vector<CellDraw> draws_; // per cell
-    gl::Buffer vbo_, stats_;
+    gl::Buffer vbo_;
+    StatCounters stats_;
     gl::VertexArray vao_, empty_vao_;
     FrameTarget color_, exit_;
     RayBounds bounds_;
@@ -109,9 +111,7 @@ void CellRaycastRenderer::set_scene(const Scene& scene) {
         glVertexArrayAttribFormat(vao_.id(), a, GLint(sizes[a]), GL_FLOAT, GL_FALSE, offsets[a]);
         glVertexArrayAttribBinding(vao_.id(), a, 0);
     }
-    stats_ = gl::create_buffer();
-    glNamedBufferStorage(stats_.id(), 2 * sizeof(GLuint), nullptr,
-                         GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+    stats_ = StatCounters(2); // cell_raycast.frag: samples, segments
     empty_vao_ = gl::create_vertex_array();
     color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "cell-raycast");
     exit_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "cell-raycast");
@@ -128,8 +128,7 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     programs_.reset_counters();
     cs.begin_frame();
     glViewport(0, 0, width, height);
-    const GLuint zero[2] = {0, 0};
-    glNamedBufferSubData(stats_.id(), 0, sizeof(zero), zero);
+    stats_.clear();
 
     const CameraBasis basis = camera_basis(camera);
     const double far_plane = 2.0 * extent_ + 2.0 * glm::length(centre_ - camera.eye);
@@ -158,7 +157,7 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     glClearNamedFramebufferfv(exit_.fbo(), GL_COLOR, 0, clear_exit);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, stats_.id());
+    stats_.bind();
     cs.bind_textures();
     glBindTextureUnit(kAccumulatedUnit, color_.texture());
     glBindTextureUnit(kExitUnit, exit_.texture());
@@ -230,8 +229,7 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
 
     Frame frame;
     frame.image = color_.read_image(scene.background);
-    GLuint counters[2] = {0, 0};
-    glGetNamedBufferSubData(stats_.id(), 0, sizeof(counters), counters);
+    const std::vector<std::uint64_t> counters = stats_.read();
     frame.stats.samples = counters[0];
     frame.stats.rays = counters[1];
     frame.stats.cells = queue.size();

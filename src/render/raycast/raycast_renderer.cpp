@@ -21,6 +21,7 @@
 #include "render/common/gpu_volume.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/ray_bounds.hpp"
+#include "render/common/stat_counters.hpp"
 
 namespace volfuse::render {
 namespace {
@@ -53,9 +54,7 @@ public:
         tf_step_ = upload_step_transfer_functions(scene.volumes, scene.render.step);
         bounds_ = RayBounds(scene, "raycast");
         color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "raycast");
-        stats_ = gl::create_buffer();
-        glNamedBufferStorage(stats_.id(), 2 * sizeof(GLuint), nullptr,
-                             GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+        stats_ = StatCounters(2); // raycast.frag: samples, rays
         empty_vao_ = gl::create_vertex_array();
         clips_ = clip_uniforms(scene.volumes);
         configured_.clear();
@@ -71,7 +70,7 @@ private:
     gl::Texture tf_, tf_step_;
     RayBounds bounds_;
     FrameTarget color_;
-    gl::Buffer stats_;
+    StatCounters stats_;
     gl::VertexArray empty_vao_;
     ClipUniforms clips_;
     std::set<GLuint> configured_; // programs holding this scene's volume and clip uniforms
@@ -87,8 +86,7 @@ Frame RaycastRenderer::render(const Camera& camera) {
     programs_.reset_counters();
     const int width = scene.width, height = scene.height;
     glViewport(0, 0, width, height);
-    const GLuint zero[2] = {0, 0};
-    glNamedBufferSubData(stats_.id(), 0, sizeof(zero), zero);
+    stats_.clear();
 
     timer_.begin();
     bounds_.draw(camera, programs_);
@@ -122,15 +120,14 @@ Frame RaycastRenderer::render(const Camera& camera) {
     glBindTextureUnit(2, bounds_.texture());
     for (int i = 0; i < n; ++i)
         glBindTextureUnit(GLuint(kFirstVolumeUnit + i), volumes_[std::size_t(i)].texture.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, stats_.id());
+    stats_.bind();
     glBindVertexArray(empty_vao_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     timer_.end();
 
     Frame frame;
     frame.image = color_.read_image(scene.background);
-    GLuint counters[2] = {0, 0};
-    glGetNamedBufferSubData(stats_.id(), 0, sizeof(counters), counters);
+    const std::vector<std::uint64_t> counters = stats_.read();
     frame.stats.samples = counters[0];
     frame.stats.rays = counters[1];
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "raycast");

@@ -18,6 +18,7 @@
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
+#include "render/common/stat_counters.hpp"
 #include "render/slice/slab_polygon.hpp"
 
 namespace volfuse::render {
@@ -86,7 +87,8 @@ private:
     gl::GlContext& context_ = gl::GlContext::instance();
     std::optional<CellScene> cells_;
     std::vector<CellGeometry> geometry_; // per cell
-    gl::Buffer vbo_, stats_;
+    gl::Buffer vbo_;
+    StatCounters stats_;
     gl::VertexArray vao_;
     FrameTarget color_;
     gl::Texture stencil_;
@@ -131,9 +133,7 @@ void CellSliceRenderer::set_scene(const Scene& scene) {
         glVertexArrayAttribFormat(vao_.id(), a, sizes[a], GL_FLOAT, GL_FALSE, offsets[a]);
         glVertexArrayAttribBinding(vao_.id(), a, 0);
     }
-    stats_ = gl::create_buffer();
-    glNamedBufferStorage(stats_.id(), sizeof(GLuint), nullptr,
-                         GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+    stats_ = StatCounters(1); // cell_slice.frag: samples
     color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "cell-slice");
     stencil_ = gl::create_texture(GL_TEXTURE_2D);
     glTextureStorage2D(stencil_.id(), 1, GL_DEPTH24_STENCIL8, scene.width, scene.height);
@@ -299,14 +299,13 @@ Frame CellSliceRenderer::render(const Camera& camera) {
 
     timer_.begin();
     glViewport(0, 0, width, height);
-    const GLuint zero = 0;
-    glNamedBufferSubData(stats_.id(), 0, sizeof(zero), &zero);
+    stats_.clear();
     const float clear_color[4] = {0, 0, 0, 0};
     glClearNamedFramebufferfv(slice_fbo_.id(), GL_COLOR, 0, clear_color);
     glClearNamedFramebufferfi(slice_fbo_.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, stats_.id());
+    stats_.bind();
     cs.bind_textures();
     glBindTextureUnit(kAccumulatedUnit, color_.texture());
     glBindVertexArray(vao_.id());
@@ -363,9 +362,7 @@ Frame CellSliceRenderer::render(const Camera& camera) {
 
     Frame frame;
     frame.image = color_.read_image(scene.background);
-    GLuint samples = 0;
-    glGetNamedBufferSubData(stats_.id(), 0, sizeof(samples), &samples);
-    frame.stats.samples = samples;
+    frame.stats.samples = stats_.read()[0];
     frame.stats.cells = draws.size();
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "cell-slice");
     return frame;
