@@ -19,6 +19,8 @@ public:
     const std::string& renderer() const { return renderer_; } // GL_RENDERER
     const std::string& version() const { return version_; }   // GL_VERSION
     const std::string& platform() const { return platform_; } // "device" or "surfaceless"
+    // Mesa's llvmpipe (docs/llvmpipe.md: its limits and costs differ from a GPU's).
+    bool llvmpipe() const { return renderer_.find("llvmpipe") != std::string::npos; }
 
     GlContext(const GlContext&) = delete;
     GlContext& operator=(const GlContext&) = delete;

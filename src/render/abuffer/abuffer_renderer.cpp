@@ -326,7 +326,7 @@ void ABufferRenderer::resolve(const Camera& camera) {
     for (std::size_t i = 0; i < volumes_.size(); ++i)
         glBindTextureUnit(GLuint(kFirstVolumeUnit + int(i)), volumes_[i].texture.id());
     const GLintptr args_offset = GLintptr((4 + 4 * groups + 15) / 16 * 16);
-    const bool loop_limit = context_.renderer().find("llvmpipe") != std::string::npos;
+    const bool loop_limit = context_.llvmpipe();
     for (int g = 0; g < groups; ++g) {
         const bool paged = ab.paging && g == groups - 1;
         int size = ab.arrays[std::size_t(g)];

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "gl/context.hpp"
+
 namespace volfuse::render {
 namespace {
 
@@ -26,7 +28,7 @@ GpuVolume upload_volume(const Volume& v) {
     const double range = double(v.max_value) - double(v.min_value);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     if (v.source_type == VoxelType::U8 && v.min_value >= 0.0f && v.max_value <= 255.0f &&
-        all_integers(v)) {
+        all_integers(v) && !gl::GlContext::instance().llvmpipe()) {
         std::vector<std::uint8_t> texels(v.values.size());
         for (std::size_t i = 0; i < texels.size(); ++i)
             texels[i] = std::uint8_t(v.values[i]);
