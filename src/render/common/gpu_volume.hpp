@@ -5,7 +5,8 @@
 // integer data spanning at most 65535 steps, R32F otherwise; so the texture is exact for
 // integer data. On llvmpipe uint8 data goes to R16 too: its R8 trilinear path filters
 // with 8-bit fixed-point weights and is slower than its 16-bit one (Colin27: raycast and
-// A-buffer resolve 1.18x faster, and closer to the reference; docs/llvmpipe.md). The transfer functions of a scene form one RGBA32F 1D array texture, one
+// A-buffer resolve 1.18x faster, and closer to the reference; docs/llvmpipe.md).
+// The transfer functions of a scene form one RGBA32F 1D array texture, one
 // layer per volume, of TransferFunction::kTableSize (r, g, b, sigma) entries (a 1D array
 // filters 2 texels per lookup where a 2D texture would filter 4).
 #pragma once
