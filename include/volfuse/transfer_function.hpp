@@ -43,13 +43,16 @@ public:
     const std::vector<glm::dvec4>& table() const { return table_; }
     // Linear interpolation in the table at s (clamped to [0, 1]): (r, g, b, sigma).
     glm::dvec4 sample(double s) const;
-    // The largest sigma over table entries touching [s0, s1] (for empty-space skipping).
-    double max_sigma(double s0, double s1) const;
+    // Whether any table entry that interpolation in [s0, s1] can touch (s0 and s1 in
+    // either order, clamped to [0, 1]) has sigma > 0; where not, every sample has zero
+    // extinction (empty-space skipping). Constant time.
+    bool any_extinction(double s0, double s1) const;
 
 private:
     std::vector<ControlPoint> points_;
     double opacity_unit_ = 1.0;
     std::vector<glm::dvec4> table_;
+    std::vector<int> extinct_before_; // entry k: the entries before k with sigma > 0
 };
 
 } // namespace volfuse

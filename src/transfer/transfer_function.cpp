@@ -79,6 +79,9 @@ TransferFunction::TransferFunction(std::vector<ControlPoint> points, double opac
         // -log1p(-alpha) = -ln(1 - alpha), accurate for small alpha.
         table_[k] = glm::dvec4(glm::dvec3(rgba), -std::log1p(-alpha) / opacity_unit_);
     }
+    extinct_before_.assign(kTableSize + 1, 0);
+    for (int k = 0; k < kTableSize; ++k)
+        extinct_before_[k + 1] = extinct_before_[k] + (table_[k].a > 0.0 ? 1 : 0);
 }
 
 glm::dvec4 TransferFunction::sample(double s) const {
@@ -93,8 +96,9 @@ glm::dvec4 TransferFunction::sample(double s) const {
     return table_[k] + (table_[k + 1] - table_[k]) * f;
 }
 
-double TransferFunction::max_sigma(double s0, double s1) const {
-    assert(table_.size() == std::size_t(kTableSize) && "TransferFunction::max_sigma(): no table");
+bool TransferFunction::any_extinction(double s0, double s1) const {
+    assert(extinct_before_.size() == std::size_t(kTableSize) + 1 &&
+           "TransferFunction::any_extinction(): no table");
     if (s1 < s0)
         std::swap(s0, s1);
     s0 = clamp01(s0);
@@ -103,10 +107,7 @@ double TransferFunction::max_sigma(double s0, double s1) const {
     // [s0, s1] can touch.
     const int k0 = std::max(int(std::floor(s0 * double(kTableSize - 1))), 0);
     const int k1 = std::min(int(std::ceil(s1 * double(kTableSize - 1))), kTableSize - 1);
-    double m = 0.0;
-    for (int k = k0; k <= k1; ++k)
-        m = std::max(m, table_[k].a);
-    return m;
+    return extinct_before_[k1 + 1] > extinct_before_[k0];
 }
 
 } // namespace volfuse

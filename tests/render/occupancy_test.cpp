@@ -31,6 +31,35 @@ TEST(Occupancy, EmptyBricksHaveNoExtinctionAnywhere) {
     }
 }
 
+TEST(Occupancy, BricksAreThoseWhoseWindowTheTransferFunctionSees) {
+    // The separable min/max passes against each brick's (4 + 2)^3 window read directly,
+    // on dims that are no multiple of the brick size.
+    auto v = blob_volume({37, 29, 21}, {1.0, 1.0, 1.0}, 5);
+    SceneVolume sv = centred_volume(v, {0, 0, 1}, 0.0, {1, 1, 1}, 0.5);
+    const render::BrickOccupancy occ = render::compute_occupancy(sv);
+    std::size_t count = 0;
+    for (int bz = 0; bz < occ.bricks.z; ++bz)
+        for (int by = 0; by < occ.bricks.y; ++by)
+            for (int bx = 0; bx < occ.bricks.x; ++bx) {
+                const glm::ivec3 b(bx, by, bz);
+                const glm::ivec3 lo = glm::max(b * render::kBrickSize - 1, glm::ivec3(0));
+                const glm::ivec3 hi = glm::min((b + 1) * render::kBrickSize, v->dims - 1);
+                float mn = v->at(lo.x, lo.y, lo.z), mx = mn;
+                for (int k = lo.z; k <= hi.z; ++k)
+                    for (int j = lo.y; j <= hi.y; ++j)
+                        for (int i = lo.x; i <= hi.x; ++i) {
+                            mn = std::min(mn, v->at(i, j, k));
+                            mx = std::max(mx, v->at(i, j, k));
+                        }
+                const bool expected = sv.tf.any_extinction(sv.normalize(mn), sv.normalize(mx));
+                EXPECT_EQ(occ.at(bx, by, bz), expected) << "brick " << bx << "," << by << "," << bz;
+                count += expected ? 1 : 0;
+            }
+    EXPECT_EQ(occ.occupied_count, count);
+    EXPECT_GT(count, 0u);
+    EXPECT_LT(count, occ.occupied.size());
+}
+
 TEST(Occupancy, BoundaryOfOneBrickIsACube) {
     constexpr int n = render::kBrickSize;
     auto v = std::make_shared<Volume>();

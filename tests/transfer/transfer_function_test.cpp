@@ -1,5 +1,5 @@
 // TransferFunction: the baked table, the alpha -> sigma formula, interpolation,
-// max_sigma's conservative bound, and rejection of invalid control points.
+// any_extinction's conservative bound, and rejection of invalid control points.
 #include <cmath>
 #include <gtest/gtest.h>
 #include <limits>
@@ -87,7 +87,7 @@ TEST(TransferFunction, PointsAreSortedAndEqualPositionsMakeAStep) {
     EXPECT_GT(above.r, 0.99);
 }
 
-TEST(TransferFunction, MaxSigmaCoversEveryEntryInterpolationTouches) {
+TEST(TransferFunction, AnyExtinctionCoversEveryEntryInterpolationTouches) {
     // One spike of alpha at a single table entry (k = 2000), zero elsewhere.
     const double w = 1.0 / double(kN - 1);
     const int spike = 2000;
@@ -95,23 +95,28 @@ TEST(TransferFunction, MaxSigmaCoversEveryEntryInterpolationTouches) {
                                {entry_s(spike), {1, 1, 1, 0.5}},
                                {entry_s(spike) + w, {1, 1, 1, 0}}},
                               1.0);
-    const double peak = std::log(2.0);
-    EXPECT_NEAR(tf.table()[spike].a, peak, 1e-9);
+    EXPECT_NEAR(tf.table()[spike].a, std::log(2.0), 1e-9);
     EXPECT_NEAR(tf.table()[spike - 1].a, 0.0, 1e-9);
     // An interval strictly between entries spike-1 and spike still interpolates toward
-    // the spike, so its bound must include it.
-    EXPECT_NEAR(tf.max_sigma(entry_s(spike - 1) + 0.1 * w, entry_s(spike - 1) + 0.2 * w), peak,
-                1e-9);
+    // the spike, so it must count.
+    EXPECT_TRUE(tf.any_extinction(entry_s(spike - 1) + 0.1 * w, entry_s(spike - 1) + 0.2 * w));
     // The same from the other side, with the arguments in either order.
-    EXPECT_NEAR(tf.max_sigma(entry_s(spike) + 0.9 * w, entry_s(spike) + 0.5 * w), peak, 1e-9);
-    // Intervals whose interpolation never reaches the spike see (almost) nothing.
-    EXPECT_LT(tf.max_sigma(0.0, entry_s(spike - 1)), 1e-9);
-    EXPECT_LT(tf.max_sigma(entry_s(spike + 1), 1.0), 1e-9);
-    // The bound is never below any sample in the interval.
+    EXPECT_TRUE(tf.any_extinction(entry_s(spike) + 0.9 * w, entry_s(spike) + 0.5 * w));
+    // Intervals whose interpolation never reaches the spike's neighbourhood see nothing
+    // (entries spike -+ 1 may hold rounding-sized sigma).
+    EXPECT_FALSE(tf.any_extinction(0.0, entry_s(spike - 3)));
+    EXPECT_FALSE(tf.any_extinction(entry_s(spike + 3), 1.0));
+    EXPECT_FALSE(tf.any_extinction(-1.0, -0.5)); // clamped to s = 0
+    // Never false where a sample in the interval has extinction.
     for (double f = 0.0; f <= 1.0; f += 0.125) {
         const double s = entry_s(spike - 1) + f * 2.0 * w;
-        EXPECT_GE(tf.max_sigma(entry_s(spike - 1), s) + 1e-15, tf.sample(s).a);
+        if (tf.sample(s).a > 0.0) {
+            EXPECT_TRUE(tf.any_extinction(entry_s(spike - 1), s)) << f;
+        }
     }
+    // A transfer function with no opacity anywhere has none.
+    const TransferFunction clear({{0.0, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 0}}}, 1.0);
+    EXPECT_FALSE(clear.any_extinction(0.0, 1.0));
 }
 
 TEST(TransferFunction, DefaultIsTheGrayscalePreset) {

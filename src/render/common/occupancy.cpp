@@ -5,35 +5,74 @@
 
 namespace volfuse::render {
 
+namespace {
+
+std::size_t offset(glm::ivec3 p, glm::ivec3 n) { // x fastest
+    return (std::size_t(p.z) * std::size_t(n.y) + std::size_t(p.y)) * std::size_t(n.x) +
+           std::size_t(p.x);
+}
+
+// Min and max of `in` over each brick's window along one axis: `in` has n[axis] entries
+// along it, the output one per brick, over the brick's voxels and a one-voxel apron each
+// side (clamped to the grid), as (min, max) pairs. `n` is the shape of `in` (x fastest);
+// the output has the same shape with n[axis] replaced by the brick count.
+glm::vec2 range_of(float x) {
+    return {x, x};
+}
+glm::vec2 range_of(glm::vec2 r) {
+    return r;
+}
+
+template <typename T>
+std::vector<glm::vec2> brick_window(const std::vector<T>& in, glm::ivec3 n, int axis, int bricks) {
+    glm::ivec3 m = n;
+    m[axis] = bricks;
+    const std::size_t step = axis == 0 ? 1 : axis == 1 ? std::size_t(n.x) : std::size_t(n.x) * n.y;
+    std::vector<glm::vec2> out(std::size_t(m.x) * std::size_t(m.y) * std::size_t(m.z));
+    glm::ivec3 p(0);
+    for (p.z = 0; p.z < m.z; ++p.z)
+        for (p.y = 0; p.y < m.y; ++p.y)
+            for (p.x = 0; p.x < m.x; ++p.x) {
+                const int b = p[axis];
+                const int lo = std::max(b * kBrickSize - 1, 0);
+                const int hi = std::min((b + 1) * kBrickSize, n[axis] - 1);
+                glm::ivec3 q = p;
+                q[axis] = lo;
+                std::size_t i = offset(q, n);
+                glm::vec2 r = range_of(in[i]);
+                for (int c = lo + 1; c <= hi; ++c) {
+                    i += step;
+                    const glm::vec2 e = range_of(in[i]);
+                    r = {std::min(r.x, e.x), std::max(r.y, e.y)};
+                }
+                out[offset(p, m)] = r;
+            }
+    return out;
+}
+
+} // namespace
+
 BrickOccupancy compute_occupancy(const SceneVolume& sv) {
     const Volume& v = *sv.volume;
     BrickOccupancy occ;
     occ.bricks = (v.dims + kBrickSize - 1) / kBrickSize;
-    occ.occupied.assign(std::size_t(occ.bricks.x) * occ.bricks.y * occ.bricks.z, 0);
 
-    // Min and max per brick over its voxels and a one-voxel apron, in two separable passes
-    // would be faster; a direct loop over each brick's (B+2)^3 voxels costs ~1.4x the volume.
-    for (int bz = 0; bz < occ.bricks.z; ++bz)
-        for (int by = 0; by < occ.bricks.y; ++by)
-            for (int bx = 0; bx < occ.bricks.x; ++bx) {
-                const glm::ivec3 b(bx, by, bz);
-                const glm::ivec3 lo = glm::max(b * kBrickSize - 1, glm::ivec3(0));
-                const glm::ivec3 hi = glm::min((b + 1) * kBrickSize, v.dims - 1);
-                float mn = v.at(lo.x, lo.y, lo.z), mx = mn;
-                for (int k = lo.z; k <= hi.z; ++k)
-                    for (int j = lo.y; j <= hi.y; ++j)
-                        for (int i = lo.x; i <= hi.x; ++i) {
-                            const float x = v.at(i, j, k);
-                            mn = std::min(mn, x);
-                            mx = std::max(mx, x);
-                        }
-                // normalize() is monotone, so the s-range is the image of [mn, mx].
-                const double s0 = sv.normalize(mn), s1 = sv.normalize(mx);
-                if (sv.tf.max_sigma(s0, s1) > 0.0) {
-                    occ.occupied[(std::size_t(bz) * occ.bricks.y + by) * occ.bricks.x + bx] = 1;
-                    ++occ.occupied_count;
-                }
-            }
+    // Min and max per brick over its voxels and a one-voxel apron, in three separable
+    // passes (x, then y, then z), each on the previous pass's smaller grid.
+    std::vector<glm::vec2> range = brick_window(v.values, v.dims, 0, occ.bricks.x);
+    glm::ivec3 n(occ.bricks.x, v.dims.y, v.dims.z);
+    for (int axis = 1; axis < 3; ++axis) {
+        range = brick_window(range, n, axis, occ.bricks[axis]);
+        n[axis] = occ.bricks[axis];
+    }
+    occ.occupied.assign(range.size(), 0);
+    for (std::size_t i = 0; i < range.size(); ++i) {
+        // normalize() is monotone, so the s-range is the image of [min, max].
+        if (sv.tf.any_extinction(sv.normalize(range[i].x), sv.normalize(range[i].y))) {
+            occ.occupied[i] = 1;
+            ++occ.occupied_count;
+        }
+    }
     return occ;
 }
 
