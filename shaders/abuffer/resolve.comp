@@ -6,10 +6,11 @@
 // the cell raycaster does), and geometry is blended at its depth.
 //
 // PAGED (ppDP): each dispatch resolves one page per pixel, the next ARRAY_SIZE fragments
-// after the last key taken (selected through a max-heap, then heap-sorted), and carries colour, opacity, the active set, t and the last
-// key to the next dispatch in a per-pixel state, until a page comes back short: no depth
-// limit. (One page per dispatch, not a loop over pages: llvmpipe ends any shader
-// invocation after 65535 loop iterations in all, silently, which deep pixels would pass.)
+// after the last key taken (selected through a max-heap, then heap-sorted), and carries
+// colour, opacity, the active set, t and the last key to the next dispatch in a per-pixel
+// state, until a page comes back short: no depth limit. (One page per dispatch, not a loop
+// over pages: llvmpipe ends any shader invocation after 65535 loop iterations in all,
+// silently, which deep pixels would pass.)
 // Without PAGED the first ARRAY_SIZE fragments met in the list are sorted and the rest
 // are dropped (the fixed-array configurations).
 //

@@ -12,10 +12,7 @@ std::size_t offset(glm::ivec3 p, glm::ivec3 n) { // x fastest
            std::size_t(p.x);
 }
 
-// Min and max of `in` over each brick's window along one axis: `in` has n[axis] entries
-// along it, the output one per brick, over the brick's voxels and a one-voxel apron each
-// side (clamped to the grid), as (min, max) pairs. `n` is the shape of `in` (x fastest);
-// the output has the same shape with n[axis] replaced by the brick count.
+// A voxel value as a (min, max) range, and a range as itself.
 glm::vec2 range_of(float x) {
     return {x, x};
 }
@@ -23,6 +20,10 @@ glm::vec2 range_of(glm::vec2 r) {
     return r;
 }
 
+// Min and max of `in` over each brick's window along one axis: `in` has n[axis] entries
+// along it, the output one per brick, over the brick's voxels and a one-voxel apron each
+// side (clamped to the grid), as (min, max) pairs. `n` is the shape of `in` (x fastest);
+// the output has the same shape with n[axis] replaced by the brick count.
 template <typename T>
 std::vector<glm::vec2> brick_window(const std::vector<T>& in, glm::ivec3 n, int axis, int bricks) {
     glm::ivec3 m = n;
