@@ -214,15 +214,6 @@ TEST(Dicom, TruncatedAndGarbageFilesAreInputErrors) {
     link_into(dir, {{truncated, "cut.dcm"}});
     EXPECT_THROW(io::read_dicom_series(dir / "cut.dcm", {}), InputError);
 
-    // Cuts of a real slice: in the pixel data, in the header, and right after the preamble.
-    const std::vector<std::uint8_t> whole = io::read_file(brain(2));
-    for (std::size_t n : {whole.size() - 1, whole.size() / 2, std::size_t(2000), std::size_t(200),
-                          std::size_t(132), std::size_t(0)}) {
-        testing::TempDir cut_dir;
-        testing::write_bytes(cut_dir / "cut.dcm", std::span(whole.data(), n));
-        EXPECT_THROW(io::read_dicom_series(cut_dir / "cut.dcm", {}), InputError) << n << " bytes";
-    }
-
     std::mt19937 random(5);
     testing::TempDir junk_dir;
     std::vector<std::uint8_t> junk(5000);
@@ -235,6 +226,18 @@ TEST(Dicom, TruncatedAndGarbageFilesAreInputErrors) {
                                    "the directory holds no DICOM image"));
     EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(junk_dir / "absent.dcm", {}); },
                                    "no such DICOM file or directory"));
+}
+
+TEST(Dicom, CutsOfARealSliceAreInputErrors) {
+    // Cuts of a real slice: in the pixel data, in the header, and right after the preamble.
+    VOLFUSE_REQUIRE_DATA(brain(2));
+    const std::vector<std::uint8_t> whole = io::read_file(brain(2));
+    for (std::size_t n : {whole.size() - 1, whole.size() / 2, std::size_t(2000), std::size_t(200),
+                          std::size_t(132), std::size_t(0)}) {
+        testing::TempDir cut_dir;
+        testing::write_bytes(cut_dir / "cut.dcm", std::span(whole.data(), n));
+        EXPECT_THROW(io::read_dicom_series(cut_dir / "cut.dcm", {}), InputError) << n << " bytes";
+    }
 }
 
 TEST(Dicom, BrokenStructureIsCaughtBeforeGdcmSeesIt) {
