@@ -32,7 +32,8 @@ rounds = min(rounds_of(s) for s in scenes)
 lines = [f"Table 1 on our data: median wall ms per frame over {frames} frames ({warmup} warm-up) "
          f"x {rounds} round(s), "
          f"size {size}; resolve = median GPU ms of the stages the configurations change (classify "
-         f"and resolve; the rest is the fill and the ray bounds, alike in all); fragments per frame; "
+         f"and resolve; the rest is the fill and the ray bounds, alike in all); fragments per frame, "
+         f"and those a fixed array dropped (left out of its sort and blend); "
          f"correct = PSNR >= 40 dB and <= 2% of pixels over 4/255 against the CPU reference. The last "
          f"column: each fixed array's time over ppAO + ppDP's (> 1: ppAO + ppDP is faster).", ""]
 lines.append("| scene | max depth | | " + " | ".join(heads) + " | 32, 64, 128 / ppAO+ppDP |")
@@ -62,6 +63,9 @@ for s in scenes:
                  f" | {ratios(rs_runs)} |")
     lines.append("| | | fragments | " +
                  " | ".join(f"{b[c]['fragments_per_frame']:.0f}" for c in configs) + " | |")
+    lines.append("| | | dropped | " +
+                 " | ".join(f"{b[c]['fragments_dropped_per_frame']:.0f}" for c in configs) +
+                 " | |")
     lines.append("| | | correct | " + " | ".join(ok[c] for c in configs) + " | |")
 text = "\n".join(lines) + "\n"
 open(f"{out}/table1.md", "w").write(text)

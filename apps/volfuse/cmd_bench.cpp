@@ -56,7 +56,7 @@ int run_bench(const BenchOptions& o) {
     std::vector<double> gpu_ms, wall_ms;
     std::vector<std::uint64_t> samples;
     std::uint64_t total_samples = 0, total_rays = 0, programs = 0, switches = 0, cells = 0;
-    std::uint64_t fragments = 0, max_depth = 0;
+    std::uint64_t fragments = 0, dropped = 0, max_depth = 0;
     std::vector<std::pair<std::string, std::vector<double>>> stage_ms; // in the frames' order
     for (int i = 0; i < o.frames; ++i) {
         const Camera camera = orbit(scene.camera, o.orbit_deg * double(i) / double(o.frames));
@@ -72,6 +72,7 @@ int run_bench(const BenchOptions& o) {
         switches += frame.stats.program_switches;
         cells += frame.stats.cells;
         fragments += frame.stats.fragments;
+        dropped += frame.stats.dropped;
         max_depth = std::max<std::uint64_t>(max_depth, frame.stats.max_depth);
         for (const auto& [name, ms] : frame.stats.stages) {
             auto it = std::find_if(stage_ms.begin(), stage_ms.end(),
@@ -123,6 +124,7 @@ int run_bench(const BenchOptions& o) {
                                {"programs_compiled", programs},
                                {"cells_per_frame", double(cells) / double(o.frames)},
                                {"fragments_per_frame", double(fragments) / double(o.frames)},
+                               {"fragments_dropped_per_frame", double(dropped) / double(o.frames)},
                                {"max_depth_complexity", max_depth},
                                {"program_switches_per_frame", double(switches) / double(o.frames)},
                                {"load_ms", load_ms},

@@ -1,7 +1,7 @@
 // `volfuse dch` end to end on the A-buffer: two nested spheres seen by an orthographic camera
 // (known pixel counts at depth 0, 2 and 4 in the CSV and JSON, the ppAO groups of the scene's
-// thresholds), the two figures' sizes and known colours, --size, and its exit codes with
-// nothing left behind on failure.
+// thresholds), the two figures' sizes and known colours, --size, its exit codes with nothing
+// left behind on failure, and the fragments a fixed array drops as `bench` reports them.
 #include <cmath>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -118,6 +118,40 @@ TEST(DchCli, NestedSpheresHistogramFiguresAndJson) {
     const volfuse::Image plot = volfuse::read_png(prefix + "-histogram.png");
     EXPECT_EQ(plot.width, 1200);
     EXPECT_EQ(plot.height, 540);
+}
+
+// A fixed array of 2 (no paging) drops every fragment of a pixel after its second: `bench`
+// reports as many per frame as `render --stats` counts and the histogram implies, exactly
+// (the camera stays put: --orbit 0).
+TEST(DchCli, BenchCountsTheFragmentsAFixedArrayDrops) {
+    const fs::path dir = scratch_dir("dch-dropped");
+    std::string text = kNestedSpheres;
+    const std::string arrays = R"("abuffer": {"arrays": [2, 8]})";
+    text.replace(text.find(arrays), arrays.size(),
+                 R"("abuffer": {"arrays": [2], "paging": false})");
+    const fs::path scene = dir / "fixed2.json";
+    std::ofstream(scene) << text;
+    const std::string prefix = (dir / "fixed2").string();
+    ASSERT_EQ(run_cli("dch " + scene.string() + " -o " + prefix).exit_code, 0);
+    const std::vector<double> csv = read_csv(prefix + "-histogram.csv");
+    double expected = 0.0;
+    for (std::size_t depth = 3; depth < csv.size(); ++depth)
+        expected += double(depth - 2) * csv[depth];
+    ASSERT_GT(expected, 1000.0); // the inner sphere's pixels drop two each
+
+    const CliResult bench =
+        run_cli("bench " + scene.string() + " --renderer abuffer --frames 2 --warmup 0 --orbit 0 " +
+                "--json " + (dir / "bench.json").string());
+    ASSERT_EQ(bench.exit_code, 0) << bench.output;
+    const nlohmann::json b = nlohmann::json::parse(std::ifstream(dir / "bench.json"));
+    EXPECT_EQ(b.at("fragments_dropped_per_frame").get<double>(), expected);
+
+    const CliResult render =
+        run_cli("render " + scene.string() + " --renderer abuffer -o " +
+                (dir / "fixed2.png").string() + " --stats " + (dir / "stats.json").string());
+    ASSERT_EQ(render.exit_code, 0) << render.output;
+    const nlohmann::json st = nlohmann::json::parse(std::ifstream(dir / "stats.json"));
+    EXPECT_EQ(st.at("fragments_dropped").get<double>(), expected);
 }
 
 TEST(DchCli, SizeOverridesTheScene) {
