@@ -103,6 +103,9 @@ int run_bench(const BenchOptions& o) {
         std::printf("\n");
     }
     std::printf("samples per frame: %.0f (mean)\n", mean_samples);
+    if (fragments > 0)
+        std::printf("fragments per frame: %.0f, dropped by a fixed array: %.0f (means)\n",
+                    double(fragments) / o.frames, double(dropped) / o.frames);
     if (cells > 0)
         std::printf("cells per frame: %.1f, program switches per frame: %.1f\n",
                     double(cells) / o.frames, double(switches) / o.frames);

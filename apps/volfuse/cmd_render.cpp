@@ -64,6 +64,11 @@ int run_render(const RenderOptions& o) {
         std::cout << ", " << st.cells << " cells, " << st.programs_compiled
                   << " shader variants compiled, " << st.program_switches << " program switches";
     std::cout << "\n";
+    if (st.dropped > 0) // the image is what the scene asked for, but not the whole scene
+        std::cerr << "volfuse: warning: " << st.dropped << " of " << st.fragments
+                  << " fragments dropped: pixels deeper than render.abuffer.arrays' largest ("
+                  << scene.render.abuffer.arrays.back()
+                  << ") are cut there when render.abuffer.paging is false\n";
     return 0;
 }
 

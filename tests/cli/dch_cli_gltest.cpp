@@ -122,7 +122,7 @@ TEST(DchCli, NestedSpheresHistogramFiguresAndJson) {
 
 // A fixed array of 2 (no paging) drops every fragment of a pixel after its second: `bench`
 // reports as many per frame as `render --stats` counts and the histogram implies, exactly
-// (the camera stays put: --orbit 0).
+// (the camera stays put: --orbit 0), and `render` warns.
 TEST(DchCli, BenchCountsTheFragmentsAFixedArrayDrops) {
     const fs::path dir = scratch_dir("dch-dropped");
     std::string text = kNestedSpheres;
@@ -145,6 +145,9 @@ TEST(DchCli, BenchCountsTheFragmentsAFixedArrayDrops) {
     ASSERT_EQ(bench.exit_code, 0) << bench.output;
     const nlohmann::json b = nlohmann::json::parse(std::ifstream(dir / "bench.json"));
     EXPECT_EQ(b.at("fragments_dropped_per_frame").get<double>(), expected);
+    EXPECT_TRUE(contains(bench.output,
+                         "dropped by a fixed array: " + std::to_string(std::llround(expected))))
+        << bench.output;
 
     const CliResult render =
         run_cli("render " + scene.string() + " --renderer abuffer -o " +
@@ -152,6 +155,11 @@ TEST(DchCli, BenchCountsTheFragmentsAFixedArrayDrops) {
     ASSERT_EQ(render.exit_code, 0) << render.output;
     const nlohmann::json st = nlohmann::json::parse(std::ifstream(dir / "stats.json"));
     EXPECT_EQ(st.at("fragments_dropped").get<double>(), expected);
+    // The image is still written, with a warning that says why it is not the whole scene.
+    EXPECT_TRUE(
+        contains(render.output, "warning: " + std::to_string(std::llround(expected)) + " of "))
+        << render.output;
+    EXPECT_TRUE(contains(render.output, "render.abuffer.paging is false")) << render.output;
 }
 
 TEST(DchCli, SizeOverridesTheScene) {
