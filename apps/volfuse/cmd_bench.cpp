@@ -84,6 +84,8 @@ int run_bench(const BenchOptions& o) {
     }
     const Summary gpu = summarize(gpu_ms), wall = summarize(wall_ms);
     const double mean_samples = double(total_samples) / double(o.frames);
+    const double mean_fragments = double(fragments) / double(o.frames);
+    const double mean_dropped = double(dropped) / double(o.frames);
 
     std::printf("%s, %s, %dx%d, %d frames over %g degrees (%d warm-up)\n", scene.source.c_str(),
                 std::string(renderer->name()).c_str(), scene.width, scene.height, o.frames,
@@ -105,7 +107,7 @@ int run_bench(const BenchOptions& o) {
     std::printf("samples per frame: %.0f (mean)\n", mean_samples);
     if (fragments > 0)
         std::printf("fragments per frame: %.0f, dropped by a fixed array: %.0f (means)\n",
-                    double(fragments) / o.frames, double(dropped) / o.frames);
+                    mean_fragments, mean_dropped);
     if (cells > 0)
         std::printf("cells per frame: %.1f, program switches per frame: %.1f\n",
                     double(cells) / o.frames, double(switches) / o.frames);
@@ -126,8 +128,8 @@ int run_bench(const BenchOptions& o) {
                                {"rays_per_frame", double(total_rays) / double(o.frames)},
                                {"programs_compiled", programs},
                                {"cells_per_frame", double(cells) / double(o.frames)},
-                               {"fragments_per_frame", double(fragments) / double(o.frames)},
-                               {"fragments_dropped_per_frame", double(dropped) / double(o.frames)},
+                               {"fragments_per_frame", mean_fragments},
+                               {"fragments_dropped_per_frame", mean_dropped},
                                {"max_depth_complexity", max_depth},
                                {"program_switches_per_frame", double(switches) / double(o.frames)},
                                {"load_ms", load_ms},
