@@ -103,8 +103,14 @@ struct RenderSettings {
     bool early_termination = true;    // stop a ray at accumulated opacity >= 0.99
     BspScheme bsp = BspScheme::Fast;  // cell renderers only
     ShaderScheme shaders = ShaderScheme::PerCombination; // cell renderers only
-    ABufferSettings abuffer;                              // the abuffer renderer only
+    ABufferSettings abuffer;                             // the abuffer renderer only
+    // Core voxels per brick edge on the GPU (each brick stores kBrickApron more voxels
+    // around them): 0 (auto) keeps a volume whole where it fits the driver's 3D texture
+    // limit and bricks it at kDefaultBrickSize where it does not.
+    int brick_size = 0;
 };
+
+inline constexpr int kMinBrickSize = 8;
 
 inline constexpr double kEarlyTerminationAlpha = 0.99;
 

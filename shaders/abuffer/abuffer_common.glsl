@@ -9,6 +9,8 @@
 // The fragment's index in the pool is its stable tie-break key: fragments are ordered by
 // (t, index), so fragments at equal depth have a strict order and every page of the
 // resolve takes each exactly once.
+#include "common/bindings.h"
+
 const uint kEnd = 0xffffffffu;
 
 struct Fragment {
@@ -18,7 +20,7 @@ struct Fragment {
     uint ba;
 };
 
-layout(std430, binding = 1) buffer Pool {
+layout(std430, binding = VF_SSBO_POOL) buffer Pool {
     Fragment pool[];
 };
 
@@ -28,7 +30,7 @@ struct PixelEntry {
     uint head;  // kEnd for an empty list
     uint depth; // fragments the fill produced for the pixel (its depth complexity)
 };
-layout(std430, binding = 6) buffer Pixels {
+layout(std430, binding = VF_SSBO_PIXELS) buffer Pixels {
     PixelEntry pixels[];
 };
 uniform uvec2 u_size; // the image's width and height
@@ -41,7 +43,7 @@ uint pixel_index(ivec2 pixel) {
 // counter; a fragment takes the segment of its 64x64 tile (a checkerboard for two), so
 // rasteriser threads working on neighbouring tiles do not write into the same cache lines
 // (llvmpipe: 1.3-1.8x faster fills of millions of fragments with two threads).
-layout(std430, binding = 2) buffer Counter {
+layout(std430, binding = VF_SSBO_POOL_COUNTER) buffer Counter {
     uint capacity;         // fragments one segment holds
     uint capacity_line[15]; // (the rest of its cache line: the counters change, it does not)
     uint segment_count[];  // at 16 s (64 bytes apart): the fragments segment s was given,

@@ -12,10 +12,10 @@ layout(local_size_x = 1) in;
 layout(local_size_x = 8, local_size_y = 8) in;
 #endif
 
-layout(std430, binding = 3) buffer PixelLists {
+layout(std430, binding = VF_SSBO_PIXEL_LISTS) buffer PixelLists {
     uint pixel_list[]; // group g's pixels from g * u_stride: x | y << 16
 };
-layout(std430, binding = 4) buffer Groups {
+layout(std430, binding = VF_SSBO_GROUPS) buffer Groups {
     uint max_depth; // the largest depth complexity of any pixel (the pages to resolve)
     uint group_count[NUM_GROUPS];
     uvec4 group_args[NUM_GROUPS]; // (x, y, z) of glDispatchComputeIndirect, padded to 16 bytes

@@ -14,32 +14,84 @@
 // Without PAGED the first ARRAY_SIZE fragments met in the list are sorted and the rest
 // are dropped (the fixed-array configurations).
 //
-// Defines: ARRAY_SIZE, PAGED, NUM_VOLUMES (0..32, the active set is one uint), NUM_CLIPS,
-// SHADED_MASK, ANY_SHADED (SHADED_MASK != 0), PERSPECTIVE, EARLY_TERMINATION, TF_SIZE, COMPUTE_STAGE.
+// Defines: ARRAY_SIZE, PAGED, NUM_CLIPS, PERSPECTIVE, COMPUTE_STAGE and common/volumes.glsl's
+// (the active set is one uint for up to 32 volumes, a uvec2 for more).
 #include "abuffer/abuffer_common.glsl"
 #include "common/pixel_ray.glsl"
-#include "common/shading.glsl"
+#include "common/volumes.glsl"
 
 layout(local_size_x = 64) in;
 
-layout(binding = 2, rgba32f) uniform writeonly image2D u_output;
-layout(std430, binding = 3) buffer PixelLists {
+layout(binding = VF_IMAGE_OUTPUT, rgba32f) uniform writeonly image2D u_output;
+layout(std430, binding = VF_SSBO_PIXEL_LISTS) buffer PixelLists {
     uint pixel_list[];
 };
-layout(std430, binding = 4) buffer Groups {
+layout(std430, binding = VF_SSBO_GROUPS) buffer Groups {
     uint max_depth;
     uint group_count[];
 };
 #include "common/stat_counters.glsl"
 const uint kSamples = 0u, kDropped = 1u; // the counters; dropped: fragments a fixed array left out
+
+// The set of active volumes: bit i for volume i.
+#if NUM_VOLUMES > 32
+#define VolumeSet uvec2
+bool set_has(uvec2 m, int i) {
+    return ((m[i >> 5] >> (i & 31)) & 1u) != 0u;
+}
+uvec2 set_with(uvec2 m, int i) {
+    m[i >> 5] |= 1u << (i & 31);
+    return m;
+}
+uvec2 set_without(uvec2 m, int i) {
+    m[i >> 5] &= ~(1u << (i & 31));
+    return m;
+}
+bool set_empty(uvec2 m) {
+    return (m.x | m.y) == 0u;
+}
+uint set_size(uvec2 m) {
+    return uint(bitCount(m.x) + bitCount(m.y));
+}
+uvec2 set_to_words(uvec2 m) {
+    return m;
+}
+uvec2 set_from_words(uvec2 w) {
+    return w;
+}
+#else
+#define VolumeSet uint
+bool set_has(uint m, int i) {
+    return ((m >> i) & 1u) != 0u;
+}
+uint set_with(uint m, int i) {
+    return m | (1u << i);
+}
+uint set_without(uint m, int i) {
+    return m & ~(1u << i);
+}
+bool set_empty(uint m) {
+    return m == 0u;
+}
+uint set_size(uint m) {
+    return uint(bitCount(m));
+}
+uvec2 set_to_words(uint m) {
+    return uvec2(m, 0u);
+}
+uint set_from_words(uvec2 w) {
+    return w.x;
+}
+#endif
+
 #if PAGED
-struct PageState {
+struct PageState { // 48 bytes (std430)
     vec4 acc;
+    uvec2 mask; // the active set's words
     float prev_t;
-    uint mask;
     uint last_t, last_i; // the last key taken
 };
-layout(std430, binding = 5) buffer PageStates {
+layout(std430, binding = VF_SSBO_PAGE_STATES) buffer PageStates {
     PageState page_state[];
 };
 uniform uint u_page; // 0: the first page
@@ -49,86 +101,63 @@ uniform uint u_stride;
 uniform float u_step;
 
 #if NUM_VOLUMES > 0
-layout(binding = 0) uniform sampler1DArray u_tf; // layer i: volume i's (rgb, sigma)
-layout(binding = 1) uniform sampler2DArray u_bounds; // layer i: volume i's (first, -last) occupied t
-layout(binding = 2) uniform sampler1DArray u_tf_step; // layer i: (alpha_d rgb, alpha_d), d = u_step
+// layer i: volume i's (first, -last) occupied t
+layout(binding = VF_UNIT_BOUNDS) uniform sampler2DArray u_bounds;
 uniform bool u_trim_start; // false when the eye is near the occupied region
-layout(binding = 3) uniform sampler3D u_volume[NUM_VOLUMES];
-uniform mat4 u_tex_from_world[NUM_VOLUMES];
-uniform vec2 u_value_map[NUM_VOLUMES];
-uniform mat3 u_normal_from_index[NUM_VOLUMES];
-uniform vec3 u_texel[NUM_VOLUMES];
-uniform vec4 u_shading[NUM_VOLUMES];
 #if NUM_CLIPS > 0
 uniform vec4 u_clip[NUM_CLIPS]; // world plane (n, w): kept where dot(n, p) + w >= 0
 uniform int u_clip_volume[NUM_CLIPS];
 #endif
 
-const float kTfScale = float(TF_SIZE - 1) / float(TF_SIZE);
-const float kTfOffset = 0.5 / float(TF_SIZE);
-
-vec3 g_o[NUM_VOLUMES]; // the ray in each volume's texture space
+vec3 g_o[NUM_VOLUMES]; // the ray in each volume's volume coordinates
 vec3 g_d[NUM_VOLUMES];
 vec2 g_occupied[NUM_VOLUMES]; // the stretch of the ray where volume i can contribute
 
-float classify_s(int i, vec3 p) {
-    return clamp(textureLod(u_volume[i], p, 0.0).r * u_value_map[i].x + u_value_map[i].y, 0.0,
-                 1.0);
-}
-
-vec3 gradient(int i, vec3 p) {
-    const vec3 e = u_texel[i];
-    const vec3 g = vec3(classify_s(i, p + vec3(e.x, 0, 0)) - classify_s(i, p - vec3(e.x, 0, 0)),
-                        classify_s(i, p + vec3(0, e.y, 0)) - classify_s(i, p - vec3(0, e.y, 0)),
-                        classify_s(i, p + vec3(0, 0, e.z)) - classify_s(i, p - vec3(0, 0, e.z)));
-    return u_normal_from_index[i] * (0.5 * g);
-}
-
 // The volumes holding the ray's origin (an entry behind the eye is never rasterised).
-uint origin_mask(vec3 origin) {
-    uint mask = 0u;
+VolumeSet origin_mask(vec3 origin) {
+    VolumeSet mask = VolumeSet(0u);
     for (int i = 0; i < NUM_VOLUMES; ++i)
-        if (all(greaterThanEqual(g_o[i], vec3(0.0))) && all(lessThanEqual(g_o[i], vec3(1.0))))
-            mask |= 1u << i;
+        if (volume_contains(i, g_o[i]))
+            mask = set_with(mask, i);
 #if NUM_CLIPS > 0
     for (int c = 0; c < NUM_CLIPS; ++c)
         if (dot(u_clip[c].xyz, origin) + u_clip[c].w < 0.0)
-            mask &= ~(1u << u_clip_volume[c]);
+            mask = set_without(mask, u_clip_volume[c]);
 #endif
     return mask;
 }
 #endif
 
 bool saturated(vec4 acc) {
-    return EARLY_TERMINATION != 0 && acc.a >= 0.99;
+    return terminated_at(acc.a);
 }
 
 #if NUM_VOLUMES > 0
-void mixed_step(int k, float a, float b, uint mask, vec3 view_dir, inout vec4 acc,
+void mixed_step(int k, float a, float b, VolumeSet mask, vec3 view_dir, inout vec4 acc,
                 inout uint count);
 #endif
 
 // Integrates [a, b] through the volumes in `mask`. Steps outside every active volume's
 // occupied stretch (which carry no extinction) are skipped, and so are the volumes whose
 // stretch misses [a, b]; the weights of the steps still come from [a, b].
-void march(float a, float b, uint mask, vec3 view_dir, inout vec4 acc, inout uint count) {
+void march(float a, float b, VolumeSet mask, vec3 view_dir, inout vec4 acc, inout uint count) {
 #if NUM_VOLUMES > 0
-    if (mask == 0u || !(b > a))
+    if (set_empty(mask) || !(b > a))
         return;
     float lo = 1e30, hi = -1e30;
     for (int i = 0; i < NUM_VOLUMES; ++i)
-        if (((mask >> i) & 1u) != 0u) {
+        if (set_has(mask, i)) {
             if (g_occupied[i].y < a || g_occupied[i].x > b)
-                mask &= ~(1u << i);
+                mask = set_without(mask, i);
             lo = min(lo, g_occupied[i].x);
             hi = max(hi, g_occupied[i].y);
         }
-    if (mask == 0u)
+    if (set_empty(mask))
         return;
     const int k0 = int(floor(max(a, lo) / u_step));
     const int k1 = max(int(ceil(min(b, hi) / u_step)), k0);
     int k = k0;
-#if NUM_VOLUMES == 1 && !ANY_SHADED
+#if NUM_VOLUMES == 1
     // Steps wholly inside [a, b]: the opacity-corrected table and an incremental position,
     // no exp or division. Only for scenes of one volume: the same fast path written once
     // per volume in sibling branches came out wrong on llvmpipe where neighbouring pixels
@@ -139,13 +168,10 @@ void march(float a, float b, uint mask, vec3 view_dir, inout vec4 acc, inout uin
         mixed_step(k, a, b, mask, view_dir, acc, count);
     vec3 p = g_o[0] + ((float(k) + 0.5) * u_step) * g_d[0];
     const vec3 dp = u_step * g_d[0];
-    const vec2 m = u_value_map[0] * kTfScale + vec2(0.0, kTfOffset);
+    const vec2 m = volume_step_map(0);
     const int first = k;
-    for (; k < inner1 && !saturated(acc); ++k, p += dp) {
-        const float u =
-            clamp(textureLod(u_volume[0], p, 0.0).r * m.x + m.y, kTfOffset, 1.0 - kTfOffset);
-        acc += (1.0 - acc.a) * textureLod(u_tf_step, vec2(u, 0.0), 0.0);
-    }
+    for (; k < inner1 && !saturated(acc); ++k, p += dp)
+        acc += (1.0 - acc.a) * volume_step_sample(0, p, m, view_dir);
     count += uint(k - first);
 #endif
     for (; k < k1 && !saturated(acc); ++k)
@@ -156,7 +182,7 @@ void march(float a, float b, uint mask, vec3 view_dir, inout vec4 acc, inout uin
 #if NUM_VOLUMES > 0
 // Step k of [a, b] through the volumes in `mask`: its extinction weighted by the share of
 // the step inside [a, b], extinctions added, emission extinction-weighted.
-void mixed_step(int k, float a, float b, uint mask, vec3 view_dir, inout vec4 acc,
+void mixed_step(int k, float a, float b, VolumeSet mask, vec3 view_dir, inout vec4 acc,
                 inout uint count) {
     const float lo = float(k) * u_step;
     const float w = (min(lo + u_step, b) - max(lo, a)) / u_step;
@@ -164,19 +190,15 @@ void mixed_step(int k, float a, float b, uint mask, vec3 view_dir, inout vec4 ac
     float sum_sigma = 0.0;
     vec3 sum_emission = vec3(0.0);
     for (int i = 0; i < NUM_VOLUMES; ++i)
-        if (((mask >> i) & 1u) != 0u) {
-            const vec3 p = g_o[i] + t * g_d[i];
-            vec4 tf =
-                textureLod(u_tf, vec2(classify_s(i, p) * kTfScale + kTfOffset, float(i)), 0.0);
-            if (((SHADED_MASK >> i) & 1u) != 0u)
-                tf.rgb = shade(u_shading[i], tf.rgb, gradient(i, p), view_dir);
+        if (set_has(mask, i)) {
+            const vec4 tf = volume_classify(i, g_o[i] + t * g_d[i], view_dir);
             sum_sigma += tf.a;
             sum_emission += tf.a * tf.rgb;
         }
     const float alpha = 1.0 - exp(-sum_sigma * w * u_step);
     const float f = sum_sigma > 1e-6 ? alpha / sum_sigma : w * u_step;
     acc += (1.0 - acc.a) * vec4(sum_emission * f, alpha);
-    count += uint(bitCount(mask));
+    count += set_size(mask);
 }
 #endif
 
@@ -222,11 +244,11 @@ void main() {
     vec3 origin, dir;
     pixel_ray_at(vec2(pixel) + 0.5, origin, dir);
     const vec3 view_dir = -dir;
-    uint mask = 0u;
+    VolumeSet mask = VolumeSet(0u);
 #if NUM_VOLUMES > 0
     for (int i = 0; i < NUM_VOLUMES; ++i) {
-        g_o[i] = (u_tex_from_world[i] * vec4(origin, 1.0)).xyz;
-        g_d[i] = (u_tex_from_world[i] * vec4(dir, 0.0)).xyz;
+        g_o[i] = volume_coord(i, origin);
+        g_d[i] = volume_dir(i, dir);
         // Half a step of margin: a step whose centre lies just outside still samples.
         const vec2 b = texelFetch(u_bounds, ivec3(pixel, i), 0).rg;
         g_occupied[i] = vec2(u_trim_start ? b.r - 0.5 * u_step : -1e30, -b.g + 0.5 * u_step);
@@ -244,7 +266,7 @@ void main() {
         const PageState st = page_state[slot];
         acc = st.acc;
         prev_t = st.prev_t;
-        mask = st.mask;
+        mask = set_from_words(st.mask);
         last_t = st.last_t;
         last_i = st.last_i;
     }
@@ -306,15 +328,15 @@ void main() {
         } else {
             const int code = int(-ba.y + 0.5) - 1; // 2 v (entry) or 2 v + 1 (exit)
             if ((code & 1) == 0)
-                mask |= 1u << (code >> 1);
+                mask = set_with(mask, code >> 1);
             else
-                mask &= ~(1u << (code >> 1));
+                mask = set_without(mask, code >> 1);
         }
     }
 #if PAGED
     const bool more = n == ARRAY_SIZE && !saturated(acc);
-    page_state[slot] =
-        PageState(acc, prev_t, mask, more ? g_key_t[n - 1] : 0u, more ? g_key_i[n - 1] : kEnd);
+    page_state[slot] = PageState(acc, set_to_words(mask), prev_t, more ? g_key_t[n - 1] : 0u,
+                                 more ? g_key_i[n - 1] : kEnd);
     add_stat(kSamples, count);
     if (more)
         return;

@@ -6,7 +6,9 @@
 // Define COMPUTE_STAGE in compute shaders.
 #define STAT_LINES 16u
 
-layout(std430, binding = 0) buffer StatCounters {
+#include "common/bindings.h"
+
+layout(std430, binding = VF_SSBO_STATS) buffer StatCounters {
     uint stat_counters[]; // STAT_LINES lines of 16
 };
 

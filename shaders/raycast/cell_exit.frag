@@ -4,13 +4,14 @@
 // through. The t comes from the face's plane, not the interpolated position, so two cells
 // sharing a face compute bitwise the same t and meet without a seam.
 // Defines: PERSPECTIVE, NUM_MESHES.
+#include "common/bindings.h"
 #include "common/shading.glsl"
 #include "cells/mesh_surface.glsl"
 #include "common/pixel_ray.glsl"
 
 flat in vec4 v_plane;
 flat in int v_mesh;
-layout(binding = 2) uniform sampler2D u_accumulated; // the colour target so far
+layout(binding = VF_UNIT_ACCUMULATED) uniform sampler2D u_accumulated; // the colour so far
 uniform float u_cell_id;
 layout(location = 0) out vec4 o_exit; // (t_exit, alpha so far, cell id, exit surface)
 

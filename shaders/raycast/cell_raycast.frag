@@ -23,8 +23,10 @@ flat in int v_mesh;
 uniform int u_cap_planes;
 uniform vec4 u_cap_plane[64]; // the cell's outward planes
 #endif
-layout(binding = 3) uniform sampler2D u_exit; // (t_exit, alpha so far, cell id, exit surface)
-layout(binding = 4) uniform sampler2DArray u_bounds; // layer v: volume v's (first, -last) occupied t
+// (t_exit, alpha so far, cell id, exit surface)
+layout(binding = VF_UNIT_CELL_EXIT) uniform sampler2D u_exit;
+// layer v: volume v's (first, -last) occupied t
+layout(binding = VF_UNIT_BOUNDS) uniform sampler2DArray u_bounds;
 uniform bool u_trim_start; // false when the eye is near the occupied region
 uniform float u_cell_id;
 uniform float u_step;
@@ -37,7 +39,7 @@ layout(location = 0) out vec4 o_color;
 // True when the whole ray (the cells in front, which left `keep` = 1 - alpha, and this
 // cell's `acc`) has reached the early-termination threshold.
 bool saturated(float keep, vec4 acc) {
-    return EARLY_TERMINATION != 0 && 1.0 - keep * (1.0 - acc.a) >= 0.99;
+    return terminated_at(1.0 - keep * (1.0 - acc.a));
 }
 
 #if CELL_VOLUMES > 0
@@ -61,7 +63,7 @@ void main() {
     if (exit.z != u_cell_id)
         return; // the pixel's ray misses this cell
     const float alpha_before = exit.y;
-    if (EARLY_TERMINATION != 0 && alpha_before >= 0.99)
+    if (terminated_at(alpha_before))
         return; // saturated by the cells in front: the march is not started
     vec3 origin, dir;
     pixel_ray(origin, dir);
@@ -88,7 +90,7 @@ void main() {
     // lie wholly inside it.
     float first = 1e30, last = -1e30;
     for (int s = 0; s < CELL_VOLUMES; ++s) {
-        const vec2 b = texelFetch(u_bounds, ivec3(gl_FragCoord.xy, int(CELL_TF_LAYER(s))), 0).rg;
+        const vec2 b = texelFetch(u_bounds, ivec3(gl_FragCoord.xy, CELL_VOLUME(s)), 0).rg;
         first = min(first, b.r);
         last = max(last, -b.g);
     }
@@ -102,7 +104,7 @@ void main() {
     vec3 dq[CELL_VOLUMES];
     cell_positions(origin + ((float(k0) + 0.5) * u_step) * dir);
     for (int s = 0; s < CELL_VOLUMES; ++s)
-        dq[s] = (u_tex_from_world[s] * vec4(u_step * dir, 0.0)).xyz;
+        dq[s] = volume_dir(CELL_VOLUME(s), u_step * dir);
     int k = k0;
     for (; k < inner0 && !saturated(keep, acc); ++k) {
         acc += (1.0 - acc.a) * cell_mix(weight(k, t_in, t_out), u_step, view_dir);

@@ -3,7 +3,9 @@
 // reached the termination opacity, and the stencil op marks them (blending alone cannot
 // stop a pixel). The slabs and mesh faces after it are drawn where the stencil is unmarked.
 // Defines: TERMINATION_ALPHA.
-layout(binding = 2) uniform sampler2D u_accumulated; // the colour target so far
+#include "common/bindings.h"
+
+layout(binding = VF_UNIT_ACCUMULATED) uniform sampler2D u_accumulated; // the colour so far
 
 void main() {
     if (texelFetch(u_accumulated, ivec2(gl_FragCoord.xy), 0).a < TERMINATION_ALPHA)

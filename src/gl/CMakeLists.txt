@@ -4,8 +4,10 @@ add_library(volfuse_gl STATIC context.cpp shader_source.cpp program.cpp)
 target_include_directories(volfuse_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(volfuse_gl PUBLIC volfuse_core PkgConfig::EPOXY)
 volfuse_embed_shaders(volfuse_gl ${PROJECT_SOURCE_DIR}/shaders
+    common/bindings.h
     common/fullscreen.vert
     common/shading.glsl
+    common/volumes.glsl
     raycast/raycast.frag
     raycast/ray_bounds.vert
     raycast/ray_bounds.frag

@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <utility>
 
@@ -75,7 +76,12 @@ bool log_location(const std::string& line, std::size_t& line_number, std::size_t
     return true;
 }
 
-void expand(std::string_view name, AssembledShader& out, int depth) {
+// Appends `name` with its includes expanded; a file already in `included` is skipped, so
+// every file is expanded once per shader (as with #pragma once).
+void expand(std::string_view name, AssembledShader& out, std::set<std::string>& included,
+            int depth) {
+    if (!included.insert(std::string(name)).second)
+        return;
     if (depth > 8)
         throw GlError("shader '" + std::string(name) + "': #include nested too deeply");
     std::istringstream in(shader_source(name));
@@ -84,7 +90,7 @@ void expand(std::string_view name, AssembledShader& out, int depth) {
     while (std::getline(in, line)) {
         ++number;
         if (const std::string file = included_file(line); !file.empty()) {
-            expand(file, out, depth + 1);
+            expand(file, out, included, depth + 1);
         } else {
             out.text += line + "\n";
             out.origins.push_back({std::string(name), number});
@@ -102,7 +108,8 @@ AssembledShader assemble_shader(std::string_view name, const std::vector<std::st
         out.text += "#define " + d + "\n";
         out.origins.push_back({"<defines>", int(out.origins.size()) + 1});
     }
-    expand(name, out, 0);
+    std::set<std::string> included;
+    expand(name, out, included, 0);
     return out;
 }
 

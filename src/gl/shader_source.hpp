@@ -1,6 +1,7 @@
 // GLSL sources by name, embedded at build time (cmake/EmbedShaders.cmake), and
 // the tiny preprocessor that assembles a stage: `#version`, the variant's
-// `#define`s, then the file with `#include "name"` lines expanded. The assembled
+// `#define`s, then the file with `#include "name"` lines expanded (each file once: a second
+// #include of a file is dropped, as #pragma once would). The assembled
 // text carries no #line directives (drivers disagree on source-string numbers);
 // instead every assembled line remembers its file and line, so a compile error is
 // mapped back to them (AssembledShader::describe_log).

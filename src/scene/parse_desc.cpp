@@ -406,7 +406,8 @@ IsosurfaceDesc parse_isosurface(const JsonValue& v) {
 }
 
 RenderSettings parse_render(const JsonValue& v) {
-    const JsonObject o(v, {"renderer", "step", "early_termination", "bsp", "shaders", "abuffer"});
+    const JsonObject o(
+        v, {"renderer", "step", "early_termination", "bsp", "shaders", "abuffer", "brick_size"});
     RenderSettings r;
     if (auto p = o.get("abuffer")) {
         const JsonObject a(*p, {"arrays", "paging", "initial_pool"});
@@ -450,6 +451,12 @@ RenderSettings parse_render(const JsonValue& v) {
         r.step = p->number_in(0.0, kInf, true);
     if (auto p = o.get("early_termination"))
         r.early_termination = p->boolean();
+    if (auto p = o.get("brick_size")) {
+        r.brick_size = int(p->integer_in(0, 1 << 16));
+        if (r.brick_size != 0 && r.brick_size < kMinBrickSize)
+            p->fail("expected 0 (auto) or at least " + std::to_string(kMinBrickSize) + ", got " +
+                    std::to_string(r.brick_size));
+    }
     return r;
 }
 

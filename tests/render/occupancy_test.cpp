@@ -75,11 +75,15 @@ TEST(Occupancy, BoundaryOfOneBrickIsACube) {
     std::vector<glm::vec3> tris;
     render::append_occupancy_boundary(sv, occ, tris);
     ASSERT_EQ(tris.size(), 36u); // 6 faces x 2 triangles
-    // Each face lies on the box and overlaps its neighbours by 0.01 voxel within its plane.
+    // Each face lies on the box and overlaps its neighbours by half a voxel within its plane:
+    // every coordinate is on the box's plane or half a voxel beyond it.
     for (const glm::vec3& p : tris)
-        for (int a = 0; a < 3; ++a)
-            EXPECT_TRUE(std::abs(p[a] + 0.5f) < 0.011f || std::abs(p[a] - (n - 0.5f)) < 0.011f)
-                << p[a];
+        for (int a = 0; a < 3; ++a) {
+            bool on_box_or_beyond = false;
+            for (float x : {-1.0f, -0.5f, n - 0.5f, float(n)})
+                on_box_or_beyond = on_box_or_beyond || std::abs(p[a] - x) < 1e-5f;
+            EXPECT_TRUE(on_box_or_beyond) << p[a];
+        }
 }
 
 } // namespace

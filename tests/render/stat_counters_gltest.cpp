@@ -14,13 +14,15 @@
 namespace volfuse::render {
 namespace {
 
-// A shader folder holding the real stat_counters.glsl and fullscreen.vert, and `extra`.
+// A shader folder holding the real stat_counters.glsl (and the bindings it includes) and
+// fullscreen.vert, and `extra`.
 std::string shader_dir(const std::vector<std::pair<std::string, std::string>>& extra) {
     gl::GlContext::instance();
     const std::string dir = ::testing::TempDir() + "volfuse_stat_shaders";
     std::filesystem::create_directories(dir + "/common");
     std::filesystem::create_directories(dir + "/t");
-    for (const char* name : {"common/stat_counters.glsl", "common/fullscreen.vert"})
+    for (const char* name :
+         {"common/stat_counters.glsl", "common/bindings.h", "common/fullscreen.vert"})
         std::ofstream(dir + "/" + name) << gl::shader_source(name);
     for (const auto& [name, text] : extra)
         std::ofstream(dir + "/" + name) << text;

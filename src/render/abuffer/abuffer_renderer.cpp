@@ -16,12 +16,14 @@
 #include "gl/objects.hpp"
 #include "gl/program.hpp"
 #include "gl/timer.hpp"
+#include "render/common/bindings.hpp"
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
 #include "render/common/gpu_volume.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/ray_bounds.hpp"
 #include "render/common/stat_counters.hpp"
+#include "render/common/volume_atlas.hpp"
 
 namespace volfuse::render {
 namespace {
@@ -50,7 +52,6 @@ std::uint64_t page_loop_iterations(std::uint64_t fragments, std::uint64_t size) 
         ++depth;
     return fragments * (depth + 1) + size * (depth + 2);
 }
-constexpr int kFirstVolumeUnit = 3; // resolve.comp: units 0-2 the TFs and ray bounds, 3.. volumes
 
 struct DrawRange { // of the index buffer
     GLint first = 0;
@@ -81,7 +82,7 @@ private:
     // First member: the context must exist before any GL object below is made.
     gl::GlContext& context_ = gl::GlContext::instance();
     const Scene* scene_ = nullptr;
-    std::vector<GpuVolume> volumes_;
+    VolumeAtlas volumes_;
     gl::Texture tf_, tf_step_;
     gl::PositionBuffer geometry_; // mesh triangles, then the volume boxes' faces
     std::vector<DrawRange> mesh_draws_, volume_draws_;
@@ -95,22 +96,16 @@ private:
     GLint max_block_bytes_ = 0;
     int width_ = 0, height_ = 0;
     ClipUniforms clips_;
-    std::set<GLuint> configured_; // resolve programs holding this scene's volume uniforms
+    std::set<GLuint> configured_; // resolve programs holding this scene's clip uniforms
     gl::ProgramCache programs_;
     gl::StageTimer stage_timer_; // its stages add up to the frame's GPU time
     Box3 bounds_;
     std::vector<std::string> group_defines_; // classify.comp's NUM_GROUPS and GROUP_SIZES
-    unsigned shaded_mask_ = 0;               // bit i: scene volume i is shaded
 };
 
 void ABufferRenderer::set_scene(const Scene& scene) {
     if (scene.volumes.empty() && scene.meshes.empty())
         throw InputError(scene.source, "the scene has no volumes and no meshes");
-    if (int(scene.volumes.size()) > kMaxABufferVolumes)
-        throw InputError(scene.source, "the abuffer renderer takes at most " +
-                                           std::to_string(kMaxABufferVolumes) +
-                                           " volumes, the scene has " +
-                                           std::to_string(scene.volumes.size()));
     const ABufferSettings& ab = scene.render.abuffer;
     if (ab.arrays.empty() || !std::is_sorted(ab.arrays.begin(), ab.arrays.end()) ||
         ab.arrays.front() < 1 || ab.arrays.back() > kMaxABufferArray)
@@ -119,9 +114,7 @@ void ABufferRenderer::set_scene(const Scene& scene) {
     scene_ = &scene;
     width_ = scene.width;
     height_ = scene.height;
-    volumes_.clear();
-    for (const SceneVolume& sv : scene.volumes)
-        volumes_.push_back(upload_volume(*sv.volume));
+    volumes_ = VolumeAtlas(scene, "abuffer");
     if (!scene.volumes.empty()) {
         tf_ = upload_transfer_functions(scene.volumes);
         tf_step_ = upload_step_transfer_functions(scene.volumes, scene.render.step);
@@ -187,8 +180,8 @@ void ABufferRenderer::set_scene(const Scene& scene) {
     groups_ = gl::create_buffer();
     glNamedBufferStorage(groups_.id(), GLsizeiptr(16 + 16 * groups + 16 * groups), nullptr,
                          GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
-    page_states_ = gl::create_buffer(); // resolve.comp's PageState: 32 bytes per pixel
-    glNamedBufferStorage(page_states_.id(), GLsizeiptr(32 * std::size_t(width_) * height_), nullptr,
+    page_states_ = gl::create_buffer(); // resolve.comp's PageState: 48 bytes per pixel
+    glNamedBufferStorage(page_states_.id(), GLsizeiptr(48 * std::size_t(width_) * height_), nullptr,
                          0);
     glGetIntegerv(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &max_block_bytes_);
     clips_ = clip_uniforms(scene.volumes);
@@ -196,10 +189,6 @@ void ABufferRenderer::set_scene(const Scene& scene) {
     for (std::size_t g = 0; g < ab.arrays.size(); ++g)
         sizes += (g ? ", " : "") + std::to_string(ab.arrays[g]) + "u";
     group_defines_ = {define("NUM_GROUPS", long(ab.arrays.size())), "GROUP_SIZES " + sizes};
-    shaded_mask_ = 0;
-    for (std::size_t i = 0; i < scene.volumes.size(); ++i)
-        if (scene.volumes[i].shading.enabled)
-            shaded_mask_ |= 1u << i;
     configured_.clear();
     segment_capacity_ = 0;
     const std::uint64_t initial =
@@ -233,9 +222,9 @@ FillCount ABufferRenderer::fill(const Camera& camera, const glm::mat4& view_proj
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, pixels_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, pool_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, counter_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, VF_SSBO_PIXELS, pixels_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, VF_SSBO_POOL, pool_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, VF_SSBO_POOL_COUNTER, counter_.id());
     glBindVertexArray(geometry_.vao.id());
     const std::string persp = define("PERSPECTIVE", perspective ? 1 : 0);
     for (int faces = 0; faces < 2; ++faces) {
@@ -290,8 +279,8 @@ void ABufferRenderer::resolve(const Camera& camera) {
     // ppAO grouping: pixel lists per group and their dispatch arguments, on the GPU.
     std::vector<GLuint> zeros(4 + std::size_t(groups) * 8, 0);
     glNamedBufferSubData(groups_.id(), 0, GLsizeiptr(zeros.size() * 4), zeros.data());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, pixel_lists_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, groups_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, VF_SSBO_PIXEL_LISTS, pixel_lists_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, VF_SSBO_GROUPS, groups_.id());
     for (int pass = 0; pass < 2; ++pass) {
         std::vector<std::string> d = group_defines_;
         d.push_back(define("WRITE_ARGS", pass));
@@ -311,20 +300,21 @@ void ABufferRenderer::resolve(const Camera& camera) {
     // Each group with its own array size; the last pages when paging is on.
     const float clear[4] = {0, 0, 0, 0};
     glClearTexImage(output_.texture(), 0, GL_RGBA, GL_FLOAT, clear);
-    glBindImageTexture(2, output_.texture(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+    glBindImageTexture(VF_IMAGE_OUTPUT, output_.texture(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                       GL_RGBA32F);
     stats_.bind();
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, page_states_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, VF_SSBO_PAGE_STATES, page_states_.id());
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, groups_.id());
     GLuint max_depth = 0; // how many pages the paged group needs
     glGetNamedBufferSubData(groups_.id(), 0, sizeof(max_depth), &max_depth);
-    const bool trim_start = !volumes_.empty() && ray_bounds_.trim_start(camera);
-    if (!volumes_.empty()) {
-        glBindTextureUnit(0, tf_.id());
-        glBindTextureUnit(1, ray_bounds_.texture());
-        glBindTextureUnit(2, tf_step_.id());
+    const bool any_volumes = !scene.volumes.empty();
+    const bool trim_start = any_volumes && ray_bounds_.trim_start(camera);
+    if (any_volumes) {
+        glBindTextureUnit(VF_UNIT_TF, tf_.id());
+        glBindTextureUnit(VF_UNIT_TF_STEP, tf_step_.id());
+        glBindTextureUnit(VF_UNIT_BOUNDS, ray_bounds_.texture());
+        volumes_.bind();
     }
-    for (std::size_t i = 0; i < volumes_.size(); ++i)
-        glBindTextureUnit(GLuint(kFirstVolumeUnit + int(i)), volumes_[i].texture.id());
     const GLintptr args_offset = GLintptr((4 + 4 * groups + 15) / 16 * 16);
     const bool loop_limit = context_.llvmpipe();
     for (int g = 0; g < groups; ++g) {
@@ -338,17 +328,12 @@ void ABufferRenderer::resolve(const Camera& camera) {
                               " fragments, more than llvmpipe's loop limit lets one resolve "
                               "page walk");
         }
-        const GLuint program = programs_.get(
-            {"",
-             "abuffer/resolve.comp",
-             {"COMPUTE_STAGE 1", define("ARRAY_SIZE", size), define("PAGED", paged ? 1 : 0),
-              define("NUM_VOLUMES", long(scene.volumes.size())),
-              define("NUM_CLIPS", long(clips_.planes.size())),
-              "SHADED_MASK " + std::to_string(shaded_mask_) + "u",
-              define("ANY_SHADED", shaded_mask_ ? 1 : 0),
-              define("PERSPECTIVE", perspective ? 1 : 0),
-              define("EARLY_TERMINATION", scene.render.early_termination ? 1 : 0),
-              define("TF_SIZE", TransferFunction::kTableSize)}});
+        std::vector<std::string> defines = volumes_.defines();
+        defines.insert(defines.end(), {"COMPUTE_STAGE 1", define("ARRAY_SIZE", size),
+                                       define("PAGED", paged ? 1 : 0),
+                                       define("NUM_CLIPS", long(clips_.planes.size())),
+                                       define("PERSPECTIVE", perspective ? 1 : 0)});
+        const GLuint program = programs_.get({"", "abuffer/resolve.comp", std::move(defines)});
         programs_.use(program);
         auto loc = [&](const char* n) { return glGetUniformLocation(program, n); };
         glUniform1ui(loc("u_group"), GLuint(g));
@@ -357,12 +342,8 @@ void ABufferRenderer::resolve(const Camera& camera) {
         glUniform1f(loc("u_step"), float(scene.render.step));
         glUniform1i(loc("u_trim_start"), trim_start ? 1 : 0);
         set_pixel_ray_uniforms(program, camera, width_, height_);
-        if (configured_.insert(program).second) { // scene constants, once per program
-            for (std::size_t i = 0; i < volumes_.size(); ++i)
-                set_volume_uniforms(program, int(i), scene.volumes[i], volumes_[i],
-                                    kFirstVolumeUnit + int(i));
+        if (configured_.insert(program).second) // scene constants, once per program
             set_clip_uniforms(program, clips_);
-        }
         // A page of exactly `size` fragments cannot tell it was the last: a pixel of
         // k * size fragments finishes on page k + 1, which finds nothing more.
         const GLuint pages = paged ? max_depth / GLuint(size) + 1 : 1;
@@ -389,7 +370,7 @@ Frame ABufferRenderer::render(const Camera& camera) {
     stats_.clear();
 
     stage_timer_.begin();
-    if (!volumes_.empty()) {
+    if (!scene.volumes.empty()) {
         glViewport(0, 0, width_, height_);
         ray_bounds_.draw(camera, programs_);
         stage_timer_.mark("bounds");

@@ -15,8 +15,6 @@
 
 namespace volfuse::render {
 
-inline constexpr int kMaxABufferVolumes = 32; // the active set is one 32-bit mask
-
 std::unique_ptr<Renderer> make_abuffer_renderer();
 
 } // namespace volfuse::render

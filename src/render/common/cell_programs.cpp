@@ -6,6 +6,8 @@
 
 #include <volfuse/error.hpp>
 
+#include "render/common/bindings.hpp"
+
 namespace volfuse::render {
 
 namespace {
@@ -27,19 +29,14 @@ fusion::BspOptions bsp_options(const Scene& scene) {
 const Scene& checked(const Scene& scene) {
     if (scene.volumes.empty() && scene.meshes.empty())
         throw InputError(scene.source, "the scene has no volumes and no meshes");
-    if (int(scene.volumes.size()) > kMaxCellVolumes)
-        throw InputError(scene.source,
-                         "the cell renderers take at most " + std::to_string(kMaxCellVolumes) +
-                             " volumes, the scene has " + std::to_string(scene.volumes.size()));
     return scene;
 }
 
 } // namespace
 
 CellScene::CellScene(const Scene& scene)
-    : scene_(&checked(scene)), cells_(fusion::build_scene_cells(scene, bsp_options(scene))) {
-    for (const SceneVolume& sv : scene.volumes)
-        volumes_.push_back(upload_volume(*sv.volume));
+    : scene_(&checked(scene)), cells_(fusion::build_scene_cells(scene, bsp_options(scene))),
+      volumes_(scene, "cell") {
     if (!scene.volumes.empty()) {
         tf_ = upload_transfer_functions(scene.volumes);
         tf_step_ = upload_step_transfer_functions(scene.volumes, scene.render.step);
@@ -49,29 +46,25 @@ CellScene::CellScene(const Scene& scene)
 std::vector<std::string> CellScene::cell_defines(const fusion::Cell& cell,
                                                  const std::vector<std::string>& extra) const {
     const Scene& scene = *scene_;
-    std::vector<std::string> d = {"NUM_MESHES " + std::to_string(scene.meshes.size()),
-                                  "TF_SIZE " + std::to_string(TransferFunction::kTableSize),
-                                  "CELL_VOLUMES " + std::to_string(cell.volumes.size())};
+    std::vector<std::string> d = volumes_.defines();
+    d.push_back("NUM_MESHES " + std::to_string(scene.meshes.size()));
+    d.push_back("CELL_VOLUMES " + std::to_string(cell.volumes.size()));
     if (scene.render.shaders == ShaderScheme::PerCombination && !cell.volumes.empty()) {
-        std::string layers;
-        unsigned shaded = 0;
-        for (std::size_t s = 0; s < cell.volumes.size(); ++s) {
-            layers += (s ? ", " : "") + std::to_string(cell.volumes[s]) + ".0";
-            if (scene.volumes[std::size_t(cell.volumes[s])].shading.enabled)
-                shaded |= 1u << s;
-        }
-        d.push_back("CELL_TF_LAYERS " + layers);
-        d.push_back("CELL_SHADED_MASK " + std::to_string(shaded));
+        std::string slots;
+        for (std::size_t s = 0; s < cell.volumes.size(); ++s)
+            slots += (s ? ", " : "") + std::to_string(cell.volumes[s]);
+        d.push_back("CELL_VOLUME_LIST " + slots);
     }
     d.insert(d.end(), extra.begin(), extra.end());
     return d;
 }
 
 void CellScene::bind_textures() const {
-    if (volumes_.empty())
+    if (scene_->volumes.empty())
         return;
-    glBindTextureUnit(0, tf_.id());
-    glBindTextureUnit(1, tf_step_.id());
+    glBindTextureUnit(VF_UNIT_TF, tf_.id());
+    glBindTextureUnit(VF_UNIT_TF_STEP, tf_step_.id());
+    volumes_.bind();
 }
 
 bool CellScene::prepare_program(GLuint program) {
@@ -92,27 +85,11 @@ bool CellScene::prepare_program(GLuint program) {
     return true;
 }
 
-void CellScene::set_cell_uniforms(GLuint program, const fusion::Cell& cell, bool first_use) const {
-    const Scene& scene = *scene_;
-    for (std::size_t s = 0; s < cell.volumes.size(); ++s)
-        glBindTextureUnit(GLuint(kFirstCellVolumeUnit + int(s)),
-                          volumes_[std::size_t(cell.volumes[s])].texture.id());
-    if (scene.render.shaders == ShaderScheme::PerCombination && !first_use)
-        return; // this variant serves this set only: its slots are set already
-    auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
-    GLint shaded = 0;
-    for (std::size_t n = 0; n < cell.volumes.size(); ++n) {
-        const int s = int(n);
-        const int v = cell.volumes[n];
-        const SceneVolume& sv = scene.volumes[std::size_t(v)];
-        const GpuVolume& gv = volumes_[std::size_t(v)];
-        if (sv.shading.enabled)
-            shaded |= GLint(1) << s;
-        set_volume_uniforms(program, s, sv, gv, -1); // units are fixed by binding
-        glProgramUniform1f(program, loc(indexed("u_tf_layer", s)), float(v)); // per-count only
-    }
-    if (scene.render.shaders == ShaderScheme::PerCount)
-        glProgramUniform1i(program, loc("u_cell_shaded_mask"), shaded);
+void CellScene::set_cell_uniforms(GLuint program, const fusion::Cell& cell) const {
+    if (scene_->render.shaders == ShaderScheme::PerCombination)
+        return; // the variant's slots are constants
+    glProgramUniform1iv(program, glGetUniformLocation(program, "u_cell_volume"),
+                        GLsizei(cell.volumes.size()), cell.volumes.data());
 }
 
 } // namespace volfuse::render

@@ -3,8 +3,8 @@
 // shaders/cells/cell_volumes.glsl instantiated per cell (thesis 002 §3.2.4) with the
 // uniforms they read.
 //
-// Texture units: 0 the TFs, 1 the step-corrected TFs, 2-4 the renderer's own targets,
-// 5.. the volumes of the cell being drawn, in slot order (rebound per cell).
+// Bindings: render/common/bindings.hpp (the TFs, the volume atlases and their parameters
+// are bound once per frame; a cell changes only which volumes its slots name).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -18,11 +18,9 @@
 #include "gl/objects.hpp"
 #include "gl/program.hpp"
 #include "render/common/gpu_volume.hpp"
+#include "render/common/volume_atlas.hpp"
 
 namespace volfuse::render {
-
-inline constexpr int kFirstCellVolumeUnit = 5;
-inline constexpr int kMaxCellVolumes = 27; // present in one cell: 32 texture units on llvmpipe
 
 class CellScene {
 public:
@@ -39,20 +37,20 @@ public:
     std::vector<std::string> cell_defines(const fusion::Cell& cell,
                                           const std::vector<std::string>& extra) const;
 
-    // Binds the TF textures (units 0 and 1).
+    // Binds the TF textures and the volume atlases.
     void bind_textures() const;
     // Sets the scene-wide uniforms of `program` (mesh materials) once per frame (after
     // begin_frame()); true when it did (the program's first use this frame).
     bool prepare_program(GLuint program);
-    // Binds the cell's volumes to units 5.. in slot order and, for the per-count scheme or
-    // a program's first use this frame, sets the slot uniforms. Call after prepare_program.
-    void set_cell_uniforms(GLuint program, const fusion::Cell& cell, bool first_use) const;
+    // For the per-count scheme, sets the slots' volumes (u_cell_volume) of the cell. Call
+    // after prepare_program.
+    void set_cell_uniforms(GLuint program, const fusion::Cell& cell) const;
     void begin_frame() { prepared_.clear(); }
 
 private:
     const Scene* scene_;
     fusion::SceneCells cells_;
-    std::vector<GpuVolume> volumes_;
+    VolumeAtlas volumes_;
     gl::Texture tf_, tf_step_;
     std::set<GLuint> prepared_;
 };

@@ -134,9 +134,12 @@ void append_occupancy_boundary(const SceneVolume& sv, const BrickOccupancy& occ,
     // Per axis and side, per slice of bricks, the faces to emit form a 2D mask over the other
     // two axes (u, w), merged greedily into rectangles: far fewer triangles to rasterize.
     // Merged rectangles meet in T-junctions, where rasterization may leave a pixel between
-    // them uncovered; each rectangle therefore grows by kOverlap voxels within its plane. The
+    // them uncovered (a crack up to one subpixel step of the rasteriser wide: 1/256 pixel on
+    // llvmpipe); each rectangle therefore grows by kOverlap voxels within its plane, enough
+    // wherever a voxel spans more than 1/128 pixel (0.01 voxels left four pixels of
+    // brick_gltest's 256x256x2100 TallVolume, a voxel about 0.2 pixels wide, unmarched). The
     // grown strips lie just outside occupied bricks, which can only widen a ray's bounds.
-    constexpr double kOverlap = 0.01;
+    constexpr double kOverlap = 0.5;
     for (int axis = 0; axis < 3; ++axis) {
         const int u = (axis + 1) % 3, w = (axis + 2) % 3;
         const int nu = occ.bricks[u], nw = occ.bricks[w];

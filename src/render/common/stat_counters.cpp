@@ -3,6 +3,8 @@
 
 #include <cassert>
 
+#include "render/common/bindings.hpp"
+
 namespace volfuse::render {
 
 namespace {
@@ -23,7 +25,7 @@ void StatCounters::clear() {
 }
 
 void StatCounters::bind() const {
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, buffer_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, VF_SSBO_STATS, buffer_.id());
 }
 
 std::vector<std::uint64_t> StatCounters::read() const {

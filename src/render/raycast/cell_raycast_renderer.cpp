@@ -15,6 +15,7 @@
 #include "gl/objects.hpp"
 #include "gl/program.hpp"
 #include "gl/timer.hpp"
+#include "render/common/bindings.hpp"
 #include "render/common/cell_programs.hpp"
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
@@ -25,10 +26,7 @@
 namespace volfuse::render {
 namespace {
 
-constexpr int kExitUnit = 3;        // the exit texture for the march pass
-constexpr int kAccumulatedUnit = 2; // the colour target for the exit pass
-constexpr int kBoundsUnit = 4;      // the occupied ray bounds for the march pass
-constexpr int kMaxCapPlanes = 64;   // cell_raycast.frag's u_cap_plane
+constexpr int kMaxCapPlanes = 64; // cell_raycast.frag's u_cap_plane
 
 // One vertex of a hull face: position, the face's outward plane (n, w) and the mesh whose
 // surface it is (-1: none).
@@ -138,8 +136,6 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
                               view_matrix(camera));
     const std::string persp = std::string("PERSPECTIVE ") + (perspective ? "1" : "0");
     const std::string meshes = "NUM_MESHES " + std::to_string(scene.meshes.size());
-    const std::string et =
-        std::string("EARLY_TERMINATION ") + (scene.render.early_termination ? "1" : "0");
     auto set_camera = [&](GLuint program) {
         auto loc = [&](const char* n) { return glGetUniformLocation(program, n); };
         set_pixel_ray_uniforms(program, camera, width, height);
@@ -159,9 +155,9 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     glEnable(GL_CULL_FACE);
     stats_.bind();
     cs.bind_textures();
-    glBindTextureUnit(kAccumulatedUnit, color_.texture());
-    glBindTextureUnit(kExitUnit, exit_.texture());
-    glBindTextureUnit(kBoundsUnit, bounds_.texture());
+    glBindTextureUnit(VF_UNIT_ACCUMULATED, color_.texture());
+    glBindTextureUnit(VF_UNIT_CELL_EXIT, exit_.texture());
+    glBindTextureUnit(VF_UNIT_BOUNDS, bounds_.texture());
 
     const GLuint exit_program =
         programs_.get({"raycast/cell_face.vert", "raycast/cell_exit.frag", {persp, meshes}});
@@ -192,7 +188,7 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
         // March pass: front faces (or the cap), blended under what lies in front.
         const GLuint program = programs_.get(
             {cap ? "common/fullscreen.vert" : "raycast/cell_face.vert", "raycast/cell_raycast.frag",
-             cs.cell_defines(cell, {persp, et, std::string("CAP ") + (cap ? "1" : "0")})});
+             cs.cell_defines(cell, {persp, std::string("CAP ") + (cap ? "1" : "0")})});
         programs_.use(program);
         const bool first_use = cs.prepare_program(program);
         if (first_use) {
@@ -200,7 +196,7 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
             glProgramUniform1i(program, glGetUniformLocation(program, "u_trim_start"),
                                trim_start ? 1 : 0);
         }
-        cs.set_cell_uniforms(program, cell, first_use);
+        cs.set_cell_uniforms(program, cell);
         glProgramUniform1f(program, glGetUniformLocation(program, "u_cell_id"), cell_id);
         glBindFramebuffer(GL_FRAMEBUFFER, color_.fbo());
         glEnable(GL_BLEND);

@@ -16,17 +16,17 @@
 #include "gl/objects.hpp"
 #include "gl/program.hpp"
 #include "gl/timer.hpp"
+#include "render/common/bindings.hpp"
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
 #include "render/common/gpu_volume.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/ray_bounds.hpp"
 #include "render/common/stat_counters.hpp"
+#include "render/common/volume_atlas.hpp"
 
 namespace volfuse::render {
 namespace {
-
-constexpr int kFirstVolumeUnit = 3; // units 0-2: the two TF tables and the ray bounds
 
 class RaycastRenderer final : public Renderer {
 public:
@@ -37,19 +37,12 @@ public:
     void set_scene(const Scene& scene) override {
         if (scene.volumes.empty())
             throw InputError(scene.source, "the scene has no volumes");
-        if (int(scene.volumes.size()) > kMaxRaycastVolumes)
-            throw InputError(scene.source, "the raycast renderer takes at most " +
-                                               std::to_string(kMaxRaycastVolumes) +
-                                               " volumes, the scene has " +
-                                               std::to_string(scene.volumes.size()));
         if (!scene.meshes.empty())
             throw InputError(scene.source,
                              "meshes: the raycast renderer draws volumes only; use cell-raycast "
                              "(convex meshes) or the reference");
         scene_ = &scene;
-        volumes_.clear();
-        for (const SceneVolume& sv : scene.volumes)
-            volumes_.push_back(upload_volume(*sv.volume));
+        volumes_ = VolumeAtlas(scene, "raycast");
         tf_ = upload_transfer_functions(scene.volumes);
         tf_step_ = upload_step_transfer_functions(scene.volumes, scene.render.step);
         bounds_ = RayBounds(scene, "raycast");
@@ -66,7 +59,7 @@ private:
     // First member: the context must exist before any GL object below is made.
     gl::GlContext& context_ = gl::GlContext::instance();
     const Scene* scene_ = nullptr;
-    std::vector<GpuVolume> volumes_;
+    VolumeAtlas volumes_;
     gl::Texture tf_, tf_step_;
     RayBounds bounds_;
     FrameTarget color_;
@@ -81,7 +74,6 @@ private:
 Frame RaycastRenderer::render(const Camera& camera) {
     const auto start = std::chrono::steady_clock::now();
     const Scene& scene = *scene_;
-    const int n = int(scene.volumes.size());
     const bool perspective = camera.projection == Projection::Perspective;
     programs_.reset_counters();
     const int width = scene.width, height = scene.height;
@@ -91,35 +83,23 @@ Frame RaycastRenderer::render(const Camera& camera) {
     timer_.begin();
     bounds_.draw(camera, programs_);
 
-    unsigned shaded_mask = 0;
-    for (int i = 0; i < n; ++i)
-        if (scene.volumes[std::size_t(i)].shading.enabled)
-            shaded_mask |= 1u << i;
-    const GLuint program = programs_.get(
-        {"common/fullscreen.vert",
-         "raycast/raycast.frag",
-         {"NUM_VOLUMES " + std::to_string(n), "SHADED_MASK " + std::to_string(shaded_mask) + "u",
-          std::string("PERSPECTIVE ") + (perspective ? "1" : "0"),
-          std::string("EARLY_TERMINATION ") + (scene.render.early_termination ? "1" : "0"),
-          "TF_SIZE " + std::to_string(TransferFunction::kTableSize),
-          "NUM_CLIPS " + std::to_string(clips_.planes.size())}});
+    std::vector<std::string> defines = volumes_.defines();
+    defines.insert(defines.end(), {std::string("PERSPECTIVE ") + (perspective ? "1" : "0"),
+                                   "NUM_CLIPS " + std::to_string(clips_.planes.size())});
+    const GLuint program =
+        programs_.get({"common/fullscreen.vert", "raycast/raycast.frag", std::move(defines)});
     programs_.use(program);
     glBindFramebuffer(GL_FRAMEBUFFER, color_.fbo());
     auto loc = [&](const char* uniform) { return glGetUniformLocation(program, uniform); };
-    if (configured_.insert(program).second) { // scene constants, once per program
+    if (configured_.insert(program).second) // scene constants, once per program
         set_clip_uniforms(program, clips_);
-        for (int i = 0; i < n; ++i)
-            set_volume_uniforms(program, i, scene.volumes[std::size_t(i)], volumes_[std::size_t(i)],
-                                kFirstVolumeUnit + i);
-    }
     set_pixel_ray_uniforms(program, camera, width, height);
     glUniform1f(loc("u_step"), float(scene.render.step));
     glUniform1i(loc("u_trim_start"), bounds_.trim_start(camera) ? 1 : 0);
-    glBindTextureUnit(0, tf_.id());
-    glBindTextureUnit(1, tf_step_.id());
-    glBindTextureUnit(2, bounds_.texture());
-    for (int i = 0; i < n; ++i)
-        glBindTextureUnit(GLuint(kFirstVolumeUnit + i), volumes_[std::size_t(i)].texture.id());
+    glBindTextureUnit(VF_UNIT_TF, tf_.id());
+    glBindTextureUnit(VF_UNIT_TF_STEP, tf_step_.id());
+    glBindTextureUnit(VF_UNIT_BOUNDS, bounds_.texture());
+    volumes_.bind();
     stats_.bind();
     glBindVertexArray(empty_vao_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);

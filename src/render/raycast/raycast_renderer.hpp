@@ -13,7 +13,4 @@ namespace volfuse::render {
 // Throws GlError when no OpenGL 4.5 context can be made.
 std::unique_ptr<Renderer> make_raycast_renderer();
 
-// The most volumes one pass takes (texture units: 32 per stage on llvmpipe, 3 used besides).
-inline constexpr int kMaxRaycastVolumes = 29;
-
 } // namespace volfuse::render

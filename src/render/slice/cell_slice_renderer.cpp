@@ -14,6 +14,7 @@
 #include "gl/objects.hpp"
 #include "gl/program.hpp"
 #include "gl/timer.hpp"
+#include "render/common/bindings.hpp"
 #include "render/common/cell_programs.hpp"
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
@@ -24,9 +25,8 @@
 namespace volfuse::render {
 namespace {
 
-constexpr int kAccumulatedUnit = 2; // the colour target, read by the saturation mask
-constexpr int kMaxCellPlanes = 64;  // cell_slice.frag's u_cell_plane
-constexpr int kSlabsPerMask = 16;   // early termination is decided every this many slabs
+constexpr int kMaxCellPlanes = 64; // cell_slice.frag's u_cell_plane
+constexpr int kSlabsPerMask = 16;  // early termination is decided every this many slabs
 // Perspective slabs nearer the eye than this share of a slab are drawn as the whole
 // view (their projection from the eye is unbounded).
 constexpr double kNearShare = 0.25;
@@ -275,15 +275,12 @@ Frame CellSliceRenderer::render(const Camera& camera) {
         glProgramUniform1f(program, loc("u_step"), float(step_));
     };
     const std::string persp = std::string("PERSPECTIVE ") + (perspective ? "1" : "0");
-    // The program of `fragment` with `defines`; `first_use` says whether this frame used it.
-    auto program = [&](const char* fragment, std::vector<std::string> defines,
-                       bool* first_use = nullptr) {
+    // The program of `fragment` with `defines`, its camera set on its first use this frame.
+    auto program = [&](const char* fragment, std::vector<std::string> defines) {
         const GLuint p = programs_.get({"slice/slice.vert", fragment, std::move(defines)});
         const bool first = cs.prepare_program(p);
         if (first)
             set_camera(p);
-        if (first_use)
-            *first_use = first;
         return p;
     };
     const GLuint mesh_program =
@@ -307,7 +304,7 @@ Frame CellSliceRenderer::render(const Camera& camera) {
     glDisable(GL_CULL_FACE);
     stats_.bind();
     cs.bind_textures();
-    glBindTextureUnit(kAccumulatedUnit, color_.texture());
+    glBindTextureUnit(VF_UNIT_ACCUMULATED, color_.texture());
     glBindVertexArray(vao_.id());
     if (early_termination_)
         glEnable(GL_STENCIL_TEST);
@@ -339,12 +336,11 @@ Frame CellSliceRenderer::render(const Camera& camera) {
             mask(f.masks[0]);
         blend(mesh_program, f.front);
         if (!f.slabs.empty()) {
-            bool first_use = false;
-            const GLuint p = program(
-                "slice/cell_slice.frag",
-                cs.cell_defines(cell, {persp, "MAX_CELL_PLANES " + std::to_string(kMaxCellPlanes)}),
-                &first_use);
-            cs.set_cell_uniforms(p, cell, first_use); // binds the cell's volumes too
+            const GLuint p =
+                program("slice/cell_slice.frag",
+                        cs.cell_defines(
+                            cell, {persp, "MAX_CELL_PLANES " + std::to_string(kMaxCellPlanes)}));
+            cs.set_cell_uniforms(p, cell);
             glProgramUniform1i(p, glGetUniformLocation(p, "u_cell_planes"), GLint(g.planes.size()));
             glProgramUniform4fv(p, glGetUniformLocation(p, "u_cell_plane"),
                                 GLsizei(g.planes.size()), glm::value_ptr(g.planes[0]));

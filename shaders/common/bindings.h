@@ -1,0 +1,29 @@
+// The binding table of every renderer: texture units, image units, uniform blocks and
+// storage buffers by name. Plain #defines, included by the GLSL sources (embedded like
+// them) and by C++ (render/common/bindings.hpp), so the two never disagree.
+
+// Texture units.
+#define VF_UNIT_TF 0        // sampler1DArray: layer i = volume i's (rgb, sigma)
+#define VF_UNIT_TF_STEP 1   // sampler1DArray: layer i = (alpha_d rgb, alpha_d), d = the step
+#define VF_UNIT_BOUNDS 2    // sampler2DArray: layer i = volume i's (first, -last) occupied t
+#define VF_UNIT_ATLAS 3     // sampler3D[ATLAS_COUNT]: the volume atlases, one per texel format
+#define VF_MAX_ATLASES 3    //   (R8, R16, R32F: units 3, 4, 5)
+#define VF_UNIT_CELL_EXIT 6 // cell raycaster: the exit pass' (t_exit, alpha, cell id, surface)
+#define VF_UNIT_ACCUMULATED 7 // the colour accumulated so far: the cell raycaster's exit pass,
+                              // the cell slicer's termination mask
+
+// Image units.
+#define VF_IMAGE_OUTPUT 2 // A-buffer: the resolved colour
+
+// Uniform blocks.
+#define VF_UBO_VOLUMES 0 // VolumeParams[NUM_VOLUMES] (common/volumes.glsl)
+
+// Shader storage buffers.
+#define VF_SSBO_STATS 0        // the frame's counters (common/stat_counters.glsl)
+#define VF_SSBO_POOL 1         // A-buffer fragment pool
+#define VF_SSBO_POOL_COUNTER 2 // A-buffer pool segments' counters
+#define VF_SSBO_PIXEL_LISTS 3  // A-buffer ppAO groups' pixel lists
+#define VF_SSBO_GROUPS 4       // A-buffer group sizes and largest depth
+#define VF_SSBO_PAGE_STATES 5  // A-buffer ppDP per-pixel state between pages
+#define VF_SSBO_PIXELS 6       // A-buffer list heads and depth counts
+#define VF_SSBO_BRICKS 7       // the bricked volumes' page table (common/volumes.glsl)

@@ -1,0 +1,169 @@
+// The one sampling module of every renderer: a scene's volumes as bricks in atlases
+// (render/common/volume_atlas.hpp), their value fetch, classification, gradient, transfer
+// function lookup and the early-termination threshold.
+//
+// A volume is sampled at "volume coordinates" c = volume_coord(i, world point): atlas
+// texture coordinates for a volume kept whole, index space for a bricked one (where the
+// brick, and so the atlas position, depends on c). Fetches clamp c to the centres of the
+// edge voxels (DESIGN.md §1's clamp-to-edge reconstruction); volume_texel_inside skips the
+// clamp for a whole volume when c lies inside its box, where the brick's apron of edge
+// voxels gives the same value.
+//
+// Defines (VolumeAtlas::defines()): NUM_VOLUMES (0: terminated_at only), ATLAS_COUNT, VOLUME_ATLAS,
+// VOLUME_BRICKED and VOLUME_SHADED (one entry per volume: its atlas, whether it is
+// bricked, whether it is gradient-shaded), TF_SIZE, TERMINATION_ALPHA and
+// EARLY_TERMINATION (0 or 1). Every fetch is textureLod(.., 0): the
+// atlases have one level, and llvmpipe computes implicit derivatives in loops at a cost.
+#include "common/bindings.h"
+#include "common/shading.glsl"
+
+// True when accumulated opacity `alpha` ends the ray.
+bool terminated_at(float alpha) {
+    return EARLY_TERMINATION != 0 && alpha >= TERMINATION_ALPHA;
+}
+
+#if NUM_VOLUMES > 0
+struct VolumeParams {
+    mat4 coord_from_world; // world -> volume coordinates
+    mat3 normal_from_index; // world gradient from index-space central differences
+    vec4 coord_lo;          // whole: the atlas coordinate of voxel 0's centre; bricked: 0
+    vec4 coord_hi;          // whole: of voxel dims - 1; bricked: dims - 1
+    vec4 texel;             // one voxel along each axis in volume coordinates
+    vec4 value_map;         // xy: s = clamp(texel * x + y, 0, 1)
+    vec4 shading;           // ambient, diffuse, specular, shininess
+    ivec4 bricks;           // xyz: bricks per axis; w: the volume's first page-table entry
+    vec4 brick_scale;       // xyz: 1 / core voxels per brick
+    vec4 atlas_scale;       // xyz: 1 / texels of the volume's atlas per axis
+};
+
+layout(std140, binding = VF_UBO_VOLUMES) uniform Volumes {
+    VolumeParams u_volumes[NUM_VOLUMES];
+};
+// Per brick: xyz added to an index position in the brick gives its atlas texel; w: level.
+layout(std430, binding = VF_SSBO_BRICKS) readonly buffer Bricks {
+    vec4 brick_entry[];
+};
+layout(binding = VF_UNIT_ATLAS) uniform sampler3D u_atlas[ATLAS_COUNT];
+layout(binding = VF_UNIT_TF) uniform sampler1DArray u_tf;      // layer i: volume i's (rgb, sigma)
+layout(binding = VF_UNIT_TF_STEP) uniform sampler1DArray u_tf_step; // (alpha_d rgb, alpha_d)
+
+const int kVolumeAtlas[NUM_VOLUMES] = int[](VOLUME_ATLAS);
+const bool kVolumeBricked[NUM_VOLUMES] = bool[](VOLUME_BRICKED);
+const bool kVolumeShaded[NUM_VOLUMES] = bool[](VOLUME_SHADED);
+
+const float kTfScale = float(TF_SIZE - 1) / float(TF_SIZE);
+const float kTfOffset = 0.5 / float(TF_SIZE);
+
+vec3 volume_coord(int i, vec3 world) {
+    return (u_volumes[i].coord_from_world * vec4(world, 1.0)).xyz;
+}
+vec3 volume_dir(int i, vec3 world_dir) {
+    return (u_volumes[i].coord_from_world * vec4(world_dir, 0.0)).xyz;
+}
+
+float atlas_fetch(int i, vec3 u) {
+    return textureLod(u_atlas[kVolumeAtlas[i]], u, 0.0).r;
+}
+
+// The page-table offset of the brick holding clamped index position q of bricked volume i.
+vec3 brick_offset(int i, vec3 q) {
+    const ivec3 grid = u_volumes[i].bricks.xyz;
+    const ivec3 b = min(ivec3(q * u_volumes[i].brick_scale.xyz), grid - 1);
+    return brick_entry[u_volumes[i].bricks.w + b.x + grid.x * (b.y + grid.y * b.z)].xyz;
+}
+
+vec3 clamp_coord(int i, vec3 c) {
+    return clamp(c, u_volumes[i].coord_lo.xyz, u_volumes[i].coord_hi.xyz);
+}
+
+// The texel value of volume i at volume coordinates c, clamped to the edge voxel.
+float volume_texel(int i, vec3 c) {
+    const vec3 q = clamp_coord(i, c);
+    if (kVolumeBricked[i])
+        return atlas_fetch(i, (q + brick_offset(i, q)) * u_volumes[i].atlas_scale.xyz);
+    return atlas_fetch(i, q);
+}
+
+// The same for c inside the volume's box.
+float volume_texel_inside(int i, vec3 c) {
+    if (kVolumeBricked[i])
+        return volume_texel(i, c);
+    return atlas_fetch(i, c);
+}
+
+// s in [0, 1] from a texel value, under the volume's window.
+float volume_s_of(int i, float texel) {
+    return clamp(texel * u_volumes[i].value_map.x + u_volumes[i].value_map.y, 0.0, 1.0);
+}
+float volume_s(int i, vec3 c) {
+    return volume_s_of(i, volume_texel(i, c));
+}
+
+// World gradient of s at volume coordinates c (shading.hpp's definition: central
+// differences one voxel apart, each neighbour clamped to the edge voxel). A bricked volume
+// takes all six from the brick of c, whose apron holds them.
+vec3 volume_gradient(int i, vec3 c) {
+    const vec3 e = u_volumes[i].texel.xyz;
+    const vec3 q = clamp_coord(i, c);
+    vec3 offset = vec3(0.0), scale = vec3(1.0);
+    if (kVolumeBricked[i]) {
+        offset = brick_offset(i, q);
+        scale = u_volumes[i].atlas_scale.xyz;
+    }
+#define VF_S_AT(d) volume_s_of(i, atlas_fetch(i, (clamp_coord(i, q + (d)) + offset) * scale))
+    const vec3 g = vec3(VF_S_AT(vec3(e.x, 0, 0)) - VF_S_AT(vec3(-e.x, 0, 0)),
+                        VF_S_AT(vec3(0, e.y, 0)) - VF_S_AT(vec3(0, -e.y, 0)),
+                        VF_S_AT(vec3(0, 0, e.z)) - VF_S_AT(vec3(0, 0, -e.z)));
+#undef VF_S_AT
+    return u_volumes[i].normal_from_index * (0.5 * g);
+}
+
+// (rgb, sigma) of TF layer `layer` at s.
+vec4 tf_lookup(float s, float layer) {
+    return textureLod(u_tf, vec2(s * kTfScale + kTfOffset, layer), 0.0);
+}
+
+// The classified and (when the volume is shaded) lit (rgb, sigma) of volume i at c.
+vec4 volume_classify(int i, vec3 c, vec3 view_dir) {
+    vec4 tf = tf_lookup(volume_s(i, c), float(i));
+    if (kVolumeShaded[i])
+        tf.rgb = shade(u_volumes[i].shading, tf.rgb, volume_gradient(i, c), view_dir);
+    return tf;
+}
+
+// The opacity-corrected sample for one whole step of the table's step length, at c inside
+// the box of volume i: premultiplied (alpha_d rgb, alpha_d), lit when the volume is shaded.
+// tf_map folds the window and the table's texel-centre mapping into one multiply-add:
+// coordinate = clamp(texel * x + y, kTfOffset, 1 - kTfOffset) (volume_step_map).
+vec2 volume_step_map(int i) {
+    return u_volumes[i].value_map.xy * kTfScale + vec2(0.0, kTfOffset);
+}
+vec4 volume_step_sample(int i, vec3 c, vec2 tf_map, vec3 view_dir) {
+    const float u =
+        clamp(volume_texel_inside(i, c) * tf_map.x + tf_map.y, kTfOffset, 1.0 - kTfOffset);
+    vec4 s = textureLod(u_tf_step, vec2(u, float(i)), 0.0);
+    if (kVolumeShaded[i])
+        s = shade_premultiplied(u_volumes[i].shading, s, volume_gradient(i, c), view_dir);
+    return s;
+}
+
+// The ray parameter interval [t_in, t_out] of the ray o + t d (volume coordinates of
+// volume i) inside the volume's box, index [-0.5, dims - 0.5]; t_in >= 0. Empty when
+// t_out <= t_in.
+vec2 volume_ray_interval(int i, vec3 o, vec3 d) {
+    const vec3 half_texel = 0.5 * u_volumes[i].texel.xyz;
+    const vec3 lo = u_volumes[i].coord_lo.xyz - half_texel;
+    const vec3 hi = u_volumes[i].coord_hi.xyz + half_texel;
+    const vec3 inv = 1.0 / mix(d, vec3(1e-20), equal(d, vec3(0.0)));
+    const vec3 ta = (lo - o) * inv, tb = (hi - o) * inv;
+    const vec3 tn = min(ta, tb), tf = max(ta, tb);
+    return vec2(max(max(max(tn.x, tn.y), tn.z), 0.0), min(min(tf.x, tf.y), tf.z));
+}
+
+// True when volume coordinates c of volume i lie in its box.
+bool volume_contains(int i, vec3 c) {
+    const vec3 half_texel = 0.5 * u_volumes[i].texel.xyz;
+    return all(greaterThanEqual(c, u_volumes[i].coord_lo.xyz - half_texel)) &&
+           all(lessThanEqual(c, u_volumes[i].coord_hi.xyz + half_texel));
+}
+#endif
