@@ -97,6 +97,16 @@ struct ABufferSettings {
 
 inline constexpr int kMaxABufferArray = 256;
 
+// How the GL renderers get a shaded volume's gradient (DESIGN.md §1: central differences
+// of s one voxel apart). The two agree: the central difference of the trilinear field is the
+// trilinear interpolation of the voxels' central differences, which Precomputed stores in a
+// gradient brick beside each value brick (one fetch instead of six, four times the memory
+// of a 16-bit value brick).
+enum class GradientMode {
+    Precomputed,        // one RGBA16 snorm fetch
+    CentralDifferences, // six fetches of the value brick
+};
+
 struct RenderSettings {
     std::string renderer = "raycast"; // a name make_renderer() knows
     double step = 0.5;                // sampling distance along rays, world units
@@ -104,10 +114,11 @@ struct RenderSettings {
     BspScheme bsp = BspScheme::Fast;  // cell renderers only
     ShaderScheme shaders = ShaderScheme::PerCombination; // cell renderers only
     ABufferSettings abuffer;                             // the abuffer renderer only
-    // Core voxels per brick edge on the GPU (each brick stores kBrickApron more voxels
-    // around them): 0 (auto) keeps a volume whole where it fits the driver's 3D texture
-    // limit and bricks it at kDefaultBrickSize where it does not.
+    // Core voxels per brick edge on the GPU (each brick stores an apron of 3 more voxels
+    // along each axis): 0 (auto) keeps a volume whole where it fits the driver's 3D
+    // texture limit and bricks it at sampling::kDefaultBrickSize where it does not.
     int brick_size = 0;
+    GradientMode gradients = GradientMode::Precomputed; // shaded volumes only
 };
 
 inline constexpr int kMinBrickSize = 8;

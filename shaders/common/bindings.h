@@ -6,11 +6,13 @@
 #define VF_UNIT_TF 0        // sampler1DArray: layer i = volume i's (rgb, sigma)
 #define VF_UNIT_TF_STEP 1   // sampler1DArray: layer i = (alpha_d rgb, alpha_d), d = the step
 #define VF_UNIT_BOUNDS 2    // sampler2DArray: layer i = volume i's (first, -last) occupied t
-#define VF_UNIT_ATLAS 3     // sampler3D[ATLAS_COUNT]: the volume atlases, one per texel format
-#define VF_MAX_ATLASES 3    //   (R8, R16, R32F: units 3, 4, 5)
-#define VF_UNIT_CELL_EXIT 6 // cell raycaster: the exit pass' (t_exit, alpha, cell id, surface)
-#define VF_UNIT_ACCUMULATED 7 // the colour accumulated so far: the cell raycaster's exit pass,
-                              // the cell slicer's termination mask
+#define VF_UNIT_ATLAS 3      // sampler3D[ATLAS_COUNT]: the volume atlases (units 3..10)
+#define VF_MAX_ATLASES 8
+#define VF_UNIT_GRADIENTS 11 // sampler3D[ATLAS_COUNT]: the gradient atlas beside each volume
+                             //   atlas (units 11..18), for its shaded volumes
+#define VF_UNIT_CELL_EXIT 19 // cell raycaster: the exit pass' (t_exit, alpha, cell id, surface)
+#define VF_UNIT_ACCUMULATED 20 // the colour accumulated so far: the cell raycaster's exit pass,
+                               // the cell slicer's termination mask
 
 // Image units.
 #define VF_IMAGE_OUTPUT 2 // A-buffer: the resolved colour

@@ -44,12 +44,15 @@ layout(std430, binding = VF_SSBO_BRICKS) readonly buffer Bricks {
     vec4 brick_entry[];
 };
 layout(binding = VF_UNIT_ATLAS) uniform sampler3D u_atlas[ATLAS_COUNT];
+// Beside each atlas, the gradients of its shaded volumes: (s(+1) - s(-1)) per index axis.
+layout(binding = VF_UNIT_GRADIENTS) uniform sampler3D u_gradients[ATLAS_COUNT];
 layout(binding = VF_UNIT_TF) uniform sampler1DArray u_tf;      // layer i: volume i's (rgb, sigma)
 layout(binding = VF_UNIT_TF_STEP) uniform sampler1DArray u_tf_step; // (alpha_d rgb, alpha_d)
 
 const int kVolumeAtlas[NUM_VOLUMES] = int[](VOLUME_ATLAS);
 const bool kVolumeBricked[NUM_VOLUMES] = bool[](VOLUME_BRICKED);
 const bool kVolumeShaded[NUM_VOLUMES] = bool[](VOLUME_SHADED);
+const bool kVolumeGradients[NUM_VOLUMES] = bool[](VOLUME_GRADIENTS);
 
 const float kTfScale = float(TF_SIZE - 1) / float(TF_SIZE);
 const float kTfOffset = 0.5 / float(TF_SIZE);
@@ -100,16 +103,22 @@ float volume_s(int i, vec3 c) {
 }
 
 // World gradient of s at volume coordinates c (shading.hpp's definition: central
-// differences one voxel apart, each neighbour clamped to the edge voxel). A bricked volume
-// takes all six from the brick of c, whose apron holds them.
+// differences one voxel apart, each neighbour clamped to the edge voxel). With a gradient
+// brick one fetch of it (the trilinear interpolation of the voxels' central differences,
+// which is the same); else six fetches of the value brick. A bricked volume takes them
+// from the brick of c, whose apron holds them.
 vec3 volume_gradient(int i, vec3 c) {
-    const vec3 e = u_volumes[i].texel.xyz;
     const vec3 q = clamp_coord(i, c);
     vec3 offset = vec3(0.0), scale = vec3(1.0);
     if (kVolumeBricked[i]) {
         offset = brick_offset(i, q);
         scale = u_volumes[i].atlas_scale.xyz;
     }
+    if (kVolumeGradients[i]) {
+        const vec3 g = textureLod(u_gradients[kVolumeAtlas[i]], (q + offset) * scale, 0.0).xyz;
+        return u_volumes[i].normal_from_index * (0.5 * g);
+    }
+    const vec3 e = u_volumes[i].texel.xyz;
 #define VF_S_AT(d) volume_s_of(i, atlas_fetch(i, (clamp_coord(i, q + (d)) + offset) * scale))
     const vec3 g = vec3(VF_S_AT(vec3(e.x, 0, 0)) - VF_S_AT(vec3(-e.x, 0, 0)),
                         VF_S_AT(vec3(0, e.y, 0)) - VF_S_AT(vec3(0, -e.y, 0)),

@@ -55,6 +55,11 @@ template <class Write>
 void for_each_brick_texel(const Volume& volume, const BrickLayout& layout, const glm::ivec3& b,
                           Write&& write);
 
+// The same with the voxel's index instead of its value: write(texel_index, i, j, k), the
+// index clamped to the volume.
+template <class Write>
+void for_each_brick_voxel(const BrickLayout& layout, const glm::ivec3& b, Write&& write);
+
 } // namespace volfuse::sampling
 
 #include "sampling/brick_layout_impl.hpp"

@@ -406,8 +406,8 @@ IsosurfaceDesc parse_isosurface(const JsonValue& v) {
 }
 
 RenderSettings parse_render(const JsonValue& v) {
-    const JsonObject o(
-        v, {"renderer", "step", "early_termination", "bsp", "shaders", "abuffer", "brick_size"});
+    const JsonObject o(v, {"renderer", "step", "early_termination", "bsp", "shaders", "abuffer",
+                           "brick_size", "gradients"});
     RenderSettings r;
     if (auto p = o.get("abuffer")) {
         const JsonObject a(*p, {"arrays", "paging", "initial_pool"});
@@ -451,6 +451,15 @@ RenderSettings parse_render(const JsonValue& v) {
         r.step = p->number_in(0.0, kInf, true);
     if (auto p = o.get("early_termination"))
         r.early_termination = p->boolean();
+    if (auto p = o.get("gradients")) {
+        const std::string s = p->string();
+        if (s == "precomputed")
+            r.gradients = GradientMode::Precomputed;
+        else if (s == "central-differences")
+            r.gradients = GradientMode::CentralDifferences;
+        else
+            p->fail("expected \"precomputed\" or \"central-differences\", got \"" + s + "\"");
+    }
     if (auto p = o.get("brick_size")) {
         r.brick_size = int(p->integer_in(0, 1 << 16));
         if (r.brick_size != 0 && r.brick_size < kMinBrickSize)

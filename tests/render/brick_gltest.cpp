@@ -1,8 +1,9 @@
 // Bricking (DESIGN.md §1 "Bricks and levels") in every GL renderer: a volume cut into bricks
 // of the texture atlas (Scene::render.brick_size) renders as the same volume kept whole; a
 // volume taller than the driver's 3D texture limit (2048 on llvmpipe) is bricked without
-// being asked and matches the CPU reference; and a scene of 64 overlapping volumes, more
-// than any renderer has texture units for, matches the reference.
+// being asked and matches the CPU reference; a scene of 64 overlapping volumes (the limit),
+// more than any renderer has texture units for, matches the reference, and 65 are an input
+// error; precomputed gradient bricks shade as central differences do.
 //
 // Tolerances.
 // - Bricked against whole (kSeams): a brick holds copies of the very voxels it covers plus
@@ -34,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include <volfuse/error.hpp>
 #include <volfuse/renderer.hpp>
 
 #include "scenes.hpp"
@@ -161,6 +163,29 @@ TEST_P(BrickSeams, ObliquePerspective) {
     expect_bricking_invisible("oblique", scene);
 }
 
+TEST_P(BrickSeams, PrecomputedGradientsMatchCentralDifferences) {
+    // render.gradients: the gradient bricks hold the voxels' central differences, whose
+    // trilinear interpolation is the central difference of the trilinear field that the six
+    // fetches of CentralDifferences take; they differ only by the 16-bit snorm storage (a
+    // step of 3e-5 in a gradient component). Whole against bricked, so that the gradient
+    // bricks' apron is held to the same bound.
+    const std::string& renderer = GetParam();
+    const std::string label = "gradients-" + renderer;
+    auto v = blob_volume(kDims, {1.0, 1.0, 1.0}, 25);
+    SceneVolume sv = centred_volume(v, {1, 1, 0}, 30.0, {0.9, 0.7, 0.5}, 0.6);
+    sv.shading.enabled = true;
+    sv.shading.specular = 0.6;
+    Scene scene = near_scene(sv);
+    scene.width = scene.height = 96;
+    scene.render.gradients = GradientMode::CentralDifferences;
+    const Frame differences = render(renderer, scene);
+    scene.render.gradients = GradientMode::Precomputed;
+    scene.render.brick_size = kSmallBricks;
+    const Frame precomputed = render(renderer, scene);
+    expect_lit(label, differences.image, scene);
+    EXPECT_TRUE(images_match(label, precomputed.image, differences.image, kSeams));
+}
+
 INSTANTIATE_TEST_SUITE_P(, BrickSeams, ::testing::ValuesIn(kGlRenderers), test_name);
 
 // ---------------------------------------------------------------------------------------
@@ -217,6 +242,31 @@ TEST_P(ManyVolumes, MatchesReference) {
 }
 
 INSTANTIATE_TEST_SUITE_P(, ManyVolumes, ::testing::ValuesIn(kGlRenderers), test_name);
+
+// One past the limit: 65 volumes are an input error in every renderer, naming the limit and
+// the way around (ManyVolumes renders 64, the limit).
+class VolumeLimit : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(VolumeLimit, OnePastTheLimitIsAnInputError) {
+    std::vector<SceneVolume> volumes;
+    auto v = blob_volume({4, 4, 4}, {1.0, 1.0, 1.0}, 3);
+    for (int i = 0; i < 65; ++i)
+        volumes.push_back(centred_volume(v, {0, 0, 1}, 0.0, {1.0, 1.0, 1.0}, 0.5));
+    Scene scene = test_scene(std::move(volumes));
+    scene.render.shaders = ShaderScheme::PerCount;
+    auto r = make_renderer(GetParam());
+    try {
+        r->set_scene(scene);
+        ADD_FAILURE() << GetParam() << " took 65 volumes";
+    } catch (const InputError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("at most 64 volumes, the scene has 65"), std::string::npos)
+            << message;
+        EXPECT_NE(message.find("merge volumes"), std::string::npos) << message;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(, VolumeLimit, ::testing::ValuesIn(kGlRenderers), test_name);
 
 // ---------------------------------------------------------------------------------------
 // TallVolume: 256x256x2100 voxels, over llvmpipe's 2048 texels per axis, with brick_size 0.

@@ -1,6 +1,7 @@
 // Bricking and uploading a scene's volumes (see volume_atlas.hpp).
 #include "render/common/volume_atlas.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -17,7 +18,6 @@ namespace {
 
 enum class TexelFormat { R8, R16, R32F };
 constexpr int kFormats = 3;
-static_assert(kFormats == VF_MAX_ATLASES, "one atlas per texel format");
 
 // VolumeParams of common/volumes.glsl, std140.
 struct VolumeParams {
@@ -87,6 +87,80 @@ void upload_brick(const Volume& v, const VolumeBricks& vb, TexelFormat format, c
     }
 }
 
+// Uploads brick b's gradient texels at `origin` of the gradient atlas: per voxel the central
+// differences of s one voxel apart along each index axis (neighbours clamped to the
+// volume), (s(+1) - s(-1)) / 2 in [-0.5, 0.5], stored doubled as RGBA16 snorm (a = 0).
+void upload_gradient_brick(const SceneVolume& sv, const VolumeBricks& vb, const glm::ivec3& b,
+                           const glm::ivec3& origin, GLuint atlas) {
+    const Volume& v = *sv.volume;
+    const glm::ivec3 size = vb.layout.stored();
+    const glm::ivec3 last = v.dims - 1;
+    std::vector<std::int16_t> texels(4 * std::size_t(size.x) * std::size_t(size.y) *
+                                     std::size_t(size.z));
+    auto s = [&](int i, int j, int k) { return sv.normalize(v.at(i, j, k)); };
+    auto snorm = [](double g) {
+        return std::int16_t(std::lround(std::clamp(2.0 * g, -1.0, 1.0) * 32767.0));
+    };
+    sampling::for_each_brick_voxel(vb.layout, b, [&](std::size_t t, int i, int j, int k) {
+        const double gx = s(std::min(i + 1, last.x), j, k) - s(std::max(i - 1, 0), j, k);
+        const double gy = s(i, std::min(j + 1, last.y), k) - s(i, std::max(j - 1, 0), k);
+        const double gz = s(i, j, std::min(k + 1, last.z)) - s(i, j, std::max(k - 1, 0));
+        texels[4 * t] = snorm(0.5 * gx);
+        texels[4 * t + 1] = snorm(0.5 * gy);
+        texels[4 * t + 2] = snorm(0.5 * gz);
+        texels[4 * t + 3] = 0;
+    });
+    glTextureSubImage3D(atlas, 0, origin.x, origin.y, origin.z, size.x, size.y, size.z, GL_RGBA,
+                        GL_SHORT, texels.data());
+}
+
+gl::Texture create_atlas(GLenum format, const glm::ivec3& extent) {
+    gl::Texture tex = gl::create_texture(GL_TEXTURE_3D);
+    glTextureStorage3D(tex.id(), 1, format, extent.x, extent.y, extent.z);
+    glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        glTextureParameteri(tex.id(), wrap, GL_CLAMP_TO_EDGE);
+    return tex;
+}
+
+// Bytes a texel of a gradient atlas takes (RGBA16 snorm).
+constexpr std::int64_t kGradientBytes = 8;
+
+// The most bytes one atlas texture takes. GL has no query for it: llvmpipe (Mesa 22.3)
+// refused a 3D texture of 2.12e9 bytes with GL_OUT_OF_MEMORY and took one of 2.04e9; GPUs
+// take more, and this keeps one rule everywhere.
+constexpr std::int64_t kMaxAtlasBytes = (std::int64_t(1) << 31) - (std::int64_t(1) << 27);
+
+// An atlas being planned: its texel format, whether a gradient atlas goes beside it, the
+// volumes it holds, and where their bricks go (in the order of `volumes`, then bricks).
+struct AtlasPlan {
+    TexelFormat format;
+    std::vector<std::size_t> volumes;
+    bool gradients = false;
+    sampling::AtlasPlacement placement;
+};
+
+// Packs the plan's bricks; false when they do not fit one texture of `max_size` texels per
+// axis and kMaxAtlasBytes per texture.
+bool place(AtlasPlan& plan, const std::vector<VolumeBricks>& volumes, int max_size) {
+    std::vector<glm::ivec3> boxes;
+    for (const std::size_t i : plan.volumes)
+        boxes.insert(boxes.end(), std::size_t(volumes[i].layout.brick_count()),
+                     volumes[i].layout.stored());
+    auto placed = sampling::pack_boxes(boxes, max_size);
+    if (!placed)
+        return false;
+    const glm::ivec3 e = placed->extent;
+    const std::int64_t bytes =
+        std::int64_t(e.x) * e.y * e.z *
+        std::max<std::int64_t>(texel_bytes(plan.format), plan.gradients ? kGradientBytes : 0);
+    if (bytes > kMaxAtlasBytes)
+        return false;
+    plan.placement = std::move(*placed);
+    return true;
+}
+
 void copy_matrix(const glm::mat4& m, float* out) {
     const float* p = glm::value_ptr(m);
     std::copy(p, p + 16, out);
@@ -103,9 +177,9 @@ std::string list(const std::vector<std::string>& items) {
 
 VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
     const std::size_t n = scene.volumes.size();
+    const std::string renderer = "the " + std::string(who) + " renderer";
     if (n > std::size_t(kMaxVolumes))
-        throw InputError(scene.source, "volumes: the " + std::string(who) +
-                                           " renderer takes at most " +
+        throw InputError(scene.source, "volumes: " + renderer + " takes at most " +
                                            std::to_string(kMaxVolumes) +
                                            " volumes, the scene has " + std::to_string(n) +
                                            "; merge volumes on one grid or "
@@ -113,10 +187,9 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
     GLint max_size = 0;
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_size);
 
-    // Layouts, formats, and the boxes each format's atlas must hold.
+    // Layouts and formats; which volumes get gradient bricks.
     std::vector<TexelFormat> formats(n);
-    std::array<std::vector<glm::ivec3>, kFormats> boxes;
-    std::array<std::vector<std::pair<std::size_t, std::int64_t>>, kFormats> owners;
+    std::vector<bool> gradient(n);
     volumes_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
         const Volume& v = *scene.volumes[i].volume;
@@ -131,63 +204,97 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
         }
         vb.first_entry = bricks_;
         bricks_ += vb.layout.brick_count();
-        for (std::int64_t b = 0; b < vb.layout.brick_count(); ++b) {
-            boxes[int(formats[i])].push_back(vb.layout.stored());
-            owners[int(formats[i])].emplace_back(i, b);
-        }
+        gradient[i] =
+            scene.volumes[i].shading.enabled && scene.render.gradients == GradientMode::Precomputed;
     }
 
-    // One atlas per format present; the page table in scene order.
-    std::vector<glm::vec4> entries(static_cast<std::size_t>(bricks_));
-    std::array<glm::vec3, kFormats> atlas_scale{};
-    std::array<int, kFormats> atlas_index{-1, -1, -1};
+    // Volumes of one format share an atlas while its texture stays within kMaxAtlasBytes (a
+    // shaded volume's gradient bricks with it, 8 bytes a texel); a volume whose gradient
+    // bricks alone would pass it samples central differences instead.
+    std::vector<AtlasPlan> plans;
     for (int f = 0; f < kFormats; ++f) {
-        if (boxes[f].empty())
-            continue;
-        const auto placement = sampling::pack_boxes(boxes[f], max_size);
-        if (!placement)
-            throw InputError(scene.source, "volumes: the " + std::string(who) +
-                                               " renderer cannot fit the scene's volumes in one "
-                                               "3D texture of at most " +
-                                               std::to_string(max_size) +
-                                               " texels per axis; downsample the volumes "
-                                               "(\"downsample\": 2)");
-        const TexelFormat format = TexelFormat(f);
-        atlas_index[f] = int(atlases_.size());
-        gl::Texture tex = gl::create_texture(GL_TEXTURE_3D);
-        const glm::ivec3 e = placement->extent;
-        glTextureStorage3D(tex.id(), 1, internal_format(format), e.x, e.y, e.z);
-        glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-            glTextureParameteri(tex.id(), wrap, GL_CLAMP_TO_EDGE);
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        bytes_ += std::int64_t(e.x) * e.y * e.z * texel_bytes(format);
-        atlas_scale[f] = glm::vec3(1.0f) / glm::vec3(e);
-        for (std::size_t k = 0; k < boxes[f].size(); ++k) {
-            const auto [i, b] = owners[f][k];
-            const VolumeBricks& vb = volumes_[i];
-            const glm::ivec3 pos = vb.layout.position(b);
-            const glm::ivec3 origin = placement->origins[k];
-            upload_brick(*scene.volumes[i].volume, vb, format, pos, origin, tex.id());
-            // Index position q of a voxel in this brick lies at texel q + entry.xyz.
-            entries[std::size_t(vb.first_entry + b)] =
-                glm::vec4(glm::vec3(origin - vb.layout.first_voxel(pos)) + 0.5f, 0.0f);
+        AtlasPlan open{TexelFormat(f), {}, false, {}};
+        for (std::size_t i = 0; i < n; ++i) {
+            if (int(formats[i]) != f)
+                continue;
+            AtlasPlan grown = open; // in the open atlas, else alone in a new one
+            grown.volumes.push_back(i);
+            grown.gradients = grown.gradients || gradient[i];
+            if (place(grown, volumes_, max_size)) {
+                open = std::move(grown);
+                continue;
+            }
+            AtlasPlan alone{TexelFormat(f), {i}, gradient[i], {}};
+            if (!place(alone, volumes_, max_size)) {
+                alone.gradients = gradient[i] = false;
+                if (!place(alone, volumes_, max_size)) {
+                    const SceneVolume& sv = scene.volumes[i];
+                    const glm::ivec3 d = sv.volume->dims;
+                    throw InputError(
+                        scene.source,
+                        "volumes: \"" + sv.name + "\" (" + std::to_string(d.x) + "x" +
+                            std::to_string(d.y) + "x" + std::to_string(d.z) + ") needs more than " +
+                            std::to_string(kMaxAtlasBytes >> 20) + " MiB in one 3D texture for " +
+                            renderer + "; downsample it (\"downsample\": 2)");
+                }
+            }
+            if (!open.volumes.empty())
+                plans.push_back(std::move(open));
+            open = std::move(alone);
+        }
+        if (!open.volumes.empty())
+            plans.push_back(std::move(open));
+    }
+    if (plans.size() > std::size_t(VF_MAX_ATLASES))
+        throw InputError(scene.source,
+                         "volumes: " + renderer + " needs " + std::to_string(plans.size()) +
+                             " atlases of up to " + std::to_string(kMaxAtlasBytes >> 20) +
+                             " MiB for the scene's volumes, at most " +
+                             std::to_string(VF_MAX_ATLASES) + " are bound; downsample the volumes");
+
+    // The atlases, their bricks, and the page table in scene order.
+    std::vector<glm::vec4> entries(static_cast<std::size_t>(bricks_));
+    std::vector<glm::vec3> atlas_scale(n);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (const AtlasPlan& plan : plans) {
+        const glm::ivec3 e = plan.placement.extent;
+        const std::int64_t texels = std::int64_t(e.x) * e.y * e.z;
+        gl::Texture tex = create_atlas(internal_format(plan.format), e);
+        bytes_ += texels * texel_bytes(plan.format);
+        gl::Texture gradients;
+        if (plan.gradients) {
+            gradients = create_atlas(GL_RGBA16_SNORM, e);
+            bytes_ += texels * kGradientBytes;
+        }
+        std::size_t k = 0; // the box of the plan's next brick
+        for (const std::size_t i : plan.volumes) {
+            VolumeBricks& vb = volumes_[i];
+            vb.atlas = int(atlases_.size());
+            atlas_scale[i] = glm::vec3(1.0f) / glm::vec3(e);
+            for (std::int64_t b = 0; b < vb.layout.brick_count(); ++b, ++k) {
+                const glm::ivec3 pos = vb.layout.position(b);
+                const glm::ivec3 origin = plan.placement.origins[k];
+                upload_brick(*scene.volumes[i].volume, vb, plan.format, pos, origin, tex.id());
+                if (gradient[i])
+                    upload_gradient_brick(scene.volumes[i], vb, pos, origin, gradients.id());
+                // Index position q of a voxel in this brick lies at texel q + entry.xyz.
+                entries[std::size_t(vb.first_entry + b)] =
+                    glm::vec4(glm::vec3(origin - vb.layout.first_voxel(pos)) + 0.5f, 0.0f);
+            }
         }
         atlases_.push_back(std::move(tex));
+        gradient_atlases_.push_back(std::move(gradients));
     }
 
     // The parameter block.
     std::vector<VolumeParams> params(n);
-    std::vector<std::string> atlas_of, bricked, shaded;
+    std::vector<std::string> atlas_of, bricked, shaded, gradients;
     for (std::size_t i = 0; i < n; ++i) {
         const SceneVolume& sv = scene.volumes[i];
         VolumeBricks& vb = volumes_[i];
-        const int f = int(formats[i]);
-        vb.atlas = atlas_index[f];
         VolumeParams& p = params[i];
         const glm::dmat4 index_from_world = glm::inverse(sv.world_from_index());
-        const glm::vec3 scale = atlas_scale[f];
+        const glm::vec3 scale = atlas_scale[i];
         if (vb.layout.whole()) {
             // Voxel q of the one brick at texel q + entry.xyz, in texture coordinates.
             const glm::dvec3 entry(entries[std::size_t(vb.first_entry)]);
@@ -229,6 +336,7 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
         atlas_of.push_back(std::to_string(vb.atlas));
         bricked.push_back(vb.layout.whole() ? "false" : "true");
         shaded.push_back(sv.shading.enabled ? "true" : "false");
+        gradients.push_back(gradient[i] ? "true" : "false");
     }
     if (n > 0) {
         params_ = gl::create_buffer();
@@ -243,14 +351,17 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
                 "VOLUME_ATLAS " + list(atlas_of),
                 "VOLUME_BRICKED " + list(bricked),
                 "VOLUME_SHADED " + list(shaded),
+                "VOLUME_GRADIENTS " + list(gradients),
                 "TF_SIZE " + std::to_string(TransferFunction::kTableSize),
                 "TERMINATION_ALPHA " + std::to_string(kEarlyTerminationAlpha),
                 std::string("EARLY_TERMINATION ") + (scene.render.early_termination ? "1" : "0")};
 }
 
 void VolumeAtlas::bind() const {
-    for (std::size_t a = 0; a < atlases_.size(); ++a)
+    for (std::size_t a = 0; a < atlases_.size(); ++a) {
         glBindTextureUnit(GLuint(VF_UNIT_ATLAS + int(a)), atlases_[a].id());
+        glBindTextureUnit(GLuint(VF_UNIT_GRADIENTS + int(a)), gradient_atlases_[a].id());
+    }
     if (params_) {
         glBindBufferBase(GL_UNIFORM_BUFFER, VF_UBO_VOLUMES, params_.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, VF_SSBO_BRICKS, page_table_.id());

@@ -1,12 +1,15 @@
 // A scene's volumes on the GPU as bricks in atlases, sampled by shaders/common/volumes.glsl.
 //
 // Each volume is cut into bricks (sampling/brick_layout.hpp, Scene::render.brick_size);
-// the bricks of all volumes that share a texel format are packed into one 3D texture of
-// that format (sampling/atlas_packing.hpp): R8 for uint8 data, R16 for integer data
-// spanning at most 65535 steps, R32F otherwise, so the atlas is exact for integer data
-// (on llvmpipe uint8 data goes to R16: its R8 trilinear path filters with 8-bit weights
-// and is slower, docs/llvmpipe.md). A scene therefore binds at most three volume samplers
-// however many volumes it has.
+// the bricks of volumes that share a texel format are packed into one 3D texture of that
+// format (sampling/atlas_packing.hpp) while it stays under 2 GiB (kMaxAtlasBytes), else into
+// the next: R8 for uint8 data, R16 for integer data spanning at most 65535 steps, R32F
+// otherwise, so the atlas is exact for integer data (on llvmpipe uint8 data goes to R16:
+// its R8 trilinear path filters with 8-bit weights and is slower, docs/llvmpipe.md). A
+// scene binds at most VF_MAX_ATLASES (8) volume samplers however many volumes it has; each
+// volume lives in one atlas, whose index is a constant of the shader variant. With Scene::render.gradients Precomputed, a shaded volume's
+// bricks get gradient bricks at the same place in an RGBA16 snorm atlas of the same extent
+// (render.gradients in docs/scene-format.md).
 //
 // Per volume, a uniform block entry (VolumeParams, std140) holds how to reach its texels:
 //   whole volume (one brick): coord_from_world maps world points straight to atlas texture
@@ -50,7 +53,8 @@ public:
     VolumeAtlas(const Scene& scene, const char* who);
 
     // The defines common/volumes.glsl needs: NUM_VOLUMES, ATLAS_COUNT, VOLUME_ATLAS,
-    // VOLUME_BRICKED, VOLUME_SHADED, TF_SIZE, TERMINATION_ALPHA, EARLY_TERMINATION.
+    // VOLUME_BRICKED, VOLUME_SHADED, VOLUME_GRADIENTS, TF_SIZE, TERMINATION_ALPHA,
+    // EARLY_TERMINATION.
     const std::vector<std::string>& defines() const { return defines_; }
     // Binds the atlases, the parameter block and the page table at their bindings.
     void bind() const;
@@ -62,6 +66,7 @@ public:
 private:
     std::vector<VolumeBricks> volumes_;
     std::vector<gl::Texture> atlases_;
+    std::vector<gl::Texture> gradient_atlases_; // per atlas; empty when none of its volumes has one
     gl::Buffer params_, page_table_;
     std::vector<std::string> defines_;
     std::int64_t bricks_ = 0, bytes_ = 0;
