@@ -14,6 +14,10 @@ What it reproduces, volume by volume:
   function's points at raw values v = lo + s (hi - lo), alpha as the opacity of
   a slab `opacity_unit` thick (ScalarOpacityUnitDistance), trilinear
   interpolation, optional shading.
+- the ray caster: vtkGPUVolumeRayCastMapper (GL, every peer) or, for
+  vtk_raycast.py's `--mapper fixed-point`, VTK's CPU ray caster
+  vtkFixedPointVolumeRayCastMapper, both with the same step, one ray per pixel
+  and the same vtkVolumeProperty (so the same classification and shading).
 - meshes: volfuse's triangles (an OFF file, polygons as fans; a sphere shape
   as volfuse's icosphere, vertex for vertex), placed by T * R * S, colour and
   opacity, flat two-sided Blinn-Phong with the light at the eye (volfuse's
@@ -324,6 +328,12 @@ def volume_property(scene_path, vol, key, image, slope, intercept):
     prop.SetScalarOpacityUnitDistance(float(tf.get("opacity_unit", 1.0)))
     prop.SetInterpolationTypeToLinear()
     prop.IndependentComponentsOn()
+    # Shading lives in the property, so every mapper built on it honours it alike:
+    # the GPU mapper's shader and the fixed-point mapper's encoded normals and
+    # shading tables are both switched on by ShadeOn() and read these four
+    # coefficients (volfuse's defaults where the scene gives none). vtk_raycast.py
+    # lights both with the same headlight (volume_headlight: two-sided, with the
+    # white ambient colour the fixed-point mapper needs).
     shading = vol.get("shading", {})
     if shading.get("enabled", False):
         prop.ShadeOn()
@@ -530,6 +540,24 @@ def headlight(renderer):
     return light
 
 
+def volume_headlight(renderer):
+    """The light of the one-volume peer (vtk_raycast.py), for either mapper: one white
+    headlight, two-sided, with a white ambient colour.
+
+    VTK's lights default to a black ambient colour (vtkLight AmbientColor 0, 0, 0).
+    The GPU mapper ignores it (its ambient term is the property's ambient times the
+    sample colour), but the fixed-point mapper's shading tables
+    (vtkEncodedGradientShader) multiply the ambient coefficient by it, so with
+    VTK's automatic light its ambient term is zero: measured on Colin27 with
+    ambient 1, diffuse 0, specular 0, an all-black head, against the reference's
+    and the GPU mapper's full-colour one. A white ambient colour gives both
+    volfuse's rgb * ambient; the GPU mapper's image is unchanged by it.
+    """
+    light = headlight(renderer)
+    light.SetAmbientColor(1.0, 1.0, 1.0)
+    return light
+
+
 # ----------------------------------------------------------------------------
 # Mapper settings, camera and render window.
 
@@ -544,6 +572,58 @@ def configure_mapper(mapper, step):
     mapper.UseJitteringOff()
 
 
+MAPPERS = {"gpu": "vtkGPUVolumeRayCastMapper", "fixed-point": "vtkFixedPointVolumeRayCastMapper"}
+
+
+def configure_fixed_point_mapper(mapper, step):
+    """vtkFixedPointVolumeRayCastMapper (VTK's CPU ray caster) set up as configure_mapper
+    sets up the GPU mapper: composite, `step` world units along every ray, one ray per pixel.
+
+    Its settings that would take fewer samples than asked are off:
+    - AutoAdjustSampleDistances (on by default): with it, a render allotted less
+      than a second marches at InteractiveSampleDistance (default 2.0, four times
+      our step) and ImageSampleDistance grows (up to MaximumImageSampleDistance,
+      default 10) until the frame fits the time, i.e. fewer rays. Off, and both
+      distances are pinned anyway: InteractiveSampleDistance = SampleDistance =
+      step, image sample distance 1 with minimum and maximum 1.
+    - LockSampleDistanceToInputSpacing: would replace the step by one derived
+      from the spacing (about half a voxel here). Off.
+    Space leaping (4x4x4-voxel blocks fully transparent under the transfer
+    function are skipped) stays (it has no switch); like volfuse's
+    brick trimming it drops no sample with opacity. Like the GPU mapper it
+    applies the step in data coordinates (spacing-scaled, before the user
+    matrix) and corrects opacity to 1 - (1 - alpha)^(step / unit), and it ends a
+    ray at an accumulated opacity of 1 - 255/32767 (about 0.992; volfuse: 0.99).
+    Threads: vtkMultiThreader's default, one per core, or LP_NUM_THREADS when
+    set, so it gets as many as llvmpipe gives the GL renderers.
+    """
+    mapper.SetBlendModeToComposite()
+    mapper.AutoAdjustSampleDistancesOff()
+    mapper.LockSampleDistanceToInputSpacingOff()
+    mapper.SetSampleDistance(step)
+    mapper.SetInteractiveSampleDistance(step)
+    mapper.SetMinimumImageSampleDistance(1.0)
+    mapper.SetMaximumImageSampleDistance(1.0)
+    mapper.SetImageSampleDistance(1.0)  # one ray per pixel
+    mapper.IntermixIntersectingGeometryOff()  # one volume, no geometry: no z-buffer read
+    threads = os.environ.get("LP_NUM_THREADS")
+    if threads and threads.isdigit() and int(threads) > 0:
+        mapper.SetNumberOfThreads(int(threads))
+
+
+def make_mapper(kind, step):
+    """A volume mapper of `kind` (a key of MAPPERS) configured for the scene's step."""
+    if kind == "gpu":
+        mapper = vtk.vtkGPUVolumeRayCastMapper()
+        configure_mapper(mapper, step)
+    elif kind == "fixed-point":
+        mapper = vtk.vtkFixedPointVolumeRayCastMapper()
+        configure_fixed_point_mapper(mapper, step)
+    else:
+        raise ValueError(f"unknown mapper {kind!r} (expected one of {sorted(MAPPERS)})")
+    return mapper
+
+
 def render_settings(scene, tag):
     """The scene's step; notes that VTK's early termination cannot be switched off."""
     render = scene.get("render", {})
@@ -553,14 +633,14 @@ def render_settings(scene, tag):
     return float(render.get("step", 0.5))
 
 
-def single_volume(scene_path, vol, key, step):
-    """One scene volume through its own vtkGPUVolumeRayCastMapper, placed as volfuse places
-    it: (the vtkVolume, the value window, its world box)."""
+def single_volume(scene_path, vol, key, step, mapper_kind="gpu"):
+    """One scene volume through its own mapper (vtkGPUVolumeRayCastMapper, or with
+    mapper_kind "fixed-point" vtkFixedPointVolumeRayCastMapper), placed as volfuse
+    places it: (the vtkVolume, the value window, its world box)."""
     image, data_to_world, slope, intercept = load_volume(scene_path, vol, key)
     prop, window = volume_property(scene_path, vol, key, image, slope, intercept)
-    mapper = vtk.vtkGPUVolumeRayCastMapper()
+    mapper = make_mapper(mapper_kind, step)
     mapper.SetInputData(image)
-    configure_mapper(mapper, step)
     volume = vtk.vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)
