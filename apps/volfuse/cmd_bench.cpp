@@ -57,6 +57,7 @@ int run_bench(const BenchOptions& o) {
     std::vector<std::uint64_t> samples;
     std::uint64_t total_samples = 0, total_rays = 0, programs = 0, switches = 0, cells = 0;
     std::uint64_t fragments = 0, dropped = 0, max_depth = 0;
+    RenderStats last; // the last frame's, for what does not change from frame to frame
     std::vector<std::pair<std::string, std::vector<double>>> stage_ms; // in the frames' order
     for (int i = 0; i < o.frames; ++i) {
         const Camera camera = orbit(scene.camera, o.orbit_deg * double(i) / double(o.frames));
@@ -74,6 +75,7 @@ int run_bench(const BenchOptions& o) {
         fragments += frame.stats.fragments;
         dropped += frame.stats.dropped;
         max_depth = std::max<std::uint64_t>(max_depth, frame.stats.max_depth);
+        last = frame.stats;
         for (const auto& [name, ms] : frame.stats.stages) {
             auto it = std::find_if(stage_ms.begin(), stage_ms.end(),
                                    [&](const auto& s) { return s.first == name; });
@@ -111,6 +113,11 @@ int run_bench(const BenchOptions& o) {
     if (cells > 0)
         std::printf("cells per frame: %.1f, program switches per frame: %.1f\n",
                     double(cells) / o.frames, double(switches) / o.frames);
+    if (last.atlases > 0)
+        std::printf("volumes on the GPU: %llu bricks in %llu atlases, %.1f MiB\n",
+                    static_cast<unsigned long long>(last.bricks),
+                    static_cast<unsigned long long>(last.atlases),
+                    double(last.volume_bytes) / double(1 << 20));
     std::printf("load %.1f ms, set_scene %.1f ms\n", load_ms, setup_ms);
     std::fflush(stdout);
 
@@ -131,6 +138,9 @@ int run_bench(const BenchOptions& o) {
                                {"fragments_per_frame", mean_fragments},
                                {"fragments_dropped_per_frame", mean_dropped},
                                {"max_depth_complexity", max_depth},
+                               {"bricks", last.bricks},
+                               {"atlases", last.atlases},
+                               {"volume_bytes", last.volume_bytes},
                                {"program_switches_per_frame", double(switches) / double(o.frames)},
                                {"load_ms", load_ms},
                                {"setup_ms", setup_ms},

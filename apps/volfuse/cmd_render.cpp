@@ -47,6 +47,9 @@ int run_render(const RenderOptions& o) {
                                {"max_depth_complexity", st.max_depth},
                                {"fills", st.fills},
                                {"fragments_dropped", st.dropped},
+                               {"bricks", st.bricks},
+                               {"atlases", st.atlases},
+                               {"volume_bytes", st.volume_bytes},
                                {"load_ms", load_ms},
                                {"setup_ms", setup_ms},
                            });

@@ -26,6 +26,9 @@ struct RenderStats {
     std::uint64_t fills = 0;             // A-buffer fill passes (> 1 when the pool grew)
     std::uint64_t dropped = 0;           // A-buffer fragments a fixed array left out
     std::uint32_t max_depth = 0;         // A-buffer: the largest fragment count of a pixel
+    std::uint64_t bricks = 0;            // GL: volume bricks on the GPU
+    std::uint64_t atlases = 0;           // GL: 3D textures holding them
+    std::uint64_t volume_bytes = 0;      // GL: bytes of those textures (values and gradients)
     // GPU ms per stage of the frame, in order (A-buffer: bounds, fill, classify, resolve).
     std::vector<std::pair<std::string, double>> stages;
 };

@@ -33,13 +33,14 @@ struct VolumeParams {
     vec4 shading;           // ambient, diffuse, specular, shininess
     ivec4 bricks;           // xyz: bricks per axis; w: the volume's first page-table entry
     vec4 brick_scale;       // xyz: 1 / core voxels per brick
-    vec4 atlas_scale;       // xyz: 1 / texels of the volume's atlas per axis
 };
 
 layout(std140, binding = VF_UBO_VOLUMES) uniform Volumes {
     VolumeParams u_volumes[NUM_VOLUMES];
+    vec4 u_atlas_scale[VF_MAX_ATLASES]; // xyz: 1 / atlas a's texels per axis
 };
-// Per brick: xyz added to an index position in the brick gives its atlas texel; w: level.
+// Per brick: xyz added to an index position in the brick gives its atlas texel; w: the atlas
+// (a bricked volume's bricks may lie in several).
 layout(std430, binding = VF_SSBO_BRICKS) readonly buffer Bricks {
     vec4 brick_entry[];
 };
@@ -64,26 +65,45 @@ vec3 volume_dir(int i, vec3 world_dir) {
     return (u_volumes[i].coord_from_world * vec4(world_dir, 0.0)).xyz;
 }
 
+vec3 clamp_coord(int i, vec3 c) {
+    return clamp(c, u_volumes[i].coord_lo.xyz, u_volumes[i].coord_hi.xyz);
+}
+
 float atlas_fetch(int i, vec3 u) {
     return textureLod(u_atlas[kVolumeAtlas[i]], u, 0.0).r;
 }
 
-// The page-table offset of the brick holding clamped index position q of bricked volume i.
-vec3 brick_offset(int i, vec3 q) {
+// The page-table entry of the brick holding clamped index position q of bricked volume i.
+vec4 brick_entry_of(int i, vec3 q) {
     const ivec3 grid = u_volumes[i].bricks.xyz;
     const ivec3 b = min(ivec3(q * u_volumes[i].brick_scale.xyz), grid - 1);
-    return brick_entry[u_volumes[i].bricks.w + b.x + grid.x * (b.y + grid.y * b.z)].xyz;
+    return brick_entry[u_volumes[i].bricks.w + b.x + grid.x * (b.y + grid.y * b.z)];
 }
 
-vec3 clamp_coord(int i, vec3 c) {
-    return clamp(c, u_volumes[i].coord_lo.xyz, u_volumes[i].coord_hi.xyz);
+// A fetch from atlas `a` (a page-table entry's w) of the value or the gradient atlases: one
+// branch per atlas, each with a constant sampler index (GLSL 4.50 indexes sampler arrays
+// only with dynamically uniform values, and a brick's atlas varies from pixel to pixel).
+#if ATLAS_COUNT == 1
+#define VF_FETCH_IN(atlases, a, u, result) result = textureLod(atlases[0], u, 0.0)
+#else
+#define VF_FETCH_IN(atlases, a, u, result)                                                      \
+    for (int k = 0; k < ATLAS_COUNT; ++k)                                                      \
+        if (float(k) == (a))                                                                   \
+            result = textureLod(atlases[k], u, 0.0);
+#endif
+
+float bricked_texel(int i, vec3 q, vec4 entry, vec3 d) {
+    vec4 texel = vec4(0.0);
+    VF_FETCH_IN(u_atlas, entry.w, (clamp_coord(i, q + d) + entry.xyz) *
+                                      u_atlas_scale[int(entry.w)].xyz, texel);
+    return texel.r;
 }
 
 // The texel value of volume i at volume coordinates c, clamped to the edge voxel.
 float volume_texel(int i, vec3 c) {
     const vec3 q = clamp_coord(i, c);
     if (kVolumeBricked[i])
-        return atlas_fetch(i, (q + brick_offset(i, q)) * u_volumes[i].atlas_scale.xyz);
+        return bricked_texel(i, q, brick_entry_of(i, q), vec3(0.0));
     return atlas_fetch(i, q);
 }
 
@@ -109,22 +129,32 @@ float volume_s(int i, vec3 c) {
 // from the brick of c, whose apron holds them.
 vec3 volume_gradient(int i, vec3 c) {
     const vec3 q = clamp_coord(i, c);
-    vec3 offset = vec3(0.0), scale = vec3(1.0);
+    vec4 g = vec4(0.0);
     if (kVolumeBricked[i]) {
-        offset = brick_offset(i, q);
-        scale = u_volumes[i].atlas_scale.xyz;
+        const vec4 entry = brick_entry_of(i, q);
+        if (kVolumeGradients[i]) {
+            VF_FETCH_IN(u_gradients, entry.w, (q + entry.xyz) * u_atlas_scale[int(entry.w)].xyz,
+                        g);
+        } else {
+#define VF_S_AT(d) volume_s_of(i, bricked_texel(i, q, entry, d))
+            g.xyz = vec3(VF_S_AT(vec3(1, 0, 0)) - VF_S_AT(vec3(-1, 0, 0)),
+                         VF_S_AT(vec3(0, 1, 0)) - VF_S_AT(vec3(0, -1, 0)),
+                         VF_S_AT(vec3(0, 0, 1)) - VF_S_AT(vec3(0, 0, -1)));
+#undef VF_S_AT
+        }
+        return u_volumes[i].normal_from_index * (0.5 * g.xyz);
     }
     if (kVolumeGradients[i]) {
-        const vec3 g = textureLod(u_gradients[kVolumeAtlas[i]], (q + offset) * scale, 0.0).xyz;
-        return u_volumes[i].normal_from_index * (0.5 * g);
+        g = textureLod(u_gradients[kVolumeAtlas[i]], q, 0.0);
+        return u_volumes[i].normal_from_index * (0.5 * g.xyz);
     }
     const vec3 e = u_volumes[i].texel.xyz;
-#define VF_S_AT(d) volume_s_of(i, atlas_fetch(i, (clamp_coord(i, q + (d)) + offset) * scale))
-    const vec3 g = vec3(VF_S_AT(vec3(e.x, 0, 0)) - VF_S_AT(vec3(-e.x, 0, 0)),
-                        VF_S_AT(vec3(0, e.y, 0)) - VF_S_AT(vec3(0, -e.y, 0)),
-                        VF_S_AT(vec3(0, 0, e.z)) - VF_S_AT(vec3(0, 0, -e.z)));
+#define VF_S_AT(d) volume_s_of(i, atlas_fetch(i, clamp_coord(i, q + (d))))
+    g.xyz = vec3(VF_S_AT(vec3(e.x, 0, 0)) - VF_S_AT(vec3(-e.x, 0, 0)),
+                 VF_S_AT(vec3(0, e.y, 0)) - VF_S_AT(vec3(0, -e.y, 0)),
+                 VF_S_AT(vec3(0, 0, e.z)) - VF_S_AT(vec3(0, 0, -e.z)));
 #undef VF_S_AT
-    return u_volumes[i].normal_from_index * (0.5 * g);
+    return u_volumes[i].normal_from_index * (0.5 * g.xyz);
 }
 
 // (rgb, sigma) of TF layer `layer` at s.

@@ -186,6 +186,34 @@ TEST_P(BrickSeams, PrecomputedGradientsMatchCentralDifferences) {
     EXPECT_TRUE(images_match(label, precomputed.image, differences.image, kSeams));
 }
 
+TEST_P(BrickSeams, BricksSpreadOverSeveralAtlases) {
+    // Atlases hold at most 1920 MiB each; VOLFUSE_MAX_ATLAS_BYTES lowers that so that the
+    // 5x4x6 shaded bricks of 11^3 texels (their gradient bricks 8 bytes a texel) fill several
+    // atlases, and the shaders pick each brick's atlas from its page-table entry; a second,
+    // whole volume goes where it fits. Against the same scene in one atlas: identical texels,
+    // so the seam bound holds.
+    const std::string& renderer = GetParam();
+    const std::string label = "atlases-" + renderer;
+    auto v = blob_volume(kDims, {1.0, 1.0, 1.0}, 26);
+    SceneVolume sv = centred_volume(v, {0, 1, 0}, 15.0, {0.8, 0.6, 1.0}, 0.5);
+    sv.shading.enabled = true;
+    SceneVolume other = centred_volume(blob_volume({20, 20, 20}, {1.0, 1.0, 1.0}, 27), {1, 0, 0},
+                                       30.0, {1.0, 0.8, 0.2}, 0.4);
+    Scene scene = near_scene(sv);
+    scene.volumes.push_back(other);
+    scene.width = scene.height = 96;
+    scene.render.brick_size = kSmallBricks;
+    const Frame one = render(renderer, scene);
+    setenv("VOLFUSE_MAX_ATLAS_BYTES", "400000", 1); // 8-byte gradient texels: ~37 bricks each
+    const Frame split = render(renderer, scene);
+    unsetenv("VOLFUSE_MAX_ATLAS_BYTES");
+    EXPECT_EQ(one.stats.atlases, 1u); // both volumes are float: one R32F atlas
+    EXPECT_GT(split.stats.atlases, 3u);
+    EXPECT_EQ(split.stats.bricks, one.stats.bricks);
+    expect_lit(label, one.image, scene);
+    EXPECT_TRUE(images_match(label, split.image, one.image, kSeams));
+}
+
 INSTANTIATE_TEST_SUITE_P(, BrickSeams, ::testing::ValuesIn(kGlRenderers), test_name);
 
 // ---------------------------------------------------------------------------------------

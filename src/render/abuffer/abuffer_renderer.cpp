@@ -405,6 +405,7 @@ Frame ABufferRenderer::render(const Camera& camera) {
     frame.stats.samples = counters[0];
     frame.stats.dropped = counters[1];
     frame.stats.fragments = produced.total;
+    add_volume_stats(frame, volumes_);
     frame.stats.stages = stage_timer_.read();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     double gpu_ms = 0.0;

@@ -30,6 +30,7 @@ public:
 
     const Scene& scene() const { return *scene_; }
     const fusion::SceneCells& cells() const { return cells_; }
+    const VolumeAtlas& volumes() const { return volumes_; }
 
     // The defines of the variant for `cell` under the scene's shader scheme (the per-count
     // scheme gives every cell of n volumes the same ones), followed by

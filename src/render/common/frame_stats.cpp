@@ -19,4 +19,10 @@ void finish_frame(Frame& frame, double gpu_ms, const gl::ProgramCache& programs,
                       " during the frame");
 }
 
+void add_volume_stats(Frame& frame, const VolumeAtlas& volumes) {
+    frame.stats.bricks = std::uint64_t(volumes.bricks());
+    frame.stats.atlases = volumes.atlases();
+    frame.stats.volume_bytes = std::uint64_t(volumes.bytes());
+}
+
 } // namespace volfuse::render

@@ -7,6 +7,7 @@
 #include <volfuse/renderer.hpp>
 
 #include "gl/program.hpp"
+#include "render/common/volume_atlas.hpp"
 
 namespace volfuse::render {
 
@@ -15,5 +16,8 @@ namespace volfuse::render {
 // reports an error.
 void finish_frame(Frame& frame, double gpu_ms, const gl::ProgramCache& programs,
                   std::chrono::steady_clock::time_point start, const char* renderer);
+
+// Fills frame.stats' bricks, atlases and volume_bytes from the renderer's volumes.
+void add_volume_stats(Frame& frame, const VolumeAtlas& volumes);
 
 } // namespace volfuse::render

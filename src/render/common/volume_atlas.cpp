@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <volfuse/error.hpp>
+#include <volfuse/progress.hpp>
 
 #include "gl/context.hpp"
 #include "render/common/bindings.hpp"
@@ -30,9 +33,8 @@ struct VolumeParams {
     float shading[4];       // ambient, diffuse, specular, shininess
     std::int32_t bricks[4]; // xyz: the brick grid; w: the first page-table entry
     float brick_scale[4];   // xyz: 1 / core voxels per brick
-    float atlas_scale[4];   // xyz: 1 / the atlas' texels per axis
 };
-static_assert(sizeof(VolumeParams) == 240, "VolumeParams must match common/volumes.glsl");
+static_assert(sizeof(VolumeParams) == 224, "VolumeParams must match common/volumes.glsl");
 
 bool all_integers(const Volume& v) {
     for (float x : v.values)
@@ -129,36 +131,54 @@ constexpr std::int64_t kGradientBytes = 8;
 
 // The most bytes one atlas texture takes. GL has no query for it: llvmpipe (Mesa 22.3)
 // refused a 3D texture of 2.12e9 bytes with GL_OUT_OF_MEMORY and took one of 2.04e9; GPUs
-// take more, and this keeps one rule everywhere.
-constexpr std::int64_t kMaxAtlasBytes = (std::int64_t(1) << 31) - (std::int64_t(1) << 27);
+// take more, and this keeps one rule everywhere. VOLFUSE_MAX_ATLAS_BYTES (a developer
+// switch, as VOLFUSE_SHADER_DIR) lowers it so that tests split small scenes into atlases.
+constexpr std::int64_t kDefaultMaxAtlasBytes = (std::int64_t(1) << 31) - (std::int64_t(1) << 27);
+
+std::int64_t max_atlas_bytes() { // read at each use: tests set it between renders
+    const char* text = std::getenv("VOLFUSE_MAX_ATLAS_BYTES");
+    const long long asked = text ? std::atoll(text) : 0;
+    return asked > 0 ? std::min<std::int64_t>(asked, kDefaultMaxAtlasBytes) : kDefaultMaxAtlasBytes;
+}
 
 // An atlas being planned: its texel format, whether a gradient atlas goes beside it, the
-// volumes it holds, and where their bricks go (in the order of `volumes`, then bricks).
+// bricks it holds (volume, brick) and where they go.
 struct AtlasPlan {
     TexelFormat format;
-    std::vector<std::size_t> volumes;
     bool gradients = false;
+    std::vector<std::pair<std::size_t, std::int64_t>> bricks;
     sampling::AtlasPlacement placement;
 };
 
+// Bytes per texel of the plan's largest texture.
+std::int64_t plan_texel_bytes(const AtlasPlan& plan) {
+    return std::max<std::int64_t>(texel_bytes(plan.format), plan.gradients ? kGradientBytes : 0);
+}
+
 // Packs the plan's bricks; false when they do not fit one texture of `max_size` texels per
-// axis and kMaxAtlasBytes per texture.
+// axis and max_atlas_bytes() per texture.
 bool place(AtlasPlan& plan, const std::vector<VolumeBricks>& volumes, int max_size) {
     std::vector<glm::ivec3> boxes;
-    for (const std::size_t i : plan.volumes)
-        boxes.insert(boxes.end(), std::size_t(volumes[i].layout.brick_count()),
-                     volumes[i].layout.stored());
+    boxes.reserve(plan.bricks.size());
+    for (const auto& [i, b] : plan.bricks)
+        boxes.push_back(volumes[i].layout.stored());
     auto placed = sampling::pack_boxes(boxes, max_size);
     if (!placed)
         return false;
     const glm::ivec3 e = placed->extent;
-    const std::int64_t bytes =
-        std::int64_t(e.x) * e.y * e.z *
-        std::max<std::int64_t>(texel_bytes(plan.format), plan.gradients ? kGradientBytes : 0);
-    if (bytes > kMaxAtlasBytes)
+    if (std::int64_t(e.x) * e.y * e.z * plan_texel_bytes(plan) > max_atlas_bytes())
         return false;
     plan.placement = std::move(*placed);
     return true;
+}
+
+// The plan with bricks [first, first + count) of volume i added.
+AtlasPlan with_bricks(AtlasPlan plan, std::size_t i, std::int64_t first, std::int64_t count,
+                      bool gradient) {
+    for (std::int64_t b = first; b < first + count; ++b)
+        plan.bricks.emplace_back(i, b);
+    plan.gradients = plan.gradients || gradient;
+    return plan;
 }
 
 void copy_matrix(const glm::mat4& m, float* out) {
@@ -194,8 +214,15 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
     for (std::size_t i = 0; i < n; ++i) {
         const Volume& v = *scene.volumes[i].volume;
         VolumeBricks& vb = volumes_[i];
-        vb.layout = sampling::make_brick_layout(v.dims, scene.render.brick_size, max_size);
         formats[i] = texel_format(v);
+        gradient[i] =
+            scene.volumes[i].shading.enabled && scene.render.gradients == GradientMode::Precomputed;
+        vb.layout = sampling::make_brick_layout(v.dims, scene.render.brick_size, max_size);
+        const std::int64_t whole_bytes =
+            std::int64_t(vb.layout.stored().x) * vb.layout.stored().y * vb.layout.stored().z *
+            std::max<std::int64_t>(texel_bytes(formats[i]), gradient[i] ? kGradientBytes : 0);
+        if (scene.render.brick_size == 0 && vb.layout.whole() && whole_bytes > max_atlas_bytes())
+            vb.layout = sampling::make_brick_layout(v.dims, sampling::kDefaultBrickSize, max_size);
         if (formats[i] == TexelFormat::R8) {
             vb.value_scale = 255.0;
         } else if (formats[i] == TexelFormat::R16) {
@@ -204,61 +231,83 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
         }
         vb.first_entry = bricks_;
         bricks_ += vb.layout.brick_count();
-        gradient[i] =
-            scene.volumes[i].shading.enabled && scene.render.gradients == GradientMode::Precomputed;
     }
 
-    // Volumes of one format share an atlas while its texture stays within kMaxAtlasBytes (a
-    // shaded volume's gradient bricks with it, 8 bytes a texel); a volume whose gradient
-    // bricks alone would pass it samples central differences instead.
+    // Bricks of one format share an atlas while its texture stays within max_atlas_bytes() (a
+    // shaded volume's gradient bricks with them, 8 bytes a texel), in scene order; a bricked
+    // volume's bricks may go on in the next atlas. A whole volume that alone would pass the
+    // limit with its gradients samples central differences instead.
     std::vector<AtlasPlan> plans;
     for (int f = 0; f < kFormats; ++f) {
-        AtlasPlan open{TexelFormat(f), {}, false, {}};
+        AtlasPlan open{TexelFormat(f), false, {}, {}};
         for (std::size_t i = 0; i < n; ++i) {
             if (int(formats[i]) != f)
                 continue;
-            AtlasPlan grown = open; // in the open atlas, else alone in a new one
-            grown.volumes.push_back(i);
-            grown.gradients = grown.gradients || gradient[i];
-            if (place(grown, volumes_, max_size)) {
-                open = std::move(grown);
-                continue;
-            }
-            AtlasPlan alone{TexelFormat(f), {i}, gradient[i], {}};
-            if (!place(alone, volumes_, max_size)) {
-                alone.gradients = gradient[i] = false;
-                if (!place(alone, volumes_, max_size)) {
-                    const SceneVolume& sv = scene.volumes[i];
-                    const glm::ivec3 d = sv.volume->dims;
-                    throw InputError(
-                        scene.source,
-                        "volumes: \"" + sv.name + "\" (" + std::to_string(d.x) + "x" +
-                            std::to_string(d.y) + "x" + std::to_string(d.z) + ") needs more than " +
-                            std::to_string(kMaxAtlasBytes >> 20) + " MiB in one 3D texture for " +
-                            renderer + "; downsample it (\"downsample\": 2)");
+            const std::int64_t count = volumes_[i].layout.brick_count();
+            for (std::int64_t next = 0; next < count;) {
+                // The most of the volume's remaining bricks the open atlas takes.
+                auto fits = [&](std::int64_t m) {
+                    AtlasPlan grown = with_bricks(open, i, next, m, gradient[i]);
+                    return place(grown, volumes_, max_size);
+                };
+                std::int64_t lo = 0, hi = count - next; // fits(lo); the answer is in [lo, hi]
+                if (!fits(hi))
+                    while (hi - lo > 1) {
+                        const std::int64_t mid = (lo + hi) / 2;
+                        (fits(mid) ? lo : hi) = mid;
+                    }
+                else
+                    lo = hi;
+                if (lo > 0) {
+                    open = with_bricks(std::move(open), i, next, lo, gradient[i]);
+                    place(open, volumes_, max_size);
+                    next += lo;
+                    continue;
                 }
-            }
-            if (!open.volumes.empty())
+                if (open.bricks.empty()) { // one brick alone does not fit
+                    gradient[i] = false;
+                    AtlasPlan alone = with_bricks(open, i, next, 1, false);
+                    if (!place(alone, volumes_, max_size)) {
+                        const SceneVolume& sv = scene.volumes[i];
+                        const glm::ivec3 d = sv.volume->dims;
+                        throw InputError(scene.source,
+                                         "volumes: \"" + sv.name + "\" (" + std::to_string(d.x) +
+                                             "x" + std::to_string(d.y) + "x" + std::to_string(d.z) +
+                                             ") needs more than " +
+                                             std::to_string(max_atlas_bytes() >> 20) +
+                                             " MiB in one brick for " + renderer +
+                                             "; set render.brick_size, or 0 (auto)");
+                    }
+                    continue;
+                }
                 plans.push_back(std::move(open));
-            open = std::move(alone);
+                open = AtlasPlan{TexelFormat(f), false, {}, {}};
+            }
         }
-        if (!open.volumes.empty())
+        if (!open.bricks.empty())
             plans.push_back(std::move(open));
     }
     if (plans.size() > std::size_t(VF_MAX_ATLASES))
         throw InputError(scene.source,
                          "volumes: " + renderer + " needs " + std::to_string(plans.size()) +
-                             " atlases of up to " + std::to_string(kMaxAtlasBytes >> 20) +
+                             " atlases of up to " + std::to_string(max_atlas_bytes() >> 20) +
                              " MiB for the scene's volumes, at most " +
                              std::to_string(VF_MAX_ATLASES) + " are bound; downsample the volumes");
 
-    // The atlases, their bricks, and the page table in scene order.
+    // The atlases, their bricks, and the page table in scene order; a bar on stderr (a
+    // terminal) for more than 2^26 voxels, about a second of work.
     std::vector<glm::vec4> entries(static_cast<std::size_t>(bricks_));
-    std::vector<glm::vec3> atlas_scale(n);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    std::int64_t voxels = 0, uploaded = 0;
+    for (const SceneVolume& sv : scene.volumes)
+        voxels += std::int64_t(sv.volume->voxel_count());
+    const Progress progress = voxels > (std::int64_t(1) << 26)
+                                  ? terminal_progress(std::string(who) + ": bricks")
+                                  : Progress();
     for (const AtlasPlan& plan : plans) {
         const glm::ivec3 e = plan.placement.extent;
         const std::int64_t texels = std::int64_t(e.x) * e.y * e.z;
+        const float atlas = float(atlases_.size());
         gl::Texture tex = create_atlas(internal_format(plan.format), e);
         bytes_ += texels * texel_bytes(plan.format);
         gl::Texture gradients;
@@ -266,22 +315,27 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
             gradients = create_atlas(GL_RGBA16_SNORM, e);
             bytes_ += texels * kGradientBytes;
         }
-        std::size_t k = 0; // the box of the plan's next brick
-        for (const std::size_t i : plan.volumes) {
+        for (std::size_t k = 0; k < plan.bricks.size(); ++k) {
+            const auto [i, b] = plan.bricks[k];
             VolumeBricks& vb = volumes_[i];
-            vb.atlas = int(atlases_.size());
-            atlas_scale[i] = glm::vec3(1.0f) / glm::vec3(e);
-            for (std::int64_t b = 0; b < vb.layout.brick_count(); ++b, ++k) {
-                const glm::ivec3 pos = vb.layout.position(b);
-                const glm::ivec3 origin = plan.placement.origins[k];
-                upload_brick(*scene.volumes[i].volume, vb, plan.format, pos, origin, tex.id());
-                if (gradient[i])
-                    upload_gradient_brick(scene.volumes[i], vb, pos, origin, gradients.id());
-                // Index position q of a voxel in this brick lies at texel q + entry.xyz.
-                entries[std::size_t(vb.first_entry + b)] =
-                    glm::vec4(glm::vec3(origin - vb.layout.first_voxel(pos)) + 0.5f, 0.0f);
+            if (b == 0)
+                vb.atlas = int(atlases_.size());
+            const glm::ivec3 pos = vb.layout.position(b);
+            const glm::ivec3 origin = plan.placement.origins[k];
+            upload_brick(*scene.volumes[i].volume, vb, plan.format, pos, origin, tex.id());
+            if (gradient[i])
+                upload_gradient_brick(scene.volumes[i], vb, pos, origin, gradients.id());
+            if (progress) {
+                const glm::ivec3 core =
+                    glm::min(vb.layout.core, vb.layout.dims - pos * vb.layout.core);
+                uploaded += std::int64_t(core.x) * core.y * core.z;
+                progress(double(uploaded) / double(voxels));
             }
+            // Index position q of a voxel in this brick lies at texel q + entry.xyz of atlas w.
+            entries[std::size_t(vb.first_entry + b)] =
+                glm::vec4(glm::vec3(origin - vb.layout.first_voxel(pos)) + 0.5f, atlas);
         }
+        atlas_scale_.push_back(glm::vec4(glm::vec3(1.0f) / glm::vec3(e), 0.0f));
         atlases_.push_back(std::move(tex));
         gradient_atlases_.push_back(std::move(gradients));
     }
@@ -294,7 +348,7 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
         VolumeBricks& vb = volumes_[i];
         VolumeParams& p = params[i];
         const glm::dmat4 index_from_world = glm::inverse(sv.world_from_index());
-        const glm::vec3 scale = atlas_scale[i];
+        const glm::vec3 scale(atlas_scale_[std::size_t(vb.atlas)]);
         if (vb.layout.whole()) {
             // Voxel q of the one brick at texel q + entry.xyz, in texture coordinates.
             const glm::dvec3 entry(entries[std::size_t(vb.first_entry)]);
@@ -329,19 +383,22 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
         p.bricks[1] = vb.layout.grid.y;
         p.bricks[2] = vb.layout.grid.z;
         p.bricks[3] = int(vb.first_entry);
-        for (int a = 0; a < 3; ++a) {
+        for (int a = 0; a < 3; ++a)
             p.brick_scale[a] = 1.0f / float(vb.layout.core[a]);
-            p.atlas_scale[a] = scale[a];
-        }
         atlas_of.push_back(std::to_string(vb.atlas));
         bricked.push_back(vb.layout.whole() ? "false" : "true");
         shaded.push_back(sv.shading.enabled ? "true" : "false");
         gradients.push_back(gradient[i] ? "true" : "false");
     }
     if (n > 0) {
+        // The Volumes block: the volumes' parameters, then every atlas' 1 / extent.
+        std::vector<std::uint8_t> block(n * sizeof(VolumeParams) +
+                                        VF_MAX_ATLASES * sizeof(glm::vec4));
+        std::memcpy(block.data(), params.data(), n * sizeof(VolumeParams));
+        std::memcpy(block.data() + n * sizeof(VolumeParams), atlas_scale_.data(),
+                    atlas_scale_.size() * sizeof(glm::vec4));
         params_ = gl::create_buffer();
-        glNamedBufferStorage(params_.id(), GLsizeiptr(params.size() * sizeof(VolumeParams)),
-                             params.data(), 0);
+        glNamedBufferStorage(params_.id(), GLsizeiptr(block.size()), block.data(), 0);
         page_table_ = gl::create_buffer();
         glNamedBufferStorage(page_table_.id(), GLsizeiptr(entries.size() * sizeof(glm::vec4)),
                              entries.data(), 0);

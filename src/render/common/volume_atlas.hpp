@@ -2,14 +2,14 @@
 //
 // Each volume is cut into bricks (sampling/brick_layout.hpp, Scene::render.brick_size);
 // the bricks of volumes that share a texel format are packed into one 3D texture of that
-// format (sampling/atlas_packing.hpp) while it stays under 2 GiB (kMaxAtlasBytes), else into
+// format (sampling/atlas_packing.hpp) while it stays under 1920 MiB, else into
 // the next: R8 for uint8 data, R16 for integer data spanning at most 65535 steps, R32F
 // otherwise, so the atlas is exact for integer data (on llvmpipe uint8 data goes to R16:
 // its R8 trilinear path filters with 8-bit weights and is slower, docs/llvmpipe.md). A
 // scene binds at most VF_MAX_ATLASES (8) volume samplers however many volumes it has; each
-// volume lives in one atlas, whose index is a constant of the shader variant. With Scene::render.gradients Precomputed, a shaded volume's
-// bricks get gradient bricks at the same place in an RGBA16 snorm atlas of the same extent
-// (render.gradients in docs/scene-format.md).
+// volume lives in one atlas, whose index is a constant of the shader variant. With
+// Scene::render.gradients Precomputed, a shaded volume's bricks get gradient bricks at the same
+// place in an RGBA16 snorm atlas of the same extent (render.gradients in docs/scene-format.md).
 //
 // Per volume, a uniform block entry (VolumeParams, std140) holds how to reach its texels:
 //   whole volume (one brick): coord_from_world maps world points straight to atlas texture
@@ -17,7 +17,8 @@
 //     voxels, which is the clamp-to-edge reconstruction of DESIGN.md §1;
 //   bricked volume: coord_from_world maps to index space; the shader finds the brick of
 //     the clamped index position and reads its page-table entry (a storage buffer of vec4
-//     per brick: xyz added to the index position gives atlas texels, w the level, 0).
+//     per brick: xyz added to the index position gives atlas texels, w the atlas, since a
+//     bricked volume's bricks may fill several). A whole volume is never split.
 // The raw voxel value is value_offset + texel * value_scale.
 #pragma once
 
@@ -32,13 +33,13 @@
 
 namespace volfuse::render {
 
-// Scene volumes a renderer takes: the VolumeParams block is 240 bytes a volume and
-// GL 4.5 guarantees 16 KiB per uniform block (llvmpipe and NVIDIA give 64 KiB).
+// Scene volumes a renderer takes: the Volumes block is 224 bytes a volume (and 128 for the
+// atlases) and GL 4.5 guarantees 16 KiB per uniform block (llvmpipe and NVIDIA give 64 KiB).
 inline constexpr int kMaxVolumes = 64;
 
 struct VolumeBricks {
     sampling::BrickLayout layout;
-    int atlas = 0;             // index of the atlas (among the scene's) holding its bricks
+    int atlas = 0; // the atlas (among the scene's) of its first brick: all of a whole volume
     double value_offset = 0.0; // raw value = offset + texel * scale
     double value_scale = 1.0;
     std::int64_t first_entry = 0; // its first brick in the page table
@@ -61,11 +62,13 @@ public:
 
     const std::vector<VolumeBricks>& volumes() const { return volumes_; }
     std::int64_t bricks() const { return bricks_; }
+    std::size_t atlases() const { return atlases_.size(); }
     std::int64_t bytes() const { return bytes_; } // texels of all atlases, in bytes
 
 private:
     std::vector<VolumeBricks> volumes_;
     std::vector<gl::Texture> atlases_;
+    std::vector<glm::vec4> atlas_scale_;        // per atlas: 1 / its texels per axis
     std::vector<gl::Texture> gradient_atlases_; // per atlas; empty when none of its volumes has one
     gl::Buffer params_, page_table_;
     std::vector<std::string> defines_;

@@ -229,6 +229,7 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     frame.stats.samples = counters[0];
     frame.stats.rays = counters[1];
     frame.stats.cells = queue.size();
+    add_volume_stats(frame, cs.volumes());
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "cell-raycast");
     return frame;
 }

@@ -110,6 +110,7 @@ Frame RaycastRenderer::render(const Camera& camera) {
     const std::vector<std::uint64_t> counters = stats_.read();
     frame.stats.samples = counters[0];
     frame.stats.rays = counters[1];
+    add_volume_stats(frame, volumes_);
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "raycast");
     return frame;
 }

@@ -360,6 +360,7 @@ Frame CellSliceRenderer::render(const Camera& camera) {
     frame.image = color_.read_image(scene.background);
     frame.stats.samples = stats_.read()[0];
     frame.stats.cells = draws.size();
+    add_volume_stats(frame, cs.volumes());
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "cell-slice");
     return frame;
 }
