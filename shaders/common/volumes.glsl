@@ -69,8 +69,16 @@ vec3 clamp_coord(int i, vec3 c) {
     return clamp(c, u_volumes[i].coord_lo.xyz, u_volumes[i].coord_hi.xyz);
 }
 
+// The atlas of whole volume i. With one atlas, index 0 whatever i is: an index the compiler
+// cannot resolve (the per-count cells' uniform slots) made llvmpipe's march 3x slower.
+#if ATLAS_COUNT == 1
+#define VF_ATLAS_OF(i) 0
+#else
+#define VF_ATLAS_OF(i) kVolumeAtlas[i]
+#endif
+
 float atlas_fetch(int i, vec3 u) {
-    return textureLod(u_atlas[kVolumeAtlas[i]], u, 0.0).r;
+    return textureLod(u_atlas[VF_ATLAS_OF(i)], u, 0.0).r;
 }
 
 // The page-table entry of the brick holding clamped index position q of bricked volume i.
@@ -145,7 +153,7 @@ vec3 volume_gradient(int i, vec3 c) {
         return u_volumes[i].normal_from_index * (0.5 * g.xyz);
     }
     if (kVolumeGradients[i]) {
-        g = textureLod(u_gradients[kVolumeAtlas[i]], q, 0.0);
+        g = textureLod(u_gradients[VF_ATLAS_OF(i)], q, 0.0);
         return u_volumes[i].normal_from_index * (0.5 * g.xyz);
     }
     const vec3 e = u_volumes[i].texel.xyz;
@@ -183,6 +191,46 @@ vec4 volume_step_sample(int i, vec3 c, vec2 tf_map, vec3 view_dir) {
     vec4 s = textureLod(u_tf_step, vec2(u, float(i)), 0.0);
     if (kVolumeShaded[i])
         s = shade_premultiplied(u_volumes[i].shading, s, volume_gradient(i, c), view_dir);
+    return s;
+}
+
+// Per-brick segments of a bricked volume: within one brick, volume (index) coordinates map
+// to its atlas affinely, so a ray's steps through the brick need no page-table lookup.
+// brick_segment gives, for index position q (inside the volume's box) and the step dq, the
+// brick's entry and how many steps from q on stay in the brick's core (the first and last
+// bricks of an axis reach to the box's faces): at least 1, since q itself lies in it up to
+// rounding, which the apron covers.
+int brick_segment(int i, vec3 q, vec3 dq, out vec4 entry) {
+    const vec3 qc = clamp_coord(i, q);
+    const ivec3 grid = u_volumes[i].bricks.xyz;
+    const ivec3 b = min(ivec3(qc * u_volumes[i].brick_scale.xyz), grid - 1);
+    entry = brick_entry[u_volumes[i].bricks.w + b.x + grid.x * (b.y + grid.y * b.z)];
+    const vec3 core = 1.0 / u_volumes[i].brick_scale.xyz;
+    const vec3 lo = mix(vec3(b) * core, vec3(-1e30), equal(b, ivec3(0)));
+    const vec3 hi = mix(vec3(b + 1) * core, vec3(1e30), equal(b, grid - 1));
+    const vec3 bound = mix(lo, hi, greaterThan(dq, vec3(0.0)));
+    const vec3 steps = mix((bound - q) / dq, vec3(1e30), equal(dq, vec3(0.0)));
+    return max(int(floor(min(min(steps.x, steps.y), steps.z))) + 1, 1);
+}
+
+// The sample for one whole step at index position q of bricked volume i, at atlas
+// coordinates u in atlas entry.w (brick_segment's entry): as volume_step_sample.
+vec4 brick_step_sample(int i, vec3 q, vec3 u, float atlas, vec2 tf_map, vec3 view_dir) {
+    vec4 texel = vec4(0.0);
+    VF_FETCH_IN(u_atlas, atlas, u, texel);
+    const float coord = clamp(texel.r * tf_map.x + tf_map.y, kTfOffset, 1.0 - kTfOffset);
+    vec4 s = textureLod(u_tf_step, vec2(coord, float(i)), 0.0);
+    if (kVolumeShaded[i]) {
+        vec3 g;
+        if (kVolumeGradients[i]) {
+            vec4 stored = vec4(0.0);
+            VF_FETCH_IN(u_gradients, atlas, u, stored);
+            g = u_volumes[i].normal_from_index * (0.5 * stored.xyz);
+        } else {
+            g = volume_gradient(i, q); // its neighbours need clamping at the volume's faces
+        }
+        s = shade_premultiplied(u_volumes[i].shading, s, g, view_dir);
+    }
     return s;
 }
 

@@ -121,6 +121,22 @@ void main() {
         const vec2 tf_map = volume_step_map(0);
         vec3 p = g_o[0] + ((float(k) + 0.5) * u_step) * g_d[0];
         const vec3 dp = u_step * g_d[0];
+        if (kVolumeBricked[0]) {
+            // Per-brick segments: one page-table lookup per brick the ray crosses.
+            while (k < inner1 && !terminated_at(acc.a)) {
+                vec4 entry;
+                const int steps = min(brick_segment(0, p, dp, entry), inner1 - k);
+                const vec3 atlas_scale = u_atlas_scale[int(entry.w)].xyz;
+                vec3 u = (p + entry.xyz) * atlas_scale;
+                const vec3 du = dp * atlas_scale;
+                int s = 0;
+                for (; s < steps && !terminated_at(acc.a); ++s, u += du)
+                    acc += (1.0 - acc.a) * brick_step_sample(0, p + float(s) * dp, u, entry.w,
+                                                             tf_map, g_view_dir);
+                k += s;
+                p += float(s) * dp;
+            }
+        }
         for (; k < inner1 && !terminated_at(acc.a); ++k, p += dp)
             acc += (1.0 - acc.a) * volume_step_sample(0, p, tf_map, g_view_dir);
         for (; k < k1 && !terminated_at(acc.a); ++k)

@@ -294,6 +294,27 @@ TEST_P(VolumeLimit, OnePastTheLimitIsAnInputError) {
     }
 }
 
+// The atlas limits, lowered by VOLFUSE_MAX_ATLAS_BYTES: a brick that alone passes an
+// atlas' bytes, and bricks that need more than the 8 atlases a scene binds.
+TEST_P(VolumeLimit, AtlasLimitsAreInputErrors) {
+    Scene scene = test_scene({centred_volume(blob_volume({37, 29, 41}, {1.0, 1.0, 1.0}, 4),
+                                             {0, 0, 1}, 0.0, {1.0, 1.0, 1.0}, 0.5)});
+    scene.render.brick_size = 8; // 120 bricks of 11^3 float texels, 5324 bytes each
+    auto expect_error = [&](const char* bytes, const std::string& expected) {
+        setenv("VOLFUSE_MAX_ATLAS_BYTES", bytes, 1);
+        auto r = make_renderer(GetParam());
+        try {
+            r->set_scene(scene);
+            ADD_FAILURE() << GetParam() << " took the scene under " << bytes << " bytes";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+        }
+        unsetenv("VOLFUSE_MAX_ATLAS_BYTES");
+    };
+    expect_error("4000", "in one brick for the " + GetParam() + " renderer");
+    expect_error("40000", "atlases of up to 0 MiB for the scene's volumes, at most 8 are bound");
+}
+
 INSTANTIATE_TEST_SUITE_P(, VolumeLimit, ::testing::ValuesIn(kGlRenderers), test_name);
 
 // ---------------------------------------------------------------------------------------

@@ -34,9 +34,9 @@ const Scene& checked(const Scene& scene) {
 
 } // namespace
 
-CellScene::CellScene(const Scene& scene)
+CellScene::CellScene(const Scene& scene, const char* who)
     : scene_(&checked(scene)), cells_(fusion::build_scene_cells(scene, bsp_options(scene))),
-      volumes_(scene, "cell") {
+      volumes_(scene, who) {
     if (!scene.volumes.empty()) {
         tf_ = upload_transfer_functions(scene.volumes);
         tf_step_ = upload_step_transfer_functions(scene.volumes, scene.render.step);

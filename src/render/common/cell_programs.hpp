@@ -25,8 +25,9 @@ namespace volfuse::render {
 class CellScene {
 public:
     // Builds the BSP (scene.render.bsp) and uploads the volumes and TFs. Throws InputError
-    // naming the scene for too many volumes or a mesh that is not closed and convex.
-    explicit CellScene(const Scene& scene);
+    // naming the scene (and `who`, the renderer) for too many volumes or a mesh that is not
+    // closed and convex.
+    CellScene(const Scene& scene, const char* who);
 
     const Scene& scene() const { return *scene_; }
     const fusion::SceneCells& cells() const { return cells_; }

@@ -66,7 +66,7 @@ private:
 };
 
 void CellRaycastRenderer::set_scene(const Scene& scene) {
-    cells_.emplace(scene);
+    cells_.emplace(scene, "cell-raycast");
     const fusion::SceneCells& sc = cells_->cells();
     std::vector<FaceVertex> vertices;
     draws_.clear();

@@ -106,7 +106,7 @@ private:
 };
 
 void CellSliceRenderer::set_scene(const Scene& scene) {
-    cells_.emplace(scene);
+    cells_.emplace(scene, "cell-slice");
     const fusion::SceneCells& sc = cells_->cells();
     geometry_.clear();
     for (const fusion::Cell& cell : sc.cells) {
