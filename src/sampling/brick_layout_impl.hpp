@@ -9,26 +9,6 @@
 namespace volfuse::sampling {
 
 template <class Write>
-void for_each_brick_texel(const Volume& volume, const BrickLayout& layout, const glm::ivec3& b,
-                          Write&& write) {
-    const glm::ivec3 first = layout.first_voxel(b);
-    const glm::ivec3 size = layout.stored();
-    const glm::ivec3 last = volume.dims - 1;
-    std::size_t texel = 0;
-    for (int z = 0; z < size.z; ++z) {
-        const int k = std::clamp(first.z + z, 0, last.z);
-        for (int y = 0; y < size.y; ++y) {
-            const int j = std::clamp(first.y + y, 0, last.y);
-            const float* row = volume.values.data() +
-                               (std::size_t(k) * std::size_t(volume.dims.y) + std::size_t(j)) *
-                                   std::size_t(volume.dims.x);
-            for (int x = 0; x < size.x; ++x)
-                write(texel++, row[std::clamp(first.x + x, 0, last.x)]);
-        }
-    }
-}
-
-template <class Write>
 void for_each_brick_voxel(const BrickLayout& layout, const glm::ivec3& b, Write&& write) {
     const glm::ivec3 first = layout.first_voxel(b);
     const glm::ivec3 size = layout.stored();
@@ -42,6 +22,14 @@ void for_each_brick_voxel(const BrickLayout& layout, const glm::ivec3& b, Write&
                 write(texel++, std::clamp(first.x + x, 0, last.x), j, k);
         }
     }
+}
+
+template <class Write>
+void for_each_brick_texel(const Volume& volume, const BrickLayout& layout, const glm::ivec3& b,
+                          Write&& write) {
+    for_each_brick_voxel(layout, b, [&](std::size_t texel, int i, int j, int k) {
+        write(texel, volume.at(i, j, k));
+    });
 }
 
 } // namespace volfuse::sampling

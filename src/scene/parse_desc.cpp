@@ -405,6 +405,17 @@ IsosurfaceDesc parse_isosurface(const JsonValue& v) {
     return d;
 }
 
+// The value named by string `v`, one of two; anything else fails naming both.
+template <class T>
+T one_of(const JsonValue& v, const char* a, T value_a, const char* b, T value_b) {
+    const std::string s = v.string();
+    if (s == a)
+        return value_a;
+    if (s != b)
+        v.fail(std::string("expected \"") + a + "\" or \"" + b + "\", got \"" + s + "\"");
+    return value_b;
+}
+
 RenderSettings parse_render(const JsonValue& v) {
     const JsonObject o(v, {"renderer", "step", "early_termination", "bsp", "shaders", "abuffer",
                            "brick_size", "gradients"});
@@ -427,39 +438,21 @@ RenderSettings parse_render(const JsonValue& v) {
         if (auto q = a.get("initial_pool"))
             r.abuffer.initial_pool = std::size_t(q->integer_in(0, 1LL << 32));
     }
-    if (auto p = o.get("bsp")) {
-        const std::string s = p->string();
-        if (s == "fast")
-            r.bsp = BspScheme::Fast;
-        else if (s == "minimum-complexity")
-            r.bsp = BspScheme::MinimumComplexity;
-        else
-            p->fail("expected \"fast\" or \"minimum-complexity\", got \"" + s + "\"");
-    }
-    if (auto p = o.get("shaders")) {
-        const std::string s = p->string();
-        if (s == "per-count")
-            r.shaders = ShaderScheme::PerCount;
-        else if (s == "per-combination")
-            r.shaders = ShaderScheme::PerCombination;
-        else
-            p->fail("expected \"per-count\" or \"per-combination\", got \"" + s + "\"");
-    }
+    if (auto p = o.get("bsp"))
+        r.bsp =
+            one_of(*p, "fast", BspScheme::Fast, "minimum-complexity", BspScheme::MinimumComplexity);
+    if (auto p = o.get("shaders"))
+        r.shaders = one_of(*p, "per-count", ShaderScheme::PerCount, "per-combination",
+                           ShaderScheme::PerCombination);
     if (auto p = o.get("renderer"))
         r.renderer = p->non_empty_string(); // the renderer names live in volfuse_render
     if (auto p = o.get("step"))
         r.step = p->number_in(0.0, kInf, true);
     if (auto p = o.get("early_termination"))
         r.early_termination = p->boolean();
-    if (auto p = o.get("gradients")) {
-        const std::string s = p->string();
-        if (s == "precomputed")
-            r.gradients = GradientMode::Precomputed;
-        else if (s == "central-differences")
-            r.gradients = GradientMode::CentralDifferences;
-        else
-            p->fail("expected \"precomputed\" or \"central-differences\", got \"" + s + "\"");
-    }
+    if (auto p = o.get("gradients"))
+        r.gradients = one_of(*p, "precomputed", GradientMode::Precomputed, "central-differences",
+                             GradientMode::CentralDifferences);
     if (auto p = o.get("brick_size")) {
         r.brick_size = int(p->integer_in(0, 1 << 16));
         if (r.brick_size != 0 && r.brick_size < kMinBrickSize)

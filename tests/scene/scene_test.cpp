@@ -75,7 +75,8 @@ TEST(SceneLoader, FullSceneParsesToTheValuesItStates) {
          "transform": [1,0,0,0, 0,1,0,0, 0,0,1,0, 10,20,30,1],
          "transfer_function": {"preset": "viridis"}}
       ],
-      "render": {"renderer": "reference", "step": 0.25, "early_termination": false}
+      "render": {"renderer": "reference", "step": 0.25, "early_termination": false,
+                 "brick_size": 32, "gradients": "central-differences"}
     })");
     EXPECT_EQ(s.source, "t.json");
     EXPECT_EQ(s.camera.projection, volfuse::Projection::Orthographic);
@@ -123,6 +124,8 @@ TEST(SceneLoader, FullSceneParsesToTheValuesItStates) {
     EXPECT_EQ(s.render.renderer, "reference");
     EXPECT_EQ(s.render.step, 0.25);
     EXPECT_FALSE(s.render.early_termination);
+    EXPECT_EQ(s.render.brick_size, 32);
+    EXPECT_EQ(s.render.gradients, volfuse::GradientMode::CentralDifferences);
 }
 
 TEST(SceneLoader, DefaultsFrameTheUnionOfTheVolumes) {
@@ -188,6 +191,13 @@ TEST(SceneLoader, WrongTypesAndRangesNameTheirPath) {
          "t.json: render.step: expected a number > 0, got 0"},
         {one_volume("", R"(, "render": {"early_termination": 1})"),
          "t.json: render.early_termination: expected true or false, got number"},
+        {one_volume("", R"(, "render": {"brick_size": 4})"),
+         "t.json: render.brick_size: expected 0 (auto) or at least 8, got 4"},
+        {one_volume("", R"(, "render": {"gradients": "sobel"})"),
+         "t.json: render.gradients: expected \"precomputed\" or \"central-differences\", got "
+         "\"sobel\""},
+        {one_volume("", R"(, "render": {"bsp": "slow"})"),
+         "t.json: render.bsp: expected \"fast\" or \"minimum-complexity\", got \"slow\""},
         {one_volume(R"(, "shading": {"shininess": -1})"),
          "t.json: volumes[0].shading.shininess: expected a number > 0, got -1"},
         {one_volume(R"(, "transform": [1, 0, 0])"),
