@@ -113,11 +113,15 @@ int run_bench(const BenchOptions& o) {
     if (cells > 0)
         std::printf("cells per frame: %.1f, program switches per frame: %.1f\n",
                     double(cells) / o.frames, double(switches) / o.frames);
-    if (last.atlases > 0)
-        std::printf("volumes on the GPU: %llu bricks in %llu atlases, %.1f MiB\n",
+    if (last.atlases > 0) {
+        std::printf("volumes on the GPU: %llu bricks in %llu atlases, %.1f MiB, levels",
                     static_cast<unsigned long long>(last.bricks),
                     static_cast<unsigned long long>(last.atlases),
                     double(last.volume_bytes) / double(1 << 20));
+        for (int l : last.levels)
+            std::printf(" %d", l);
+        std::printf("\n");
+    }
     std::printf("load %.1f ms, set_scene %.1f ms\n", load_ms, setup_ms);
     std::fflush(stdout);
 
@@ -141,6 +145,9 @@ int run_bench(const BenchOptions& o) {
                                {"bricks", last.bricks},
                                {"atlases", last.atlases},
                                {"volume_bytes", last.volume_bytes},
+                               {"levels", last.levels},
+                               {"pyramid_ms", last.pyramid_ms},
+                               {"pyramid_bytes", last.pyramid_bytes},
                                {"program_switches_per_frame", double(switches) / double(o.frames)},
                                {"load_ms", load_ms},
                                {"setup_ms", setup_ms},

@@ -1,6 +1,7 @@
 // volfuse render: one frame of a scene (or the demo) to a PNG, with optional statistics JSON.
 // Nothing is written unless the whole frame succeeded: the statistics are prepared beside their
 // target first, the PNG is written atomically, then the statistics are renamed into place.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -50,6 +51,9 @@ int run_render(const RenderOptions& o) {
                                {"bricks", st.bricks},
                                {"atlases", st.atlases},
                                {"volume_bytes", st.volume_bytes},
+                               {"levels", st.levels},
+                               {"pyramid_ms", st.pyramid_ms},
+                               {"pyramid_bytes", st.pyramid_bytes},
                                {"load_ms", load_ms},
                                {"setup_ms", setup_ms},
                            });
@@ -66,6 +70,13 @@ int run_render(const RenderOptions& o) {
     if (st.cells > 0)
         std::cout << ", " << st.cells << " cells, " << st.programs_compiled
                   << " shader variants compiled, " << st.program_switches << " program switches";
+    if (std::any_of(st.levels.begin(), st.levels.end(), [](int l) { return l > 0; })) {
+        std::cout << ", volumes from pyramid levels";
+        for (int l : st.levels)
+            std::cout << " " << l;
+        std::cout << " (render.gpu_memory; levels built in " << st.pyramid_ms << " ms, "
+                  << (st.pyramid_bytes >> 20) << " MiB)";
+    }
     std::cout << "\n";
     if (st.dropped > 0) // the image is what the scene asked for, but not the whole scene
         std::cerr << "volfuse: warning: " << st.dropped << " of " << st.fragments

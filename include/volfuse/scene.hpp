@@ -4,6 +4,7 @@
 // never see the JSON.
 #pragma once
 
+#include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
 #include <string>
@@ -119,9 +120,14 @@ struct RenderSettings {
     // texture limit and bricks it at sampling::kDefaultBrickSize where it does not.
     int brick_size = 0;
     GradientMode gradients = GradientMode::Precomputed; // shaded volumes only
+    // Bytes the GL renderers' volumes may take on the GPU; 0: three quarters of the
+    // device's dedicated memory where the driver reports it, else kDefaultGpuMemory. Volumes
+    // that do not fit are drawn from coarser levels of their 2x2x2 box-average pyramids.
+    std::uint64_t gpu_memory = 0;
 };
 
 inline constexpr int kMinBrickSize = 8;
+inline constexpr std::uint64_t kDefaultGpuMemory = std::uint64_t(4) << 30;
 
 inline constexpr double kEarlyTerminationAlpha = 0.99;
 

@@ -113,6 +113,11 @@ GlContext::GlContext() {
                       std::to_string(epoxy_gl_version() % 10));
     renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     version_ = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) {
+        GLint kib = 0;
+        glGetIntegerv(GL_GPU_MEMORY_INFO_DEDICATED_VIDMEM_NVX, &kib);
+        dedicated_memory_ = std::uint64_t(kib) * 1024;
+    }
 }
 
 GlContext::~GlContext() {

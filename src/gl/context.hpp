@@ -6,6 +6,7 @@
 // and stays current; there is one per process (GlContext::instance()).
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 namespace volfuse::gl {
@@ -19,6 +20,9 @@ public:
     const std::string& renderer() const { return renderer_; } // GL_RENDERER
     const std::string& version() const { return version_; }   // GL_VERSION
     const std::string& platform() const { return platform_; } // "device" or "surfaceless"
+    // The device's dedicated memory in bytes where the driver reports it
+    // (GL_NVX_gpu_memory_info), else 0 (llvmpipe and most others).
+    std::uint64_t dedicated_memory() const { return dedicated_memory_; }
     // Mesa's llvmpipe (docs/llvmpipe.md: its limits and costs differ from a GPU's).
     bool llvmpipe() const { return renderer_.find("llvmpipe") != std::string::npos; }
 
@@ -31,6 +35,7 @@ private:
     void* display_ = nullptr;
     void* context_ = nullptr;
     std::string renderer_, version_, platform_;
+    std::uint64_t dedicated_memory_ = 0;
 };
 
 } // namespace volfuse::gl

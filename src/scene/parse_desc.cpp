@@ -418,7 +418,7 @@ T one_of(const JsonValue& v, const char* a, T value_a, const char* b, T value_b)
 
 RenderSettings parse_render(const JsonValue& v) {
     const JsonObject o(v, {"renderer", "step", "early_termination", "bsp", "shaders", "abuffer",
-                           "brick_size", "gradients"});
+                           "brick_size", "gradients", "gpu_memory"});
     RenderSettings r;
     if (auto p = o.get("abuffer")) {
         const JsonObject a(*p, {"arrays", "paging", "initial_pool"});
@@ -453,6 +453,8 @@ RenderSettings parse_render(const JsonValue& v) {
     if (auto p = o.get("gradients"))
         r.gradients = one_of(*p, "precomputed", GradientMode::Precomputed, "central-differences",
                              GradientMode::CentralDifferences);
+    if (auto p = o.get("gpu_memory")) // MiB
+        r.gpu_memory = std::uint64_t(p->number_in(0.0, double(1 << 30), true) * double(1 << 20));
     if (auto p = o.get("brick_size")) {
         r.brick_size = int(p->integer_in(0, 1 << 16));
         if (r.brick_size != 0 && r.brick_size < kMinBrickSize)

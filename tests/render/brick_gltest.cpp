@@ -318,6 +318,83 @@ TEST_P(VolumeLimit, AtlasLimitsAreInputErrors) {
 INSTANTIATE_TEST_SUITE_P(, VolumeLimit, ::testing::ValuesIn(kGlRenderers), test_name);
 
 // ---------------------------------------------------------------------------------------
+// GpuBudget: render.gpu_memory too small for a volume at full resolution.
+
+class GpuBudget : public ::testing::TestWithParam<std::string> {
+protected:
+    // Renders `scene` under `budget` bytes and checks that volume 0 was drawn from `level`,
+    // and that the image is the downsampled volume's: the same renderer given
+    // downsample(volume, 2^level) directly (the same texels: the seam bound), and the
+    // reference of that volume (kReference).
+    void expect_level(const std::string& name, Scene scene, std::uint64_t budget, int level) {
+        const std::string& renderer = GetParam();
+        const std::string label = "budget-" + name + "-" + renderer;
+        scene.render.gpu_memory = budget;
+        const Frame budgeted = render(renderer, scene);
+        EXPECT_EQ(budgeted.stats.levels, std::vector<int>{level});
+        EXPECT_GT(budgeted.stats.pyramid_bytes, 0u);
+        EXPECT_LE(budgeted.stats.volume_bytes, budget * 11 / 10); // estimated before packing
+        Scene downsampled = scene;
+        downsampled.render.gpu_memory = 0;
+        downsampled.volumes[0].volume =
+            std::make_shared<Volume>(downsample(*scene.volumes[0].volume, 1 << level));
+        const Frame direct = render(renderer, downsampled);
+        EXPECT_EQ(direct.stats.levels, std::vector<int>{0});
+        expect_lit(label, direct.image, scene);
+        EXPECT_TRUE(images_match(label + "-direct", budgeted.image, direct.image, kSeams));
+        const Frame reference = render("reference", downsampled);
+        EXPECT_TRUE(
+            images_match(label + "-reference", budgeted.image, reference.image, kReference));
+    }
+};
+
+TEST_P(GpuBudget, FloatVolumeDrawnFromTheLevelThatFits) {
+    // 64^3 float: 67^3 texels of 4 bytes with the apron, 1.2 MB; level 1 (32^3) takes 172 kB,
+    // so a budget of 200 kB asks for level 1.
+    auto v = blob_volume({64, 64, 64}, {0.6, 0.6, 0.6}, 31);
+    Scene scene = near_scene(centred_volume(v, {1, 1, 0}, 20.0, {0.9, 0.6, 0.3}, 0.5));
+    scene.width = scene.height = 96;
+    expect_level("float", scene, 200 * 1024, 1);
+}
+
+TEST_P(GpuBudget, IntegerLevelsAreQuantisedToSixteenBits) {
+    // The same blobs as uint8 values 0..255 (R16 at full resolution, 2 bytes a texel, 600 kB):
+    // their averaged levels are not integers and go to R16 quantised to 65535 steps of their
+    // range. 100 kB asks for level 1 (35^3 texels, 86 kB).
+    auto v = std::make_shared<Volume>(*blob_volume({64, 64, 64}, {0.6, 0.6, 0.6}, 32));
+    for (float& x : v->values)
+        x = std::round(255.0f * x);
+    v->source_type = VoxelType::U8;
+    v->compute_range();
+    SceneVolume sv = centred_volume(v, {0, 1, 1}, 35.0, {0.4, 0.8, 0.9}, 0.5);
+    sv.window_lo = 0.0;
+    sv.window_hi = 255.0;
+    sv.shading.enabled = true;
+    Scene scene = near_scene(sv);
+    scene.width = scene.height = 96;
+    scene.render.gradients = GradientMode::CentralDifferences; // 2 bytes a texel, no more
+    expect_level("uint8", scene, 100 * 1024, 1);
+}
+
+TEST_P(GpuBudget, TooSmallForTheCoarsestLevelIsAnInputError) {
+    Scene scene = test_scene({centred_volume(blob_volume({16, 16, 16}, {1.0, 1.0, 1.0}, 33),
+                                             {0, 0, 1}, 0.0, {1.0, 1.0, 1.0}, 0.5)});
+    scene.render.gpu_memory = 16; // the coarsest level, one voxel, stores 4^3 texels
+    auto r = make_renderer(GetParam());
+    try {
+        r->set_scene(scene);
+        ADD_FAILURE() << GetParam() << " took a 16-byte budget";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("render.gpu_memory: the " + GetParam() +
+                                             " renderer cannot fit the scene's volumes"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(, GpuBudget, ::testing::ValuesIn(kGlRenderers), test_name);
+
+// ---------------------------------------------------------------------------------------
 // TallVolume: 256x256x2100 voxels, over llvmpipe's 2048 texels per axis, with brick_size 0.
 
 // Spacing (4, 4, 1): a 1024x1024x2100 world box, tall enough to stand in a 48x96 image.

@@ -1,5 +1,5 @@
-// Brick layouts (which voxels each brick holds, its apron) and the shelf packing of bricks
-// into one atlas (no overlaps, within the texture limit).
+// Brick layouts (which voxels each brick holds, its apron), the shelf packing of bricks
+// into one atlas (no overlaps, within the texture limit), and pyramid levels under a budget.
 #include <algorithm>
 #include <gtest/gtest.h>
 #include <random>
@@ -8,6 +8,7 @@
 
 #include "sampling/atlas_packing.hpp"
 #include "sampling/brick_layout.hpp"
+#include "sampling/levels.hpp"
 
 namespace volfuse::sampling {
 namespace {
@@ -103,6 +104,30 @@ TEST(AtlasPacking, OneBoxFillsItsAtlasExactly) {
 TEST(AtlasPacking, TooMuchForTheLimitIsNotPlaced) {
     EXPECT_FALSE(pack_boxes(std::vector<glm::ivec3>(9, glm::ivec3(32)), 64));
     EXPECT_TRUE(pack_boxes(std::vector<glm::ivec3>(8, glm::ivec3(32)), 64));
+}
+
+} // namespace
+} // namespace volfuse::sampling
+
+namespace volfuse::sampling {
+namespace {
+
+TEST(Levels, TheLargestVolumeGoesCoarserUntilAllFit) {
+    // Two volumes of 800 and 100 bytes at level 0, each level an eighth of the one before.
+    const std::vector<std::int64_t> base{800, 100};
+    auto bytes = [&](std::size_t i, int level) { return base[i] >> (3 * level); };
+    EXPECT_EQ(*choose_levels(bytes, {5, 5}, 1000), (std::vector<int>{0, 0}));
+    EXPECT_EQ(*choose_levels(bytes, {5, 5}, 500), (std::vector<int>{1, 0})); // 100 + 100
+    EXPECT_EQ(*choose_levels(bytes, {5, 5}, 150), (std::vector<int>{2, 0})); // 12 + 100
+    EXPECT_EQ(*choose_levels(bytes, {5, 5}, 100), (std::vector<int>{2, 1})); // 12 + 12
+    EXPECT_FALSE(choose_levels(bytes, {1, 1}, 10)); // 100 + 12 at their coarsest
+}
+
+TEST(Levels, CoarsestLevelHalvesTheLongestAxisToOne) {
+    EXPECT_EQ(coarsest_level(1, 1, 1), 0);
+    EXPECT_EQ(coarsest_level(2, 1, 1), 1);
+    EXPECT_EQ(coarsest_level(181, 217, 181), 7); // 217 108 54 27 13 6 3 1
+    EXPECT_EQ(coarsest_level(2048, 2048, 2048), 11);
 }
 
 } // namespace

@@ -22,6 +22,7 @@
 #include "render/common/gpu_volume.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/ray_bounds.hpp"
+#include "render/common/resident_scene.hpp"
 #include "render/common/stat_counters.hpp"
 #include "render/common/volume_atlas.hpp"
 
@@ -81,7 +82,8 @@ private:
 
     // First member: the context must exist before any GL object below is made.
     gl::GlContext& context_ = gl::GlContext::instance();
-    const Scene* scene_ = nullptr;
+    const Scene* scene_ = nullptr; // resident_'s
+    ResidentScene resident_;
     VolumeAtlas volumes_;
     gl::Texture tf_, tf_step_;
     gl::PositionBuffer geometry_; // mesh triangles, then the volume boxes' faces
@@ -103,7 +105,9 @@ private:
     std::vector<std::string> group_defines_; // classify.comp's NUM_GROUPS and GROUP_SIZES
 };
 
-void ABufferRenderer::set_scene(const Scene& scene) {
+void ABufferRenderer::set_scene(const Scene& given) {
+    resident_ = ResidentScene(given, "abuffer");
+    const Scene& scene = resident_.scene();
     if (scene.volumes.empty() && scene.meshes.empty())
         throw InputError(scene.source, "the scene has no volumes and no meshes");
     const ABufferSettings& ab = scene.render.abuffer;
@@ -406,6 +410,7 @@ Frame ABufferRenderer::render(const Camera& camera) {
     frame.stats.dropped = counters[1];
     frame.stats.fragments = produced.total;
     add_volume_stats(frame, volumes_);
+    resident_.add_stats(frame);
     frame.stats.stages = stage_timer_.read();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     double gpu_ms = 0.0;

@@ -35,8 +35,9 @@ const Scene& checked(const Scene& scene) {
 } // namespace
 
 CellScene::CellScene(const Scene& scene, const char* who)
-    : scene_(&checked(scene)), cells_(fusion::build_scene_cells(scene, bsp_options(scene))),
-      volumes_(scene, who) {
+    : resident_(checked(scene), who),
+      cells_(fusion::build_scene_cells(resident_.scene(), bsp_options(scene))),
+      volumes_(resident_.scene(), who) {
     if (!scene.volumes.empty()) {
         tf_ = upload_transfer_functions(scene.volumes);
         tf_step_ = upload_step_transfer_functions(scene.volumes, scene.render.step);
@@ -45,7 +46,7 @@ CellScene::CellScene(const Scene& scene, const char* who)
 
 std::vector<std::string> CellScene::cell_defines(const fusion::Cell& cell,
                                                  const std::vector<std::string>& extra) const {
-    const Scene& scene = *scene_;
+    const Scene& scene = this->scene();
     std::vector<std::string> d = volumes_.defines();
     d.push_back("NUM_MESHES " + std::to_string(scene.meshes.size()));
     d.push_back("CELL_VOLUMES " + std::to_string(cell.volumes.size()));
@@ -60,7 +61,7 @@ std::vector<std::string> CellScene::cell_defines(const fusion::Cell& cell,
 }
 
 void CellScene::bind_textures() const {
-    if (scene_->volumes.empty())
+    if (scene().volumes.empty())
         return;
     glBindTextureUnit(VF_UNIT_TF, tf_.id());
     glBindTextureUnit(VF_UNIT_TF_STEP, tf_step_.id());
@@ -70,7 +71,7 @@ void CellScene::bind_textures() const {
 bool CellScene::prepare_program(GLuint program) {
     if (!prepared_.insert(program).second)
         return false;
-    const Scene& scene = *scene_;
+    const Scene& scene = this->scene();
     auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
     for (std::size_t n = 0; n < scene.meshes.size(); ++n) {
         const int j = int(n);
@@ -86,7 +87,7 @@ bool CellScene::prepare_program(GLuint program) {
 }
 
 void CellScene::set_cell_uniforms(GLuint program, const fusion::Cell& cell) const {
-    if (scene_->render.shaders == ShaderScheme::PerCombination)
+    if (scene().render.shaders == ShaderScheme::PerCombination)
         return; // the variant's slots are constants
     glProgramUniform1iv(program, glGetUniformLocation(program, "u_cell_volume"),
                         GLsizei(cell.volumes.size()), cell.volumes.data());

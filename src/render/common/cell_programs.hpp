@@ -18,6 +18,7 @@
 #include "gl/objects.hpp"
 #include "gl/program.hpp"
 #include "render/common/gpu_volume.hpp"
+#include "render/common/resident_scene.hpp"
 #include "render/common/volume_atlas.hpp"
 
 namespace volfuse::render {
@@ -29,7 +30,8 @@ public:
     // closed and convex.
     CellScene(const Scene& scene, const char* who);
 
-    const Scene& scene() const { return *scene_; }
+    const Scene& scene() const { return resident_.scene(); }
+    const ResidentScene& resident() const { return resident_; }
     const fusion::SceneCells& cells() const { return cells_; }
     const VolumeAtlas& volumes() const { return volumes_; }
 
@@ -50,7 +52,7 @@ public:
     void begin_frame() { prepared_.clear(); }
 
 private:
-    const Scene* scene_;
+    ResidentScene resident_; // first: the members below are made from its scene
     fusion::SceneCells cells_;
     VolumeAtlas volumes_;
     gl::Texture tf_, tf_step_;

@@ -43,15 +43,25 @@ bool all_integers(const Volume& v) {
     return true;
 }
 
-TexelFormat texel_format(const Volume& v) {
-    const bool integers = all_integers(v);
-    if (v.source_type == VoxelType::U8 && v.min_value >= 0.0f && v.max_value <= 255.0f &&
-        integers && !gl::GlContext::instance().llvmpipe())
-        return TexelFormat::R8;
-    if (double(v.max_value) - double(v.min_value) <= 65535.0 && integers)
-        return TexelFormat::R16;
-    return TexelFormat::R32F;
+bool integer_type(VoxelType t) {
+    return t != VoxelType::F32 && t != VoxelType::F64;
 }
+
+// How a volume is stored: its texel format, raw value = offset + texel * scale (texel in
+// [0, 1] for the normalised formats), its brick layout and whether it gets gradient bricks.
+struct Storage {
+    TexelFormat format = TexelFormat::R32F;
+    double offset = 0.0, scale = 1.0;
+    sampling::BrickLayout layout;
+    bool gradient = false;
+};
+
+// R8 for uint8 data (not on llvmpipe), R16 for integer data spanning at most 65535 steps
+// (exact) and for the averaged levels of integer data (quantised to 65535 steps of their
+// range: a level of 8- or 16-bit data keeps at least the source's precision), else R32F.
+Storage storage_of(const SceneVolume& sv, const RenderSettings& settings, int max_size);
+
+int texel_bytes(TexelFormat f);
 
 GLenum internal_format(TexelFormat f) {
     return f == TexelFormat::R8 ? GL_R8 : f == TexelFormat::R16 ? GL_R16 : GL_R32F;
@@ -76,9 +86,9 @@ void upload_brick(const Volume& v, const VolumeBricks& vb, TexelFormat format, c
         upload(GL_FLOAT, texels.data());
     } else if (format == TexelFormat::R16) {
         std::vector<std::uint16_t> texels(count);
-        const double offset = vb.value_offset;
+        const double offset = vb.value_offset, steps = 65535.0 / vb.value_scale;
         sampling::for_each_brick_texel(v, vb.layout, b, [&](std::size_t i, float x) {
-            texels[i] = std::uint16_t(double(x) - offset);
+            texels[i] = std::uint16_t(std::lround((double(x) - offset) * steps));
         });
         upload(GL_UNSIGNED_SHORT, texels.data());
     } else {
@@ -181,6 +191,35 @@ AtlasPlan with_bricks(AtlasPlan plan, std::size_t i, std::int64_t first, std::in
     return plan;
 }
 
+Storage storage_of(const SceneVolume& sv, const RenderSettings& settings, int max_size) {
+    const Volume& v = *sv.volume;
+    Storage st;
+    const bool integers = all_integers(v);
+    const double range = double(v.max_value) - double(v.min_value);
+    if (v.source_type == VoxelType::U8 && v.min_value >= 0.0f && v.max_value <= 255.0f &&
+        integers && !gl::GlContext::instance().llvmpipe()) {
+        st.format = TexelFormat::R8;
+        st.scale = 255.0;
+    } else if (integers && range <= 65535.0) {
+        st.format = TexelFormat::R16;
+        st.offset = v.min_value;
+        st.scale = 65535.0;
+    } else if (integer_type(v.source_type) && range > 0.0) { // a level of integer data
+        st.format = TexelFormat::R16;
+        st.offset = v.min_value;
+        st.scale = range;
+    }
+    st.gradient = sv.shading.enabled && settings.gradients == GradientMode::Precomputed;
+    st.layout = sampling::make_brick_layout(v.dims, settings.brick_size, max_size);
+    const glm::ivec3 stored = st.layout.stored();
+    const std::int64_t whole_bytes =
+        std::int64_t(stored.x) * stored.y * stored.z *
+        std::max<std::int64_t>(texel_bytes(st.format), st.gradient ? kGradientBytes : 0);
+    if (settings.brick_size == 0 && st.layout.whole() && whole_bytes > max_atlas_bytes())
+        st.layout = sampling::make_brick_layout(v.dims, sampling::kDefaultBrickSize, max_size);
+    return st;
+}
+
 void copy_matrix(const glm::mat4& m, float* out) {
     const float* p = glm::value_ptr(m);
     std::copy(p, p + 16, out);
@@ -212,23 +251,13 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
     std::vector<bool> gradient(n);
     volumes_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-        const Volume& v = *scene.volumes[i].volume;
+        const Storage st = storage_of(scene.volumes[i], scene.render, max_size);
         VolumeBricks& vb = volumes_[i];
-        formats[i] = texel_format(v);
-        gradient[i] =
-            scene.volumes[i].shading.enabled && scene.render.gradients == GradientMode::Precomputed;
-        vb.layout = sampling::make_brick_layout(v.dims, scene.render.brick_size, max_size);
-        const std::int64_t whole_bytes =
-            std::int64_t(vb.layout.stored().x) * vb.layout.stored().y * vb.layout.stored().z *
-            std::max<std::int64_t>(texel_bytes(formats[i]), gradient[i] ? kGradientBytes : 0);
-        if (scene.render.brick_size == 0 && vb.layout.whole() && whole_bytes > max_atlas_bytes())
-            vb.layout = sampling::make_brick_layout(v.dims, sampling::kDefaultBrickSize, max_size);
-        if (formats[i] == TexelFormat::R8) {
-            vb.value_scale = 255.0;
-        } else if (formats[i] == TexelFormat::R16) {
-            vb.value_offset = v.min_value;
-            vb.value_scale = 65535.0;
-        }
+        formats[i] = st.format;
+        gradient[i] = st.gradient;
+        vb.layout = st.layout;
+        vb.value_offset = st.offset;
+        vb.value_scale = st.scale;
         vb.first_entry = bricks_;
         bricks_ += vb.layout.brick_count();
     }
@@ -412,6 +441,16 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
                 "TF_SIZE " + std::to_string(TransferFunction::kTableSize),
                 "TERMINATION_ALPHA " + std::to_string(kEarlyTerminationAlpha),
                 std::string("EARLY_TERMINATION ") + (scene.render.early_termination ? "1" : "0")};
+}
+
+std::int64_t VolumeAtlas::estimate_bytes(const SceneVolume& volume,
+                                         const RenderSettings& settings) {
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_size);
+    const Storage st = storage_of(volume, settings, max_size);
+    const glm::ivec3 stored = st.layout.stored();
+    return st.layout.brick_count() * stored.x * stored.y * stored.z *
+           (texel_bytes(st.format) + (st.gradient ? kGradientBytes : 0));
 }
 
 void VolumeAtlas::bind() const {

@@ -57,6 +57,10 @@ public:
     // VOLUME_BRICKED, VOLUME_SHADED, VOLUME_GRADIENTS, TF_SIZE, TERMINATION_ALPHA,
     // EARLY_TERMINATION.
     const std::vector<std::string>& defines() const { return defines_; }
+    // The bytes `volume`'s bricks (and gradient bricks) take on the GPU under `settings`,
+    // before packing: what the GPU memory budget counts.
+    static std::int64_t estimate_bytes(const SceneVolume& volume, const RenderSettings& settings);
+
     // Binds the atlases, the parameter block and the page table at their bindings.
     void bind() const;
 

@@ -65,8 +65,9 @@ private:
     glm::dvec3 centre_{0.0};
 };
 
-void CellRaycastRenderer::set_scene(const Scene& scene) {
-    cells_.emplace(scene, "cell-raycast");
+void CellRaycastRenderer::set_scene(const Scene& given) {
+    cells_.emplace(given, "cell-raycast");
+    const Scene& scene = cells_->scene(); // with coarser levels where the GPU budget asks
     const fusion::SceneCells& sc = cells_->cells();
     std::vector<FaceVertex> vertices;
     draws_.clear();
@@ -230,6 +231,7 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     frame.stats.rays = counters[1];
     frame.stats.cells = queue.size();
     add_volume_stats(frame, cs.volumes());
+    cs.resident().add_stats(frame);
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "cell-raycast");
     return frame;
 }

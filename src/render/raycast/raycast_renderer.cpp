@@ -22,6 +22,7 @@
 #include "render/common/gpu_volume.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/ray_bounds.hpp"
+#include "render/common/resident_scene.hpp"
 #include "render/common/stat_counters.hpp"
 #include "render/common/volume_atlas.hpp"
 
@@ -34,7 +35,9 @@ public:
 
     std::string_view name() const override { return "raycast"; }
 
-    void set_scene(const Scene& scene) override {
+    void set_scene(const Scene& given) override {
+        resident_ = ResidentScene(given, "raycast");
+        const Scene& scene = resident_.scene();
         if (scene.volumes.empty())
             throw InputError(scene.source, "the scene has no volumes");
         if (!scene.meshes.empty())
@@ -58,7 +61,8 @@ public:
 private:
     // First member: the context must exist before any GL object below is made.
     gl::GlContext& context_ = gl::GlContext::instance();
-    const Scene* scene_ = nullptr;
+    const Scene* scene_ = nullptr; // resident_'s
+    ResidentScene resident_;
     VolumeAtlas volumes_;
     gl::Texture tf_, tf_step_;
     RayBounds bounds_;
@@ -111,6 +115,7 @@ Frame RaycastRenderer::render(const Camera& camera) {
     frame.stats.samples = counters[0];
     frame.stats.rays = counters[1];
     add_volume_stats(frame, volumes_);
+    resident_.add_stats(frame);
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "raycast");
     return frame;
 }

@@ -105,8 +105,9 @@ private:
     bool early_termination_ = false;
 };
 
-void CellSliceRenderer::set_scene(const Scene& scene) {
-    cells_.emplace(scene, "cell-slice");
+void CellSliceRenderer::set_scene(const Scene& given) {
+    cells_.emplace(given, "cell-slice");
+    const Scene& scene = cells_->scene(); // with coarser levels where the GPU budget asks
     const fusion::SceneCells& sc = cells_->cells();
     geometry_.clear();
     for (const fusion::Cell& cell : sc.cells) {
@@ -361,6 +362,7 @@ Frame CellSliceRenderer::render(const Camera& camera) {
     frame.stats.samples = stats_.read()[0];
     frame.stats.cells = draws.size();
     add_volume_stats(frame, cs.volumes());
+    cs.resident().add_stats(frame);
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "cell-slice");
     return frame;
 }
