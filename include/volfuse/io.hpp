@@ -16,8 +16,10 @@
 
 namespace volfuse {
 
-// Refuses volumes larger than this many voxels before allocating (2^31: 8 GiB as float).
-inline constexpr std::size_t kMaxVoxelCount = std::size_t(1) << 31;
+// The most voxels a volume may have: as many as this machine's physical memory holds as
+// float (4 bytes a voxel, how volumes are kept). Readers refuse larger ones before
+// allocating; there is no other limit on the voxel count (indices are 64-bit).
+std::size_t max_voxel_count();
 
 Volume load_volume(const std::filesystem::path& path, const Progress& progress = {});
 

@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <bit>
 #include <climits>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
 #include <system_error>
+#include <unistd.h>
 
 #include <volfuse/io.hpp>
 
@@ -97,6 +99,22 @@ std::vector<std::uint8_t> inflate(std::span<const std::uint8_t> compressed, std:
     return out;
 }
 
+} // namespace volfuse::io
+
+namespace volfuse {
+
+std::size_t max_voxel_count() {
+    const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+    const std::uint64_t bytes = pages > 0 && page > 0
+                                    ? std::uint64_t(pages) * std::uint64_t(page)
+                                    : std::uint64_t(8) << 30; // unknown: assume 8 GiB
+    return std::size_t(bytes / sizeof(float));
+}
+
+} // namespace volfuse
+
+namespace volfuse::io {
+
 bool looks_gzipped(std::span<const std::uint8_t> bytes) {
     return bytes.size() >= 2 && bytes[0] == 0x1f && bytes[1] == 0x8b;
 }
@@ -114,11 +132,19 @@ std::size_t checked_voxel_count(const glm::i64vec3& dims, std::size_t bytes_per_
             throw InputError(where, "dimensions " + dims_text() + ": a size exceeds " +
                                         std::to_string(INT_MAX));
     }
-    // Each factor is <= 2^31, so the products are checked before they can overflow 64 bits.
+    // Each factor is <= 2^31 and the limit below 2^62, so the products are checked before
+    // they can overflow 64 bits.
+    const std::uint64_t limit = max_voxel_count();
     std::uint64_t count = std::uint64_t(dims.x) * std::uint64_t(dims.y);
-    if (count > kMaxVoxelCount || count * std::uint64_t(dims.z) > kMaxVoxelCount)
-        throw InputError(where, "dimensions " + dims_text() +
-                                    " exceed the limit of 2^31 voxels (8 GiB as float)");
+    if (count > limit || count * std::uint64_t(dims.z) > limit) {
+        char need[96];
+        std::snprintf(need, sizeof(need),
+                      " need %.1f GiB as float, more than this machine's "
+                      "memory (%.1f GiB)",
+                      double(dims.x) * double(dims.y) * double(dims.z) * 4.0 / double(1 << 30),
+                      double(limit) * 4.0 / double(1 << 30));
+        throw InputError(where, "dimensions " + dims_text() + need);
+    }
     count *= std::uint64_t(dims.z);
     if (bytes_per_voxel != 0 && count > std::numeric_limits<std::size_t>::max() / bytes_per_voxel)
         throw InputError(where, "dimensions " + dims_text() + " do not fit in memory");

@@ -32,7 +32,7 @@ std::vector<std::uint8_t> inflate(std::span<const std::uint8_t> compressed, std:
 bool looks_gzipped(std::span<const std::uint8_t> bytes);
 
 // Throws InputError(where, ...) unless every dimension is >= 1 and the voxel count times
-// `bytes_per_voxel` fits in kMaxVoxelCount voxels and in size_t. Call before allocating.
+// `bytes_per_voxel` fits in max_voxel_count() voxels and in size_t. Call before allocating.
 std::size_t checked_voxel_count(const glm::i64vec3& dims, std::size_t bytes_per_voxel,
                                 const std::string& where);
 

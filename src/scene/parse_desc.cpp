@@ -143,8 +143,9 @@ ProceduralSpec parse_procedural(const JsonValue& v) {
         for (int a = 0; a < 3; ++a)
             spec.size[a] = int(e[std::size_t(a)].integer_in(1, kMaxProceduralSize));
         const double count = double(spec.size.x) * spec.size.y * spec.size.z;
-        if (count > double(kMaxVoxelCount))
-            p->fail("too many voxels (at most " + std::to_string(kMaxVoxelCount) + ")");
+        if (count > double(max_voxel_count()))
+            p->fail("too many voxels for this machine's memory (at most " +
+                    std::to_string(max_voxel_count()) + " as float)");
     }
     if (auto p = o.get("spacing")) {
         const std::vector<JsonValue> e = p->elements();

@@ -206,7 +206,9 @@ TEST(MetaImageErrors, TruncatedAndHugeData) {
     std::string huge = local_header("");
     huge.replace(huge.find("DimSize = 2 2 2"), 15, "DimSize = 100000 100000 100000");
     testing::write_text(dir / "h.mha", huge);
-    EXPECT_NE(input_error([&] { read_metaimage(dir / "h.mha", {}); }).find("exceed the limit"),
+    EXPECT_NE(input_error([&] {
+                  read_metaimage(dir / "h.mha", {});
+              }).find("more than this machine's memory"),
               std::string::npos);
 }
 

@@ -294,7 +294,7 @@ TEST(NiftiErrors, HugeDimensionsAreRefusedWithoutAllocating) {
     spec.dim = {3, 100000, 100000, 100000, 1, 1, 1, 1};
     testing::write_bytes(dir / "huge.nii", testing::nifti_file(spec, Bytes(16, 0)));
     auto message = input_error([&] { read_nifti(dir / "huge.nii", {}); });
-    EXPECT_NE(message.find("exceed the limit"), std::string::npos) << message;
+    EXPECT_NE(message.find("more than this machine's memory"), std::string::npos) << message;
     // 1000^3 voxels is under the limit but the file cannot hold them: refused from its size.
     spec.dim = {3, 1000, 1000, 1000, 1, 1, 1, 1};
     testing::write_bytes(dir / "lying.nii", testing::nifti_file(spec, Bytes(16, 0)));

@@ -235,7 +235,7 @@ TEST(NrrdErrors, DataProblemsNameTheDataFile) {
     testing::write_text(dir / "huge.nrrd",
                         header_with("sizes: 3 2 2", "sizes: 100000 100000 100000") + "\n");
     message = input_error([&] { read_nrrd(dir / "huge.nrrd", {}); });
-    EXPECT_NE(message.find("exceed the limit"), std::string::npos) << message;
+    EXPECT_NE(message.find("more than this machine's memory"), std::string::npos) << message;
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
     // Binary garbage.
     Bytes garbage(5000);

@@ -23,11 +23,13 @@ using testing::input_error;
 TEST(CheckedVoxelCount, CountsAndRefusesBeforeAllocating) {
     EXPECT_EQ(checked_voxel_count({181, 217, 181}, 1, "f"), std::size_t(181) * 217 * 181);
     EXPECT_EQ(checked_voxel_count({1, 1, 1}, 8, "f"), 1u);
-    // The limit itself (2^31 voxels) is allowed, one more is not.
-    EXPECT_EQ(checked_voxel_count({1 << 20, 1 << 11, 1}, 4, "f"), kMaxVoxelCount);
-    EXPECT_NE(input_error([] {
-                  checked_voxel_count({(1 << 20) + 1, 1 << 11, 1}, 4, "f");
-              }).find("exceed"),
+    // The limit itself (what physical memory holds as float) is allowed, one row more is not;
+    // nothing is allocated. Past 2^31 voxels when the machine has more than 8 GiB.
+    const std::int64_t rows = std::int64_t(max_voxel_count() >> 20);
+    EXPECT_EQ(checked_voxel_count({1 << 20, rows, 1}, 1, "f"), std::size_t(rows) << 20);
+    EXPECT_NE(input_error([&] {
+                  checked_voxel_count({1 << 20, rows + 1, 1}, 1, "f");
+              }).find("more than this machine's memory"),
               std::string::npos);
     auto message = input_error([] { checked_voxel_count({100000, 100000, 100000}, 2, "big.nii"); });
     EXPECT_NE(message.find("big.nii"), std::string::npos) << message;
@@ -152,12 +154,12 @@ TEST(ReadPayload, RefusesLyingHeadersBeforeAllocating) {
     const auto start = std::chrono::steady_clock::now();
     // 2^31 float voxels would be 8 GiB of input and 8 GiB of output: refused from the sizes.
     Payload gz{dir / "small.gz", 0, PayloadEncoding::Compressed, 0, false};
-    auto message =
-        input_error([&] { read_payload(gz, kMaxVoxelCount, VoxelType::F32, Endian::Little, {}); });
+    auto message = input_error(
+        [&] { read_payload(gz, std::size_t(1) << 31, VoxelType::F32, Endian::Little, {}); });
     EXPECT_NE(message.find("can hold"), std::string::npos) << message;
     Payload raw{dir / "small.raw", 0, PayloadEncoding::Raw, 0, false};
-    message =
-        input_error([&] { read_payload(raw, kMaxVoxelCount, VoxelType::U8, Endian::Little, {}); });
+    message = input_error(
+        [&] { read_payload(raw, std::size_t(1) << 31, VoxelType::U8, Endian::Little, {}); });
     EXPECT_NE(message.find("but the file is only 1000 bytes"), std::string::npos) << message;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -91,7 +91,7 @@ TEST(RawSidecar, MissingSidecarAndShortData) {
     EXPECT_NE(message.find("expected 8 bytes of voxel data"), std::string::npos) << message;
     testing::write_text(dir / "n.json", R"({"dims": [100000, 100000, 100000], "type": "uint8"})");
     message = input_error([&] { read_raw_sidecar(dir / "n.raw", {}); });
-    EXPECT_NE(message.find("exceed the limit"), std::string::npos) << message;
+    EXPECT_NE(message.find("more than this machine's memory"), std::string::npos) << message;
 }
 
 } // namespace
