@@ -31,7 +31,6 @@ layout(std430, binding = VF_SSBO_GROUPS) buffer Groups {
     uint group_count[];
 };
 #include "common/stat_counters.glsl"
-const uint kSamples = 0u, kDropped = 1u; // the counters; dropped: fragments a fixed array left out
 
 // The set of active volumes: bit i for volume i.
 #if NUM_VOLUMES > 32
@@ -337,14 +336,14 @@ void main() {
     const bool more = n == ARRAY_SIZE && !saturated(acc);
     page_state[slot] = PageState(acc, set_to_words(mask), prev_t, more ? g_key_t[n - 1] : 0u,
                                  more ? g_key_i[n - 1] : kEnd);
-    add_stat(kSamples, count);
+    add_stat(VF_STAT_SAMPLES, count);
     if (more)
         return;
 #endif
     imageStore(u_output, pixel, acc);
 #if !PAGED
-    add_stat(kSamples, count);
+    add_stat(VF_STAT_SAMPLES, count);
 #endif
     if (lost > 0u)
-        add_stat(kDropped, lost);
+        add_stat(VF_STAT_DROPPED, lost);
 }

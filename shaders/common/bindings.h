@@ -20,6 +20,12 @@
 // Uniform blocks.
 #define VF_UBO_VOLUMES 0 // VolumeParams[NUM_VOLUMES] (common/volumes.glsl)
 
+// The frame's counters (common/stat_counters.glsl's slots, read by StatCounters).
+#define VF_STAT_SAMPLES 0u  // volume sample positions evaluated
+#define VF_STAT_RAYS 1u     // rays marched (raycast); cell segments marched (cell-raycast)
+#define VF_STAT_DROPPED 2u  // A-buffer fragments a fixed array left out
+#define VF_STAT_COUNT 3
+
 // Shader storage buffers.
 #define VF_SSBO_STATS 0        // the frame's counters (common/stat_counters.glsl)
 #define VF_SSBO_POOL 1         // A-buffer fragment pool

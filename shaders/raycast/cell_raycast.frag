@@ -32,7 +32,6 @@ uniform float u_cell_id;
 uniform float u_step;
 
 #include "common/stat_counters.glsl"
-const uint kSamples = 0u, kSegments = 1u; // the counters
 
 layout(location = 0) out vec4 o_color;
 
@@ -118,10 +117,10 @@ void main() {
         acc += (1.0 - acc.a) * cell_mix(weight(k, t_in, t_out), u_step, view_dir);
         advance(dq);
     }
-    add_stat(kSamples, uint(k - k0) * uint(CELL_VOLUMES));
+    add_stat(VF_STAT_SAMPLES, uint(k - k0) * uint(CELL_VOLUMES));
 #endif
     if (!saturated(keep, acc))
         acc += (1.0 - acc.a) * surface_color(exit.w);
-    add_stat(kSegments, 1u);
+    add_stat(VF_STAT_RAYS, 1u); // one segment: the ray in this cell
     o_color = acc;
 }

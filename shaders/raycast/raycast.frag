@@ -33,7 +33,6 @@ uniform int u_clip_volume[NUM_CLIPS]; // the volume each one clips
 #endif
 
 #include "common/stat_counters.glsl"
-const uint kSamples = 0u, kRays = 1u; // the counters
 
 // The ray, per volume in volume coordinates, and its parameter interval inside each box.
 vec3 g_o[NUM_VOLUMES];
@@ -141,8 +140,8 @@ void main() {
             acc += (1.0 - acc.a) * volume_step_sample(0, p, tf_map, g_view_dir);
         for (; k < k1 && !terminated_at(acc.a); ++k)
             acc += (1.0 - acc.a) * sample_mixed((float(k) + 0.5) * u_step);
-        add_stat(kSamples, uint(k - k0) * uint(NUM_VOLUMES));
-        add_stat(kRays, 1u);
+        add_stat(VF_STAT_SAMPLES, uint(k - k0) * uint(NUM_VOLUMES));
+        add_stat(VF_STAT_RAYS, 1u);
     }
     o_color = acc; // the background is composited under at read-back
 }

@@ -22,7 +22,6 @@ uniform vec4 u_cell_plane[MAX_CELL_PLANES]; // outward (n, w): dot(n, p) + w <= 
 uniform float u_step;                       // slab thickness d, world units
 
 #include "common/stat_counters.glsl"
-const uint kSamples = 0u; // the counter: volume samples taken
 
 layout(location = 0) out vec4 o_color;
 
@@ -52,5 +51,5 @@ void main() {
     if (len <= 0.0)
         return; // the ray misses the cell within this slab
     o_color = cell_sample(origin + ((k + 0.5) * ray_step) * dir, 1.0, len, -dir);
-    add_stat(kSamples, uint(CELL_VOLUMES));
+    add_stat(VF_STAT_SAMPLES, uint(CELL_VOLUMES));
 }

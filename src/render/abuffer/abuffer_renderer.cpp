@@ -24,6 +24,7 @@
 #include "render/common/ray_bounds.hpp"
 #include "render/common/resident_scene.hpp"
 #include "render/common/stat_counters.hpp"
+#include "render/common/view_projection.hpp"
 #include "render/common/volume_atlas.hpp"
 
 namespace volfuse::render {
@@ -175,7 +176,7 @@ void ABufferRenderer::set_scene(const Scene& given) {
     counter_ = gl::create_buffer();
     glNamedBufferStorage(counter_.id(), kCounterBytes, nullptr,
                          GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
-    stats_ = StatCounters(2); // resolve.comp: samples, dropped
+    stats_ = StatCounters(VF_STAT_COUNT);
     const std::size_t groups = ab.arrays.size();
     pixel_lists_ = gl::create_buffer();
     glNamedBufferStorage(pixel_lists_.id(),
@@ -365,12 +366,8 @@ Frame ABufferRenderer::render(const Camera& camera) {
     const auto start = std::chrono::steady_clock::now();
     const Scene& scene = *scene_;
     programs_.reset_counters();
-    const bool perspective = camera.projection == Projection::Perspective;
-    const double far_plane = 2.0 * glm::length(bounds_.hi - bounds_.lo) +
-                             2.0 * glm::length(0.5 * (bounds_.hi + bounds_.lo) - camera.eye);
-    const double near_plane = perspective ? far_plane * 1e-6 : 0.0;
-    const glm::mat4 view_proj(projection_matrix(camera, width_, height_, near_plane, far_plane) *
-                              view_matrix(camera));
+    const glm::mat4 view_proj =
+        view_projection(camera, width_, height_, depth_range(camera, bounds_));
     stats_.clear();
 
     stage_timer_.begin();
@@ -406,8 +403,8 @@ Frame ABufferRenderer::render(const Camera& camera) {
         frame.stats.rays += depth > 0 ? 1 : 0;
     }
     const std::vector<std::uint64_t> counters = stats_.read();
-    frame.stats.samples = counters[0];
-    frame.stats.dropped = counters[1];
+    frame.stats.samples = counters[VF_STAT_SAMPLES];
+    frame.stats.dropped = counters[VF_STAT_DROPPED];
     frame.stats.fragments = produced.total;
     add_volume_stats(frame, volumes_);
     resident_.add_stats(frame);

@@ -9,6 +9,7 @@
 #include <volfuse/error.hpp>
 
 #include "render/common/occupancy.hpp"
+#include "render/common/view_projection.hpp"
 
 namespace volfuse::render {
 
@@ -61,11 +62,8 @@ bool RayBounds::trim_start(const Camera& camera) const {
 
 void RayBounds::draw(const Camera& camera, gl::ProgramCache& programs) {
     const bool perspective = camera.projection == Projection::Perspective;
-    const double far_plane = 2.0 * glm::length(union_.hi - union_.lo) +
-                             2.0 * glm::length(0.5 * (union_.hi + union_.lo) - camera.eye);
-    const double near_plane = perspective ? far_plane * 1e-5 : 0.0;
-    const glm::mat4 view_proj(projection_matrix(camera, width_, height_, near_plane, far_plane) *
-                              view_matrix(camera));
+    const glm::mat4 view_proj =
+        view_projection(camera, width_, height_, depth_range(camera, union_));
     const GLuint program =
         programs.get({"raycast/ray_bounds.vert",
                       "raycast/ray_bounds.frag",

@@ -22,6 +22,7 @@
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/ray_bounds.hpp"
 #include "render/common/stat_counters.hpp"
+#include "render/common/view_projection.hpp"
 
 namespace volfuse::render {
 namespace {
@@ -61,8 +62,7 @@ private:
     RayBounds bounds_;
     gl::ProgramCache programs_;
     gl::GpuTimer timer_;
-    double extent_ = 1.0;
-    glm::dvec3 centre_{0.0};
+    Box3 cell_bounds_{glm::dvec3(-0.5), glm::dvec3(0.5)}; // world bounds of the cells
 };
 
 void CellRaycastRenderer::set_scene(const Scene& given) {
@@ -93,8 +93,8 @@ void CellRaycastRenderer::set_scene(const Scene& given) {
         draw.count = GLsizei(vertices.size()) - draw.first;
         draws_.push_back(std::move(draw));
     }
-    extent_ = sc.cells.empty() ? 1.0 : glm::length(hi - lo);
-    centre_ = sc.cells.empty() ? glm::dvec3(0.0) : 0.5 * (lo + hi);
+    if (!sc.cells.empty())
+        cell_bounds_ = Box3{lo, hi};
     if (vertices.empty()) // GL buffers may not be empty; nothing is drawn from this one
         vertices.push_back({});
     vbo_ = gl::create_buffer();
@@ -110,7 +110,7 @@ void CellRaycastRenderer::set_scene(const Scene& given) {
         glVertexArrayAttribFormat(vao_.id(), a, GLint(sizes[a]), GL_FLOAT, GL_FALSE, offsets[a]);
         glVertexArrayAttribBinding(vao_.id(), a, 0);
     }
-    stats_ = StatCounters(2); // cell_raycast.frag: samples, segments
+    stats_ = StatCounters(VF_STAT_COUNT);
     empty_vao_ = gl::create_vertex_array();
     color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "cell-raycast");
     exit_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "cell-raycast");
@@ -130,11 +130,9 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     stats_.clear();
 
     const CameraBasis basis = camera_basis(camera);
-    const double far_plane = 2.0 * extent_ + 2.0 * glm::length(centre_ - camera.eye);
-    const double near_plane = perspective ? far_plane * 1e-5 : 0.0;
-    const double near_margin = perspective ? 2.0 * near_plane : 0.0;
-    const glm::mat4 view_proj(projection_matrix(camera, width, height, near_plane, far_plane) *
-                              view_matrix(camera));
+    const DepthRange depth = depth_range(camera, cell_bounds_);
+    const double near_margin = 2.0 * depth.near_plane;
+    const glm::mat4 view_proj = view_projection(camera, width, height, depth);
     const std::string persp = std::string("PERSPECTIVE ") + (perspective ? "1" : "0");
     const std::string meshes = "NUM_MESHES " + std::to_string(scene.meshes.size());
     auto set_camera = [&](GLuint program) {
@@ -227,8 +225,8 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     Frame frame;
     frame.image = color_.read_image(scene.background);
     const std::vector<std::uint64_t> counters = stats_.read();
-    frame.stats.samples = counters[0];
-    frame.stats.rays = counters[1];
+    frame.stats.samples = counters[VF_STAT_SAMPLES];
+    frame.stats.rays = counters[VF_STAT_RAYS]; // cell segments: a ray crossing n cells counts n
     frame.stats.cells = queue.size();
     add_volume_stats(frame, cs.volumes());
     cs.resident().add_stats(frame);

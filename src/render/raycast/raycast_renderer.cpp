@@ -50,7 +50,7 @@ public:
         tf_step_ = upload_step_transfer_functions(scene.volumes, scene.render.step);
         bounds_ = RayBounds(scene, "raycast");
         color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "raycast");
-        stats_ = StatCounters(2); // raycast.frag: samples, rays
+        stats_ = StatCounters(VF_STAT_COUNT);
         empty_vao_ = gl::create_vertex_array();
         clips_ = clip_uniforms(scene.volumes);
         configured_.clear();
@@ -112,8 +112,8 @@ Frame RaycastRenderer::render(const Camera& camera) {
     Frame frame;
     frame.image = color_.read_image(scene.background);
     const std::vector<std::uint64_t> counters = stats_.read();
-    frame.stats.samples = counters[0];
-    frame.stats.rays = counters[1];
+    frame.stats.samples = counters[VF_STAT_SAMPLES];
+    frame.stats.rays = counters[VF_STAT_RAYS];
     add_volume_stats(frame, volumes_);
     resident_.add_stats(frame);
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "raycast");

@@ -134,7 +134,7 @@ void CellSliceRenderer::set_scene(const Scene& given) {
         glVertexArrayAttribFormat(vao_.id(), a, sizes[a], GL_FLOAT, GL_FALSE, offsets[a]);
         glVertexArrayAttribBinding(vao_.id(), a, 0);
     }
-    stats_ = StatCounters(1); // cell_slice.frag: samples
+    stats_ = StatCounters(VF_STAT_COUNT);
     color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "cell-slice");
     stencil_ = gl::create_texture(GL_TEXTURE_2D);
     glTextureStorage2D(stencil_.id(), 1, GL_DEPTH24_STENCIL8, scene.width, scene.height);
@@ -359,7 +359,7 @@ Frame CellSliceRenderer::render(const Camera& camera) {
 
     Frame frame;
     frame.image = color_.read_image(scene.background);
-    frame.stats.samples = stats_.read()[0];
+    frame.stats.samples = stats_.read()[VF_STAT_SAMPLES];
     frame.stats.cells = draws.size();
     add_volume_stats(frame, cs.volumes());
     cs.resident().add_stats(frame);
