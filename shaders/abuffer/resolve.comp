@@ -166,12 +166,9 @@ void march(float a, float b, VolumeSet mask, vec3 view_dir, inout vec4 acc, inou
     for (; k < inner0 && !saturated(acc); ++k)
         mixed_step(k, a, b, mask, view_dir, acc, count);
     vec3 p = g_o[0] + ((float(k) + 0.5) * u_step) * g_d[0];
-    const vec3 dp = u_step * g_d[0];
-    const vec2 m = volume_step_map(0);
-    const int first = k;
-    for (; k < inner1 && !saturated(acc); ++k, p += dp)
-        acc += (1.0 - acc.a) * volume_step_sample(0, p, m, view_dir);
-    count += uint(k - first);
+    const int taken = volume_march_steps(0, p, u_step * g_d[0], inner1 - k, 1.0, view_dir, acc);
+    k += taken;
+    count += uint(taken);
 #endif
     for (; k < k1 && !saturated(acc); ++k)
         mixed_step(k, a, b, mask, view_dir, acc, count);

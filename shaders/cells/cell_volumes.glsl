@@ -44,16 +44,6 @@ vec4 cell_mix(float w, float len, vec3 view_dir) {
     return vec4(sum_emission * f, a);
 }
 
-// The sample of one whole step of the scene's step length at g_q (inside the cell): with
-// a single volume the opacity-corrected table (no exp or division), else cell_mix, w = 1.
-vec4 cell_step(float step_len, vec3 view_dir) {
-#if CELL_VOLUMES == 1
-    return volume_step_sample(CELL_VOLUME(0), g_q[0], volume_step_map(CELL_VOLUME(0)), view_dir);
-#else
-    return cell_mix(1.0, step_len, view_dir);
-#endif
-}
-
 // Sets g_q to world point p.
 void cell_positions(vec3 p) {
     for (int s = 0; s < CELL_VOLUMES; ++s)

@@ -234,6 +234,37 @@ vec4 brick_step_sample(int i, vec3 q, vec3 u, float atlas, vec2 tf_map, vec3 vie
     return s;
 }
 
+// Marches up to `count` whole steps of the step table's length through volume i alone,
+// from volume coordinates p (inside its box) in steps of dp, compositing front to back into
+// acc until the ray's opacity 1 - keep (1 - acc.a) ends it (keep: the transmittance in
+// front of acc; 1 when acc is the whole ray). A bricked volume goes by per-brick segments:
+// one page-table lookup per brick crossed, affine atlas coordinates within it. Returns the
+// steps taken; p is left after the last.
+int volume_march_steps(int i, inout vec3 p, vec3 dp, int count, float keep, vec3 view_dir,
+                       inout vec4 acc) {
+    const vec2 tf_map = volume_step_map(i);
+    int k = 0;
+    if (kVolumeBricked[i]) {
+        while (k < count && !terminated_at(1.0 - keep * (1.0 - acc.a))) {
+            vec4 entry;
+            const int steps = min(brick_segment(i, p, dp, entry), count - k);
+            const vec3 scale = u_atlas_scale[int(entry.w)].xyz;
+            vec3 u = (p + entry.xyz) * scale;
+            const vec3 du = dp * scale;
+            int s = 0;
+            for (; s < steps && !terminated_at(1.0 - keep * (1.0 - acc.a)); ++s, u += du)
+                acc += (1.0 - acc.a) *
+                       brick_step_sample(i, p + float(s) * dp, u, entry.w, tf_map, view_dir);
+            k += s;
+            p += float(s) * dp;
+        }
+        return k;
+    }
+    for (; k < count && !terminated_at(1.0 - keep * (1.0 - acc.a)); ++k, p += dp)
+        acc += (1.0 - acc.a) * volume_step_sample(i, p, tf_map, view_dir);
+    return k;
+}
+
 // The ray parameter interval [t_in, t_out] of the ray o + t d (volume coordinates of
 // volume i) inside the volume's box, index [-0.5, dims - 0.5]; t_in >= 0. Empty when
 // t_out <= t_in.

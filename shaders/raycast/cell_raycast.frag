@@ -109,10 +109,15 @@ void main() {
         acc += (1.0 - acc.a) * cell_mix(weight(k, t_in, t_out), u_step, view_dir);
         advance(dq);
     }
+#if CELL_VOLUMES == 1
+    // A lone volume's whole steps: the step table, and per-brick segments when bricked.
+    k += volume_march_steps(CELL_VOLUME(0), g_q[0], dq[0], inner1 - k, keep, view_dir, acc);
+#else
     for (; k < inner1 && !saturated(keep, acc); ++k) {
-        acc += (1.0 - acc.a) * cell_step(u_step, view_dir);
+        acc += (1.0 - acc.a) * cell_mix(1.0, u_step, view_dir);
         advance(dq);
     }
+#endif
     for (; k < k1 && !saturated(keep, acc); ++k) {
         acc += (1.0 - acc.a) * cell_mix(weight(k, t_in, t_out), u_step, view_dir);
         advance(dq);

@@ -117,27 +117,10 @@ void main() {
         int k = k0;
         for (; k < inner0 && !terminated_at(acc.a); ++k)
             acc += (1.0 - acc.a) * sample_mixed((float(k) + 0.5) * u_step);
-        const vec2 tf_map = volume_step_map(0);
+#if NUM_VOLUMES == 1
         vec3 p = g_o[0] + ((float(k) + 0.5) * u_step) * g_d[0];
-        const vec3 dp = u_step * g_d[0];
-        if (kVolumeBricked[0]) {
-            // Per-brick segments: one page-table lookup per brick the ray crosses.
-            while (k < inner1 && !terminated_at(acc.a)) {
-                vec4 entry;
-                const int steps = min(brick_segment(0, p, dp, entry), inner1 - k);
-                const vec3 atlas_scale = u_atlas_scale[int(entry.w)].xyz;
-                vec3 u = (p + entry.xyz) * atlas_scale;
-                const vec3 du = dp * atlas_scale;
-                int s = 0;
-                for (; s < steps && !terminated_at(acc.a); ++s, u += du)
-                    acc += (1.0 - acc.a) * brick_step_sample(0, p + float(s) * dp, u, entry.w,
-                                                             tf_map, g_view_dir);
-                k += s;
-                p += float(s) * dp;
-            }
-        }
-        for (; k < inner1 && !terminated_at(acc.a); ++k, p += dp)
-            acc += (1.0 - acc.a) * volume_step_sample(0, p, tf_map, g_view_dir);
+        k += volume_march_steps(0, p, u_step * g_d[0], inner1 - k, 1.0, g_view_dir, acc);
+#endif
         for (; k < k1 && !terminated_at(acc.a); ++k)
             acc += (1.0 - acc.a) * sample_mixed((float(k) + 0.5) * u_step);
         add_stat(VF_STAT_SAMPLES, uint(k - k0) * uint(NUM_VOLUMES));
