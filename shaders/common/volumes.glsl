@@ -1,6 +1,7 @@
 // The one sampling module of every renderer: a scene's volumes as bricks in atlases
 // (render/common/volume_atlas.hpp), their value fetch, classification, gradient, transfer
-// function lookup and the early-termination threshold.
+// function lookup, the early-termination threshold, and the march of a lone volume's whole
+// steps by per-brick segments.
 //
 // A volume is sampled at "volume coordinates" c = volume_coord(i, world point): atlas
 // texture coordinates for a volume kept whole, index space for a bricked one (where the
@@ -9,11 +10,11 @@
 // clamp for a whole volume when c lies inside its box, where the brick's apron of edge
 // voxels gives the same value.
 //
-// Defines (VolumeAtlas::defines()): NUM_VOLUMES (0: terminated_at only), ATLAS_COUNT, VOLUME_ATLAS,
-// VOLUME_BRICKED and VOLUME_SHADED (one entry per volume: its atlas, whether it is
-// bricked, whether it is gradient-shaded), TF_SIZE, TERMINATION_ALPHA and
-// EARLY_TERMINATION (0 or 1). Every fetch is textureLod(.., 0): the
-// atlases have one level, and llvmpipe computes implicit derivatives in loops at a cost.
+// Defines (VolumeAtlas::defines()): NUM_VOLUMES (0: terminated_at only), ATLAS_COUNT, and
+// one entry per volume in VOLUME_ATLAS (its atlas), VOLUME_BRICKED, VOLUME_SHADED and
+// VOLUME_GRADIENTS (whether it has gradient bricks); TF_SIZE, TERMINATION_ALPHA and
+// EARLY_TERMINATION (0 or 1). Every fetch is textureLod(.., 0): the atlases have one level,
+// and llvmpipe computes implicit derivatives in loops at a cost.
 #include "common/bindings.h"
 #include "common/shading.glsl"
 

@@ -9,7 +9,8 @@
 //
 // With one volume, the steps that lie wholly inside its box read an opacity-corrected
 // table for the scene's step instead (premultiplied (alpha_d rgb, alpha_d), alpha_d =
-// 1 - exp(-sigma d)): the same value without the exp and the division per sample.
+// 1 - exp(-sigma d)): the same value without the exp and the division per sample; and a
+// bricked volume is marched there by per-brick segments (volume_march_steps).
 //
 // Clip planes cut each volume's box interval [t_in, t_out] analytically once per ray.
 // Volumes are sampled through common/volumes.glsl (bricks in atlases, any number).
