@@ -406,8 +406,7 @@ Frame ABufferRenderer::render(const Camera& camera) {
     frame.stats.samples = counters[VF_STAT_SAMPLES];
     frame.stats.dropped = counters[VF_STAT_DROPPED];
     frame.stats.fragments = produced.total;
-    add_volume_stats(frame, volumes_);
-    resident_.add_stats(frame);
+    add_volume_stats(frame, volumes_, resident_);
     frame.stats.stages = stage_timer_.read();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     double gpu_ms = 0.0;

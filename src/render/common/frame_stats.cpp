@@ -19,10 +19,13 @@ void finish_frame(Frame& frame, double gpu_ms, const gl::ProgramCache& programs,
                       " during the frame");
 }
 
-void add_volume_stats(Frame& frame, const VolumeAtlas& volumes) {
+void add_volume_stats(Frame& frame, const VolumeAtlas& volumes, const ResidentScene& resident) {
     frame.stats.bricks = std::uint64_t(volumes.bricks());
     frame.stats.atlases = volumes.atlases();
     frame.stats.volume_bytes = std::uint64_t(volumes.bytes());
+    frame.stats.levels = resident.levels();
+    frame.stats.pyramid_ms = resident.pyramid_ms();
+    frame.stats.pyramid_bytes = resident.pyramid_bytes();
 }
 
 } // namespace volfuse::render

@@ -7,6 +7,7 @@
 #include <volfuse/renderer.hpp>
 
 #include "gl/program.hpp"
+#include "render/common/resident_scene.hpp"
 #include "render/common/volume_atlas.hpp"
 
 namespace volfuse::render {
@@ -17,7 +18,8 @@ namespace volfuse::render {
 void finish_frame(Frame& frame, double gpu_ms, const gl::ProgramCache& programs,
                   std::chrono::steady_clock::time_point start, const char* renderer);
 
-// Fills frame.stats' bricks, atlases and volume_bytes from the renderer's volumes.
-void add_volume_stats(Frame& frame, const VolumeAtlas& volumes);
+// Fills frame.stats' bricks, atlases and volume_bytes from the renderer's volumes, and the
+// pyramid levels it drew them from (levels, pyramid_ms, pyramid_bytes).
+void add_volume_stats(Frame& frame, const VolumeAtlas& volumes, const ResidentScene& resident);
 
 } // namespace volfuse::render

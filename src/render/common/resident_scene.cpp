@@ -61,10 +61,4 @@ ResidentScene::ResidentScene(const Scene& scene, const char* who) : scene_(&scen
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-void ResidentScene::add_stats(Frame& frame) const {
-    frame.stats.levels = levels_;
-    frame.stats.pyramid_ms = pyramid_ms_;
-    frame.stats.pyramid_bytes = pyramid_bytes_;
-}
-
 } // namespace volfuse::render

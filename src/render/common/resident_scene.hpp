@@ -11,7 +11,6 @@
 #include <memory>
 #include <vector>
 
-#include <volfuse/renderer.hpp>
 #include <volfuse/scene.hpp>
 
 namespace volfuse::render {
@@ -30,8 +29,9 @@ public:
     // What the renderer draws; valid while the scene given lives (DESIGN: renderers keep
     // the scene alive) and this object does.
     const Scene& scene() const { return copy_ ? *copy_ : *scene_; }
-    // Fills frame.stats' levels, pyramid_ms and pyramid_bytes.
-    void add_stats(Frame& frame) const;
+    const std::vector<int>& levels() const { return levels_; } // per volume
+    double pyramid_ms() const { return pyramid_ms_; }          // the budget's work in set_scene
+    std::uint64_t pyramid_bytes() const { return pyramid_bytes_; }
 
 private:
     const Scene* scene_ = nullptr;

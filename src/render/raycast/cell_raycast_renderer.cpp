@@ -228,8 +228,7 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     frame.stats.samples = counters[VF_STAT_SAMPLES];
     frame.stats.rays = counters[VF_STAT_RAYS]; // cell segments: a ray crossing n cells counts n
     frame.stats.cells = queue.size();
-    add_volume_stats(frame, cs.volumes());
-    cs.resident().add_stats(frame);
+    add_volume_stats(frame, cs.volumes(), cs.resident());
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "cell-raycast");
     return frame;
 }

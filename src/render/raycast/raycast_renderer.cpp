@@ -114,8 +114,7 @@ Frame RaycastRenderer::render(const Camera& camera) {
     const std::vector<std::uint64_t> counters = stats_.read();
     frame.stats.samples = counters[VF_STAT_SAMPLES];
     frame.stats.rays = counters[VF_STAT_RAYS];
-    add_volume_stats(frame, volumes_);
-    resident_.add_stats(frame);
+    add_volume_stats(frame, volumes_, resident_);
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "raycast");
     return frame;
 }

@@ -361,8 +361,7 @@ Frame CellSliceRenderer::render(const Camera& camera) {
     frame.image = color_.read_image(scene.background);
     frame.stats.samples = stats_.read()[VF_STAT_SAMPLES];
     frame.stats.cells = draws.size();
-    add_volume_stats(frame, cs.volumes());
-    cs.resident().add_stats(frame);
+    add_volume_stats(frame, cs.volumes(), cs.resident());
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "cell-slice");
     return frame;
 }
