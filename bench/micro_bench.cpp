@@ -12,14 +12,15 @@ using namespace volfuse;
 std::shared_ptr<Volume> sphere_volume(int n) {
     auto v = std::make_shared<Volume>();
     v->dims = {n, n, n};
-    v->values.resize(v->voxel_count());
+    std::vector<float> values(v->voxel_count());
     std::size_t i = 0;
     for (int z = 0; z < n; ++z)
         for (int y = 0; y < n; ++y)
             for (int x = 0; x < n; ++x) {
                 const glm::dvec3 p = (glm::dvec3(x, y, z) + 0.5) / double(n) - 0.5;
-                v->values[i++] = float(std::max(0.0, 1.0 - 2.5 * glm::length(p)));
+                values[i++] = float(std::max(0.0, 1.0 - 2.5 * glm::length(p)));
             }
+    v->values = std::move(values);
     v->compute_range();
     return v;
 }

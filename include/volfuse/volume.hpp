@@ -11,15 +11,11 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <string>
-#include <vector>
+
+#include <volfuse/progress.hpp>
+#include <volfuse/voxel_data.hpp>
 
 namespace volfuse {
-
-// The type the voxels had in the file; in memory they are always float.
-enum class VoxelType { U8, I8, U16, I16, U32, I32, F32, F64 };
-
-const char* voxel_type_name(VoxelType type);
-std::size_t voxel_type_size(VoxelType type);
 
 // An axis-aligned box in some space, lo <= hi componentwise when not empty.
 struct Box3 {
@@ -28,11 +24,11 @@ struct Box3 {
 };
 
 struct Volume {
-    glm::ivec3 dims{0}; // voxels along i, j, k (all >= 1)
-    VoxelType source_type = VoxelType::F32;
-    std::vector<float> values;        // i fastest, then j, then k; size = voxel_count()
-    glm::dmat4 world_from_index{1.0}; // file orientation, columns = axis steps + origin
-    float min_value = 0.0f;           // value range of `values`, set by compute_range()
+    glm::ivec3 dims{0};                     // voxels along i, j, k (all >= 1)
+    VoxelType source_type = VoxelType::F32; // the type in the file (values may be converted)
+    VoxelData values;                       // i fastest, then j, then k; size = voxel_count()
+    glm::dmat4 world_from_index{1.0};       // file orientation, columns = axis steps + origin
+    float min_value = 0.0f;                 // value range of `values`, set by compute_range()
     float max_value = 0.0f;
     std::string source; // where it came from (file path or "procedural:...")
 
@@ -46,8 +42,10 @@ struct Volume {
     }
     // Length of each index axis in world units (the columns of world_from_index).
     glm::dvec3 spacing() const;
-    // Sets min_value and max_value from `values`.
-    void compute_range();
+    // Sets min_value and max_value from the finite `values`, reporting progress from 0 to 1
+    // for big volumes; returns the index of the first value that is not finite (NaN or
+    // infinity), or voxel_count() when all are.
+    std::size_t compute_range(const Progress& progress = {});
 };
 
 // Trilinear interpolation at a point in index space, clamped to the edge voxel
@@ -58,7 +56,10 @@ double sample_trilinear(const Volume& volume, const glm::dvec3& index_pos);
 // dims floor(n / f) (remainder voxels at the high end dropped). New index j lies at old
 // index f * j + (f - 1) / 2, so world_from_index becomes
 // old * translate((f - 1) / 2) * scale(f). factor >= 1; the source becomes "SOURCE/N".
-Volume downsample(const Volume& volume, int factor);
+// The values keep their type: integer averages are rounded half up (floor(mean + 1/2)),
+// which keeps the source's precision at an eighth of the memory a level of floats takes.
+// Runs on every hardware thread, reporting progress for big volumes.
+Volume downsample(const Volume& volume, int factor, const Progress& progress = {});
 
 // The world-space axis-aligned bounds of the box [-0.5, dims - 0.5] under `world_from_index`.
 Box3 world_bounds(const glm::dmat4& world_from_index, const glm::ivec3& dims);

@@ -6,6 +6,7 @@ add_library(volfuse_io STATIC
     raw_data.cpp
     inflate_stream.cpp
     voxel_payload.cpp
+    mapped_file.cpp
     orientation.cpp
     text_fields.cpp
     nifti.cpp

@@ -350,7 +350,7 @@ Volume read_dicom_series(const fs::path& path, const Progress& progress) {
     }
 
     const std::size_t slice_voxels = std::size_t(first.columns) * first.rows;
-    volume.values.resize(total);
+    std::vector<float> voxels(total);
     if (series.multi_frame) {
         const Pixels pixels = decode_pixels(first);
         volume.source_type = pixels.type;
@@ -363,7 +363,7 @@ Volume read_dicom_series(const fs::path& path, const Progress& progress) {
                 slice_voxels, where, first.slope * first.dose_scaling,
                 first.intercept * first.dose_scaling);
             std::copy(values.begin(), values.end(),
-                      volume.values.begin() + std::ptrdiff_t(k * slice_voxels));
+                      voxels.begin() + std::ptrdiff_t(k * slice_voxels));
         }
         if (progress)
             progress(1.0);
@@ -384,11 +384,12 @@ Volume read_dicom_series(const fs::path& path, const Progress& progress) {
                 convert_voxels(bytes, pixels.type, native_endian(), slice_voxels, h.file.string(),
                                h.slope * h.dose_scaling, h.intercept * h.dose_scaling);
             std::copy(values.begin(), values.end(),
-                      volume.values.begin() + std::ptrdiff_t(k * slice_voxels));
+                      voxels.begin() + std::ptrdiff_t(k * slice_voxels));
             if (progress)
                 progress(kHeaderShare + (1.0 - kHeaderShare) * double(k + 1) / double(slices));
         }
     }
+    volume.values = std::move(voxels);
     volume.compute_range();
     return volume;
 }

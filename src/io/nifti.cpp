@@ -321,8 +321,6 @@ Volume read_nifti(const std::filesystem::path& path, const Progress& progress) {
     }
     const NiftiHeader h = parse_nifti_header(header, where);
 
-    Volume volume;
-    const std::size_t count = checked_voxel_count(h.dims, voxel_type_size(h.type), where);
     Payload payload;
     payload.file = path;
     if (gzipped) {
@@ -331,14 +329,8 @@ Volume read_nifti(const std::filesystem::path& path, const Progress& progress) {
     } else {
         payload.offset = h.vox_offset;
     }
-    volume.values =
-        read_payload(payload, count, h.type, h.byte_order, progress, h.slope, h.intercept);
-    volume.dims = glm::ivec3(h.dims);
-    volume.source_type = h.type;
-    volume.world_from_index = h.world_from_index;
-    volume.source = path.string();
-    volume.compute_range();
-    return volume;
+    return read_payload_volume(payload, h.dims, h.type, h.byte_order, h.world_from_index, path,
+                               where, progress, h.slope, h.intercept);
 }
 
 } // namespace volfuse::io

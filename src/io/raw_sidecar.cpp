@@ -149,19 +149,11 @@ Volume read_raw_sidecar(const std::filesystem::path& path, const Progress& progr
         parse_raw_sidecar(std::string_view(reinterpret_cast<const char*>(text.data()), text.size()),
                           sidecar_path.string());
 
-    Volume volume;
-    const std::size_t count =
-        checked_voxel_count(s.dims, voxel_type_size(s.type), sidecar_path.string());
     Payload payload;
     payload.file = path;
     payload.offset = s.offset;
-    volume.values = read_payload(payload, count, s.type, s.endian, progress);
-    volume.dims = glm::ivec3(s.dims);
-    volume.source_type = s.type;
-    volume.world_from_index = s.world_from_index;
-    volume.source = path.string();
-    volume.compute_range();
-    return volume;
+    return read_payload_volume(payload, s.dims, s.type, s.endian, s.world_from_index, path,
+                               sidecar_path.string(), progress);
 }
 
 } // namespace volfuse::io

@@ -1,5 +1,5 @@
-// read_payload() and its helpers: chunked reading and conversion so that big files report
-// progress and never need more memory than the float volume plus one chunk.
+// read_payload() and its helpers: mapping, or chunked reading and conversion, so that big
+// files report progress and never need more memory than the volume plus one chunk.
 #include "io/voxel_payload.hpp"
 
 #include <algorithm>
@@ -7,10 +7,13 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 
 #include "io/inflate_stream.hpp"
+#include "io/mapped_file.hpp"
 
 namespace volfuse::io {
 
@@ -77,77 +80,153 @@ void convert_typed(std::span<const std::uint8_t> bytes, bool swap, std::span<flo
     }
 }
 
-std::vector<float> read_raw(const Payload& payload, std::size_t count, VoxelType type, Endian order,
-                            const Progress& progress, double slope, double intercept) {
+// Where the voxels of a raw payload start, after checking that the file holds them.
+std::uint64_t raw_start(const Payload& payload, std::size_t count, VoxelType type) {
     const std::string where = payload.file.string();
-    const std::size_t size = voxel_type_size(type);
-    const std::uint64_t need = std::uint64_t(count) * size;
+    const std::uint64_t need = std::uint64_t(count) * voxel_type_size(type);
     const std::uint64_t total = data_file_size(payload.file);
-    std::uint64_t start = payload.offset;
     if (payload.at_end) {
         if (total < need)
             throw InputError(where, "expected " + bytes_text(need) + " of voxel data (" +
                                         std::to_string(count) + " " + voxel_type_name(type) +
                                         " voxels) at the end of the file, but the file is only " +
                                         bytes_text(total));
-        start = total - need;
-    } else if (start > total || total - start < need) {
+        return total - need;
+    }
+    if (payload.offset > total || total - payload.offset < need)
         throw InputError(where, "expected " + bytes_text(need) + " of voxel data (" +
                                     std::to_string(count) + " " + voxel_type_name(type) +
-                                    " voxels) from offset " + std::to_string(start) +
+                                    " voxels) from offset " + std::to_string(payload.offset) +
                                     ", but the file is only " + bytes_text(total));
-    }
-    std::vector<float> out(count);
-    for (std::size_t done = 0; done < count;) {
-        std::size_t n = std::min(kChunkVoxels, count - done);
-        auto bytes = read_file_range(payload.file, start + std::uint64_t(done) * size,
-                                     std::uint64_t(n) * size);
-        if (bytes.size() != n * size)
-            throw InputError(where, "file changed while reading: short read at offset " +
-                                        std::to_string(start + std::uint64_t(done) * size));
-        convert_voxels_into(bytes, type, order, std::span(out).subspan(done, n), where, slope,
-                            intercept, done);
-        done += n;
-        report(progress, double(done) / double(count));
-    }
-    return out;
+    return payload.offset;
 }
 
-std::vector<float> read_compressed(const Payload& payload, std::size_t count, VoxelType type,
-                                   Endian order, const Progress& progress, double slope,
-                                   double intercept) {
-    const std::string where = payload.file.string();
-    const std::size_t size = voxel_type_size(type);
-    const std::uint64_t need = std::uint64_t(count) * size;
-    auto compressed =
-        read_file_range(payload.file, payload.offset, std::numeric_limits<std::uint64_t>::max());
-    const std::uint64_t limit = max_inflated_size(compressed.size());
-    if (payload.inflated_skip > limit || need > limit - payload.inflated_skip)
-        throw InputError(where, "expected " + bytes_text(payload.inflated_skip + need) +
-                                    " after decompression, more than the " +
-                                    bytes_text(compressed.size()) +
-                                    " of compressed data from offset " +
-                                    std::to_string(payload.offset) + " can hold");
-    InflateStream stream(compressed, where);
-    if (stream.skip(payload.inflated_skip) != payload.inflated_skip)
-        throw InputError(where, "compressed data ends after " + bytes_text(stream.produced()) +
-                                    ", before the voxels at decompressed offset " +
-                                    std::to_string(payload.inflated_skip));
-    std::vector<float> out(count);
-    std::vector<std::uint8_t> chunk(std::min(kChunkVoxels, count) * size);
+// Fills `out` chunk by chunk: read(done, n, bytes) gives the bytes of voxels [done, done + n),
+// which store(bytes, done, n) puts in place.
+template <class Read, class Store>
+void read_chunks(std::size_t count, std::size_t size, const Progress& progress, Read&& read,
+                 Store&& store) {
     for (std::size_t done = 0; done < count;) {
-        std::size_t n = std::min(kChunkVoxels, count - done);
-        std::size_t got = stream.read(std::span(chunk.data(), n * size));
-        if (got != n * size)
-            throw InputError(where, "compressed voxel data ends after " +
-                                        bytes_text(std::uint64_t(done) * size + got) + " of the " +
-                                        bytes_text(need) + " expected (" + std::to_string(count) +
-                                        " " + voxel_type_name(type) + " voxels)");
-        convert_voxels_into(std::span(chunk.data(), got), type, order,
-                            std::span(out).subspan(done, n), where, slope, intercept, done);
+        const std::size_t n = std::min(kChunkVoxels, count - done);
+        store(read(done, n * size), done, n);
         done += n;
         report(progress, double(done) / double(count));
     }
+}
+
+// Reads voxels of the raw payload from `start`, as read_chunks' read does.
+auto raw_chunk_reader(const Payload& payload, std::uint64_t start, std::size_t size) {
+    return [&payload, start, size](std::size_t done, std::size_t bytes) {
+        auto chunk = read_file_range(payload.file, start + std::uint64_t(done) * size, bytes);
+        if (chunk.size() != bytes)
+            throw InputError(payload.file.string(),
+                             "file changed while reading: short read at offset " +
+                                 std::to_string(start + std::uint64_t(done) * size));
+        return chunk;
+    };
+}
+
+// Reads compressed voxels, as read_chunks' read does, after checking the stream's claims.
+class CompressedChunkReader {
+public:
+    CompressedChunkReader(const Payload& payload, std::size_t count, VoxelType type)
+        : where_(payload.file.string()), count_(count), type_(type),
+          compressed_(read_file_range(payload.file, payload.offset,
+                                      std::numeric_limits<std::uint64_t>::max())) {
+        const std::uint64_t need = std::uint64_t(count) * voxel_type_size(type);
+        const std::uint64_t limit = max_inflated_size(compressed_.size());
+        if (payload.inflated_skip > limit || need > limit - payload.inflated_skip)
+            throw InputError(where_, "expected " + bytes_text(payload.inflated_skip + need) +
+                                         " after decompression, more than the " +
+                                         bytes_text(compressed_.size()) +
+                                         " of compressed data from offset " +
+                                         std::to_string(payload.offset) + " can hold");
+        stream_ = std::make_unique<InflateStream>(compressed_, where_);
+        if (stream_->skip(payload.inflated_skip) != payload.inflated_skip)
+            throw InputError(where_, "compressed data ends after " +
+                                         bytes_text(stream_->produced()) +
+                                         ", before the voxels at decompressed offset " +
+                                         std::to_string(payload.inflated_skip));
+    }
+    std::vector<std::uint8_t> operator()(std::size_t done, std::size_t bytes) {
+        std::vector<std::uint8_t> chunk(bytes);
+        const std::size_t got = stream_->read(chunk);
+        if (got != bytes) {
+            const std::size_t size = voxel_type_size(type_);
+            throw InputError(where_, "compressed voxel data ends after " +
+                                         bytes_text(std::uint64_t(done) * size + got) + " of the " +
+                                         bytes_text(std::uint64_t(count_) * size) + " expected (" +
+                                         std::to_string(count_) + " " + voxel_type_name(type_) +
+                                         " voxels)");
+        }
+        return chunk;
+    }
+
+private:
+    std::string where_;
+    std::size_t count_;
+    VoxelType type_;
+    std::vector<std::uint8_t> compressed_;
+    std::unique_ptr<InflateStream> stream_;
+};
+
+// The voxels of a binary payload in their own type and the machine's byte order: mapped
+// from the file when they lie there as they are (raw, native order, aligned), else read.
+VoxelData read_binary_typed(const Payload& payload, std::size_t count, VoxelType type, Endian order,
+                            const Progress& progress) {
+    const std::size_t size = voxel_type_size(type);
+    const bool swap = order != native_endian() && size > 1;
+    std::uint64_t start = 0;
+    if (payload.encoding == PayloadEncoding::Raw) {
+        start = raw_start(payload, count, type);
+        if (!swap && start % size == 0) {
+            auto file = MappedFile::map(payload.file, start, std::uint64_t(count) * size);
+            report(progress, 1.0);
+            const void* data = file->data();
+            return VoxelData::view(type, data, count, std::move(file), true);
+        }
+    }
+    // The compressed stream's claims are checked before the voxels are allocated.
+    std::optional<CompressedChunkReader> inflated;
+    if (payload.encoding == PayloadEncoding::Compressed)
+        inflated.emplace(payload, count, type);
+    return with_voxel_type(type, [&](auto tag) {
+        using T = decltype(tag);
+        std::vector<T> out(count);
+        auto store = [&](const std::vector<std::uint8_t>& bytes, std::size_t done, std::size_t n) {
+            for (std::size_t v = 0; v < n; ++v)
+                out[done + v] = load<T>(bytes.data() + v * size, swap);
+        };
+        if (inflated)
+            read_chunks(count, size, progress, *inflated, store);
+        else
+            read_chunks(count, size, progress, raw_chunk_reader(payload, start, size), store);
+        return VoxelData::owned(std::move(out));
+    });
+}
+
+// The voxels of a binary payload as float, raw * slope + intercept.
+std::vector<float> read_binary_floats(const Payload& payload, std::size_t count, VoxelType type,
+                                      Endian order, const Progress& progress, double slope,
+                                      double intercept) {
+    const std::string where = payload.file.string();
+    const std::size_t size = voxel_type_size(type);
+    // The payload's size is checked before the voxels are allocated.
+    std::optional<CompressedChunkReader> inflated;
+    std::uint64_t start = 0;
+    if (payload.encoding == PayloadEncoding::Compressed)
+        inflated.emplace(payload, count, type);
+    else
+        start = raw_start(payload, count, type);
+    std::vector<float> out(count);
+    auto store = [&](const std::vector<std::uint8_t>& bytes, std::size_t done, std::size_t n) {
+        convert_voxels_into(bytes, type, order, std::span(out).subspan(done, n), where, slope,
+                            intercept, done);
+    };
+    if (inflated)
+        read_chunks(count, size, progress, *inflated, store);
+    else
+        read_chunks(count, size, progress, raw_chunk_reader(payload, start, size), store);
     return out;
 }
 
@@ -196,36 +275,36 @@ std::vector<float> read_ascii(const Payload& payload, std::size_t count, const P
 
 } // namespace
 
-std::vector<float> read_payload(const Payload& payload, std::size_t count, VoxelType type,
-                                Endian order, const Progress& progress, double slope,
-                                double intercept) {
+VoxelData read_payload(const Payload& payload, std::size_t count, VoxelType type, Endian order,
+                       const Progress& progress, double slope, double intercept) {
     if (count > std::numeric_limits<std::size_t>::max() / voxel_type_size(type))
         throw InputError(payload.file.string(),
                          "voxel count " + std::to_string(count) + " does not fit in memory");
     report(progress, 0.0);
-    switch (payload.encoding) {
-    case PayloadEncoding::Raw:
-        return read_raw(payload, count, type, order, progress, slope, intercept);
-    case PayloadEncoding::Compressed:
-        return read_compressed(payload, count, type, order, progress, slope, intercept);
-    case PayloadEncoding::Ascii:
+    if (payload.encoding == PayloadEncoding::Ascii)
         return read_ascii(payload, count, progress, slope, intercept);
-    }
-    return {};
+    if (slope == 1.0 && intercept == 0.0)
+        return read_binary_typed(payload, count, type, order, progress);
+    return read_binary_floats(payload, count, type, order, progress, slope, intercept);
 }
 
 Volume read_payload_volume(const Payload& payload, const glm::i64vec3& dims, VoxelType type,
                            Endian order, const glm::dmat4& world_from_index,
                            const std::filesystem::path& path, const std::string& where,
-                           const Progress& progress) {
+                           const Progress& progress, double slope, double intercept) {
     Volume volume;
     const std::size_t count = checked_voxel_count(dims, voxel_type_size(type), where);
-    volume.values = read_payload(payload, count, type, order, progress);
+    volume.values = read_payload(payload, count, type, order, sub_progress(progress, 0.0, 0.5),
+                                 slope, intercept);
     volume.dims = glm::ivec3(dims);
     volume.source_type = type;
     volume.world_from_index = world_from_index;
     volume.source = path.string();
-    volume.compute_range();
+    const std::size_t bad = volume.compute_range(sub_progress(progress, 0.5, 1.0));
+    if (bad < count)
+        throw InputError(payload.file.string(), "voxel " + std::to_string(bad) + " is " +
+                                                    std::to_string(volume.values[bad]) +
+                                                    "; volfuse needs finite values");
     return volume;
 }
 

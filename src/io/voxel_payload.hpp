@@ -32,21 +32,24 @@ struct Payload {
     bool at_end = false;             // Raw: the voxels are the last bytes of `file` (offset unused)
 };
 
-// Reads `count` voxels of `type` stored in `order` from `payload` and converts them to float
-// with value = raw * slope + intercept. Refuses (InputError naming payload.file, the bytes
-// expected and found) before allocating when the file cannot hold that many voxels. Progress
-// goes from 0 to 1 in a few steps; `progress` may be empty.
-std::vector<float> read_payload(const Payload& payload, std::size_t count, VoxelType type,
-                                Endian order, const Progress& progress, double slope = 1.0,
-                                double intercept = 0.0);
+// Reads `count` voxels of `type` stored in `order` from `payload`. With slope 1 and
+// intercept 0 binary voxels keep their type, in the machine's byte order: mapped from the
+// file (MappedFile) when the payload is raw, in that order and aligned for the type, else
+// read. Otherwise, and for ASCII payloads, they become float, raw * slope + intercept.
+// Refuses (InputError naming payload.file, the bytes expected and found) before allocating
+// when the file cannot hold that many voxels. Progress goes from 0 to 1 in a few steps;
+// `progress` may be empty.
+VoxelData read_payload(const Payload& payload, std::size_t count, VoxelType type, Endian order,
+                       const Progress& progress, double slope = 1.0, double intercept = 0.0);
 
 // The whole Volume of a parsed header: checks `dims` (checked_voxel_count, naming `where`),
-// reads the voxels of `payload` as read_payload() does (slope 1, intercept 0) and fills dims,
-// source_type, world_from_index (index -> RAS world, as given), source (`path`) and the range.
+// reads the voxels of `payload` as read_payload() does and fills dims, source_type,
+// world_from_index (index -> RAS world, as given), source (`path`) and the range; refuses a
+// voxel that is not finite.
 Volume read_payload_volume(const Payload& payload, const glm::i64vec3& dims, VoxelType type,
                            Endian order, const glm::dmat4& world_from_index,
                            const std::filesystem::path& path, const std::string& where,
-                           const Progress& progress);
+                           const Progress& progress, double slope = 1.0, double intercept = 0.0);
 
 // Converts out.size() voxels from `bytes` (which must hold out.size() * voxel_type_size(type)
 // bytes) into `out`, as convert_voxels() does. Throws InputError(where, "voxel N ...") when a

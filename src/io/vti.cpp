@@ -372,7 +372,7 @@ Volume read_vti_bytes(std::span<const std::uint8_t> bytes, const std::string& wh
     Volume volume;
     volume.dims = glm::ivec3(dims);
     volume.source = where;
-    volume.values.assign(total, 0.0f);
+    std::vector<float> voxels(total, 0.0f);
     std::vector<bool> covered(doc.pieces.size() > 1 ? total : 0, false);
     std::optional<VoxelType> type;
     for (std::size_t p = 0; p < doc.pieces.size(); ++p) {
@@ -400,7 +400,7 @@ Volume read_vti_bytes(std::span<const std::uint8_t> bytes, const std::string& wh
                     std::size_t(((at.z + k) * dims.y + (at.y + j)) * dims.x + at.x);
                 const std::size_t src = std::size_t((k * pd.y + j) * pd.x);
                 std::copy_n(values.begin() + std::ptrdiff_t(src), pd.x,
-                            volume.values.begin() + std::ptrdiff_t(dst));
+                            voxels.begin() + std::ptrdiff_t(dst));
                 if (!covered.empty())
                     std::fill_n(covered.begin() + std::ptrdiff_t(dst), pd.x, true);
             }
@@ -409,6 +409,7 @@ Volume read_vti_bytes(std::span<const std::uint8_t> bytes, const std::string& wh
         if (!covered[i])
             throw InputError(where, "the Pieces leave voxel " + std::to_string(i) +
                                         " of the WholeExtent without data");
+    volume.values = std::move(voxels);
     volume.source_type = *type;
     volume.world_from_index = world_from_index(doc);
     volume.compute_range();

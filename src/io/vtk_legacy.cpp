@@ -262,7 +262,8 @@ Volume read_vtk_legacy_bytes(std::span<const std::uint8_t> bytes, const std::str
         volume.values =
             convert_voxels(bytes.subspan(start), h.type, Endian::Big, count, data_where);
     } else {
-        volume.values.reserve(count);
+        std::vector<float> values;
+        values.reserve(count);
         for (std::size_t n = 0; n < count; ++n) {
             const std::string_view t = in.token();
             if (t.empty())
@@ -273,10 +274,11 @@ Volume read_vtk_legacy_bytes(std::span<const std::uint8_t> bytes, const std::str
             const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), value);
             if (error != std::errc() || end != t.data() + t.size())
                 in.fail("value " + std::to_string(n) + ": expected a number, found " + shown(t));
-            volume.values.push_back(float(value));
+            values.push_back(float(value));
             if (progress && (n + 1) % kProgressEvery == 0)
                 progress(double(n + 1) / double(count));
         }
+        volume.values = std::move(values);
     }
     glm::dmat4 m(1.0);
     for (int a = 0; a < 3; ++a)

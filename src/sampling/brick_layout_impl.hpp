@@ -27,8 +27,11 @@ void for_each_brick_voxel(const BrickLayout& layout, const glm::ivec3& b, Write&
 template <class Write>
 void for_each_brick_texel(const Volume& volume, const BrickLayout& layout, const glm::ivec3& b,
                           Write&& write) {
-    for_each_brick_voxel(layout, b, [&](std::size_t texel, int i, int j, int k) {
-        write(texel, volume.at(i, j, k));
+    const std::size_t nx = std::size_t(volume.dims.x), nxy = nx * std::size_t(volume.dims.y);
+    volume.values.visit([&](auto voxels) {
+        for_each_brick_voxel(layout, b, [&](std::size_t texel, int i, int j, int k) {
+            write(texel, voxels[std::size_t(k) * nxy + std::size_t(j) * nx + std::size_t(i)]);
+        });
     });
 }
 

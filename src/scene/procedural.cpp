@@ -107,7 +107,7 @@ Volume make_procedural(const ProceduralSpec& spec) {
     const glm::dvec3 n(spec.size);
     v.world_from_index = glm::translate(glm::dmat4(1.0), -(n - 1.0) * 0.5 * spec.spacing) *
                          glm::scale(glm::dmat4(1.0), spec.spacing);
-    v.values.resize(v.voxel_count());
+    std::vector<float> values(v.voxel_count());
 
     const glm::dvec3 extent = n * spec.spacing; // box size, world units
     const std::vector<Blob> blobs =
@@ -143,8 +143,9 @@ Volume make_procedural(const ProceduralSpec& spec) {
                 case ProceduralKind::Potential:
                     break;
                 }
-                v.values[at] = float(spec.value * f);
+                values[at] = float(spec.value * f);
             }
+    v.values = std::move(values);
     v.compute_range();
     std::ostringstream source;
     source << "procedural:" << procedural_kind_name(spec.kind) << ' ' << spec.size.x << 'x'
@@ -227,7 +228,7 @@ Volume make_potential(const ProceduralSpec& spec, const Molecule& molecule) {
     v.dims = spec.size;
     v.source_type = VoxelType::F32;
     v.world_from_index = glm::translate(glm::dmat4(1.0), lo) * glm::scale(glm::dmat4(1.0), spacing);
-    v.values.resize(v.voxel_count());
+    std::vector<float> values(v.voxel_count());
     const std::size_t slice = std::size_t(spec.size.x) * std::size_t(spec.size.y);
     auto fill_slices = [&](int k0, int k1) { // z slices [k0, k1)
         for (int k = k0; k < k1; ++k) {
@@ -238,7 +239,7 @@ Volume make_potential(const ProceduralSpec& spec, const Molecule& molecule) {
                     double sum = 0.0;
                     for (const Charge& c : charges)
                         sum += c.q / std::max(glm::length(p - c.position), 1.0);
-                    v.values[at] = float(spec.value * sum);
+                    values[at] = float(spec.value * sum);
                 }
         }
     };
@@ -246,6 +247,7 @@ Volume make_potential(const ProceduralSpec& spec, const Molecule& molecule) {
     run_on_threads(unsigned(threads), [&](unsigned t) {
         fill_slices(spec.size.z * int(t) / threads, spec.size.z * (int(t) + 1) / threads);
     });
+    v.values = std::move(values);
     v.compute_range();
     std::ostringstream source;
     source << "procedural:potential " << spec.size.x << 'x' << spec.size.y << 'x' << spec.size.z;

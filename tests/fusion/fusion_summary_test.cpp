@@ -21,7 +21,7 @@ SceneVolume box_volume(const std::string& name, glm::dvec3 lo, glm::dvec3 hi, gl
         m[a][a] = spacing[a];
     m[3] = glm::dvec4(lo + 0.5 * spacing, 1.0); // index -0.5 lands on lo
     v->world_from_index = m;
-    v->values.assign(v->voxel_count(), 0.0f);
+    v->values = std::vector<float>(v->voxel_count(), 0.0f);
     SceneVolume sv;
     sv.name = name;
     sv.volume = v;

@@ -32,13 +32,14 @@ Volume sampled(const glm::ivec3& dims, const glm::dmat4& world_from_index, Field
     Volume v;
     v.dims = dims;
     v.world_from_index = world_from_index;
-    v.values.resize(v.voxel_count());
+    std::vector<float> values(v.voxel_count());
     std::size_t at = 0;
     for (int k = 0; k < dims.z; ++k)
         for (int j = 0; j < dims.y; ++j)
             for (int i = 0; i < dims.x; ++i)
-                v.values[at++] =
+                values[at++] =
                     float(field(glm::dvec3(world_from_index * glm::dvec4(i, j, k, 1))));
+    v.values = std::move(values);
     v.compute_range();
     v.source = "procedural:test";
     return v;
@@ -50,8 +51,10 @@ TEST(MarchingCubes, EveryCellCaseIsClosedAndOutward) {
     for (int mask = 0; mask < 256; ++mask) {
         Volume v;
         v.dims = {2, 2, 2};
+        std::vector<float> values;
         for (int c = 0; c < 8; ++c)
-            v.values.push_back((mask >> c & 1) ? 1.0f : 0.0f);
+            values.push_back((mask >> c & 1) ? 1.0f : 0.0f);
+        v.values = std::move(values);
         v.compute_range();
         const TriangleMesh mesh = marching_cubes(v, 0.5, glm::dmat4(1.0));
         if (mask == 0) {
@@ -146,8 +149,10 @@ TEST(MarchingCubes, RandomFieldsHaveNoCracks) {
     for (int trial = 0; trial < 4; ++trial) {
         Volume v;
         v.dims = {13 + trial, 11, 9};
+        std::vector<float> values;
         for (std::size_t i = 0; i < v.voxel_count(); ++i)
-            v.values.push_back(value(random));
+            values.push_back(value(random));
+        v.values = std::move(values);
         v.compute_range();
         const TriangleMesh mesh = marching_cubes(v, 0.5, glm::dmat4(1.0));
         EXPECT_GT(mesh.triangles.size(), 1000u);

@@ -202,7 +202,7 @@ TEST(Dicom, CompressedAndOtherTransferSyntaxesDecodeToTheSameValues) {
         SCOPED_TRACE(name);
         const Volume v = load_alone(testing::data_path(std::string("pydicom/") + name));
         EXPECT_EQ(v.dims, expected.dims);
-        EXPECT_EQ(v.values, expected.values);
+        EXPECT_EQ(v.values.to_floats(), expected.values.to_floats());
         EXPECT_EQ(v.world_from_index, expected.world_from_index);
     }
 }

@@ -31,7 +31,7 @@ TEST(LoadVolume, DispatchesByExtension) {
     testing::TempDir dir;
     testing::write_bytes(dir / "x.RAW", Bytes{1, 2});
     testing::write_text(dir / "x.RAW.json", R"({"dims": [2, 1, 1], "type": "uint8"})");
-    EXPECT_EQ(load_volume(dir / "x.RAW").values, (std::vector<float>{1, 2}));
+    EXPECT_EQ(load_volume(dir / "x.RAW").values.to_floats(), (std::vector<float>{1, 2}));
 
     testing::write_text(dir / "x.png", "not a volume");
     auto message = input_error([&] { load_volume(dir / "x.png"); });
@@ -77,7 +77,7 @@ void expect_same_placement(const Volume& a, const Volume& b) {
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r)
             EXPECT_NEAR(a.world_from_index[c][r], b.world_from_index[c][r], 1e-6) << c << r;
-    EXPECT_EQ(a.values, b.values);
+    EXPECT_EQ(a.values.to_floats(), b.values.to_floats());
     // The voxel at any world point is the same one in both.
     const glm::dvec3 points[] = {{0.3, -1.2, 2.0}, {4.0, 1.0, -3.5}, {-2.0, 2.5, 0.5}};
     for (const auto& p : points) {

@@ -36,7 +36,7 @@ TEST(MetaImageReal, BrainProtonDensity3Slices) {
     EXPECT_EQ(v.min_value, 0.0f);
     EXPECT_EQ(v.max_value, 250.0f);
     double sum = 0.0;
-    for (float x : v.values)
+    for (float x : v.values.to_floats())
         sum += x;
     EXPECT_EQ(sum, 14725708.0);
 }
@@ -53,7 +53,7 @@ TEST(MetaImageReal, TransformMatrixIsAxisByAxisAsItsNrrdTwin) {
     const Volume m = read_metaimage(mhd, {});
     const Volume n = read_nrrd(nhdr, {});
     EXPECT_EQ(m.dims, glm::ivec3(221, 257, 1));
-    EXPECT_EQ(m.values, n.values);
+    EXPECT_EQ(m.values.to_floats(), n.values.to_floats());
     const glm::dmat4 expected = lps_to_ras(n.world_from_index);
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r)

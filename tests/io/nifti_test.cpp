@@ -50,7 +50,7 @@ TEST(NiftiReal, Colin27) {
     EXPECT_EQ(v.min_value, 0.0f);
     EXPECT_EQ(v.max_value, 254.0f);
     double sum = 0.0;
-    for (float x : v.values)
+    for (float x : v.values.to_floats())
         sum += x;
     EXPECT_EQ(sum, 317151210.0);
     // The world box: voxel centres at integer index, box over index [-0.5, n - 0.5].

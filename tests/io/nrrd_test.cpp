@@ -20,7 +20,7 @@ using testing::input_error;
 
 double sum(const Volume& v) {
     double s = 0.0;
-    for (float x : v.values)
+    for (float x : v.values.to_floats())
         s += x;
     return s;
 }
@@ -143,7 +143,7 @@ TEST(NrrdSynthetic, AsciiEncodingAndFourthAxisTakesTheFirstVolume) {
     testing::write_text(dir / "a.nrrd", text);
     const Volume v = read_nrrd(dir / "a.nrrd", {});
     EXPECT_EQ(v.dims, glm::ivec3(2, 2, 1));
-    EXPECT_EQ(v.values, (std::vector<float>{1.5f, -2.0f, 300.0f, 4.0f}));
+    EXPECT_EQ(v.values.to_floats(), (std::vector<float>{1.5f, -2.0f, 300.0f, 4.0f}));
 }
 
 TEST(NrrdSynthetic, CrlfHeaderAndNamedSpaces) {

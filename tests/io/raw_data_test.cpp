@@ -172,16 +172,59 @@ TEST(ReadPayload, RefusesLyingHeadersBeforeAllocating) {
 TEST(ReadPayload, ReportsProgressFromZeroToOne) {
     testing::TempDir dir;
     const std::size_t count = (std::size_t(1) << 20) * 3 + 5; // three full chunks and a bit
-    testing::write_bytes(dir / "v.raw", Bytes(count, 3));
+    testing::write_bytes(dir / "v.raw", Bytes(2 * count, 3));
     std::vector<double> calls;
+    // In the other byte order the voxels are read chunk by chunk (not mapped).
+    const Endian other = native_endian() == Endian::Little ? Endian::Big : Endian::Little;
     Payload raw{dir / "v.raw", 0, PayloadEncoding::Raw, 0, false};
-    auto values = read_payload(raw, count, VoxelType::U8, Endian::Little,
+    auto values = read_payload(raw, count, VoxelType::U16, other,
                                [&](double f) { calls.push_back(f); });
     EXPECT_EQ(values.size(), count);
+    EXPECT_FALSE(values.mapped());
+    EXPECT_EQ(values[count - 1], float(0x0303));
     ASSERT_GE(calls.size(), 4u);
     EXPECT_EQ(calls.front(), 0.0);
     EXPECT_EQ(calls.back(), 1.0);
     EXPECT_TRUE(std::is_sorted(calls.begin(), calls.end()));
+}
+
+// Raw voxels in the machine's byte order, aligned for their type, are mapped from the file
+// and keep their type; the other byte order, an unaligned offset, compression, or a slope
+// other than 1 are read into memory (scaled values as float).
+TEST(ReadPayload, MapsRawVoxelsInTheMachinesOrder) {
+    testing::TempDir dir;
+    // From offset 1, little-endian uint16 0x0100 .. 0x0103; from offset 2, 0x0101, 0x0201, 0x0301.
+    const Bytes bytes = {9, 0x00, 0x01, 0x01, 0x01, 0x02, 0x01, 0x03, 0x01, 9};
+    testing::write_bytes(dir / "v.raw", bytes);
+    const Endian native = native_endian();
+    const Endian other = native == Endian::Little ? Endian::Big : Endian::Little;
+    const Endian little = Endian::Little;
+    Payload at1{dir / "v.raw", 1, PayloadEncoding::Raw, 0, false};
+    Payload at2{dir / "v.raw", 2, PayloadEncoding::Raw, 0, false};
+    const VoxelData unaligned = read_payload(at1, 4, VoxelType::U16, little, {});
+    EXPECT_FALSE(unaligned.mapped());
+    EXPECT_EQ(unaligned.type(), VoxelType::U16);
+    EXPECT_EQ(unaligned.to_floats(), (std::vector<float>{256, 257, 258, 259}));
+    const VoxelData bytes8 = read_payload(at1, 8, VoxelType::U8, other, {});
+    EXPECT_TRUE(bytes8.mapped()); // one byte a voxel: any order, any offset
+    EXPECT_EQ(bytes8.type(), VoxelType::U8);
+    EXPECT_EQ(bytes8[1], 1.0f);
+    const VoxelData aligned = read_payload(at2, 3, VoxelType::U16, native, {});
+    EXPECT_TRUE(aligned.mapped());
+    const VoxelData swapped = read_payload(at2, 3, VoxelType::U16, other, {});
+    EXPECT_FALSE(swapped.mapped());
+    EXPECT_EQ(aligned[1], float(native == little ? 0x0201 : 0x0102));
+    EXPECT_EQ(swapped[1], float(native == little ? 0x0102 : 0x0201));
+    EXPECT_EQ(swapped.type(), VoxelType::U16);
+    const VoxelData scaled = read_payload(at2, 3, VoxelType::U16, little, {}, 2.0, 1.0);
+    EXPECT_FALSE(scaled.mapped());
+    EXPECT_EQ(scaled.type(), VoxelType::F32);
+    EXPECT_EQ(scaled[1], float(2 * 0x0201 + 1));
+    testing::write_bytes(dir / "v.gz", testing::gzip_bytes(bytes));
+    Payload gz{dir / "v.gz", 0, PayloadEncoding::Compressed, 1, false};
+    const VoxelData inflated = read_payload(gz, 4, VoxelType::U16, little, {});
+    EXPECT_FALSE(inflated.mapped());
+    EXPECT_EQ(inflated.to_floats(), (std::vector<float>{256, 257, 258, 259}));
 }
 
 } // namespace

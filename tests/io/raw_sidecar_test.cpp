@@ -27,7 +27,7 @@ TEST(RawSidecar, BesideTheRawFileWithSpacingAndOrigin) {
     const Volume v = read_raw_sidecar(dir / "v.raw", {});
     EXPECT_EQ(v.dims, glm::ivec3(3, 2, 1));
     EXPECT_EQ(v.source_type, VoxelType::F32);
-    EXPECT_EQ(v.values, (std::vector<float>{-1.0f, -0.5f, 0.0f, 0.5f, 1.0f, 1.5f}));
+    EXPECT_EQ(v.values.to_floats(), (std::vector<float>{-1.0f, -0.5f, 0.0f, 0.5f, 1.0f, 1.5f}));
     EXPECT_EQ(v.min_value, -1.0f);
     EXPECT_EQ(v.max_value, 1.5f);
     EXPECT_EQ(v.spacing(), glm::dvec3(0.5, 2, 3));

@@ -49,7 +49,7 @@ TEST(Vti, HeartMatchesVtk) {
     std::vector<double> fractions;
     const Volume v = io::read_vti(path, [&](double f) { fractions.push_back(f); });
     testing::expect_vtk_heart(v, path, fractions);
-    EXPECT_EQ(load_volume(path).values, v.values);
+    EXPECT_EQ(load_volume(path).values.to_floats(), v.values.to_floats());
 }
 
 TEST(Vti, EveryEncodingVtkWrites) {

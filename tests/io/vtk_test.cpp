@@ -73,23 +73,23 @@ std::string binary_file(const std::string& type, const std::string& data,
 
 TEST(VtkLegacy, BinaryIsBigEndianForEveryType) {
     using namespace std::string_literals;
-    EXPECT_EQ(parse(binary_file("unsigned_char", "\x01\xFF"s)).values,
+    EXPECT_EQ(parse(binary_file("unsigned_char", "\x01\xFF"s)).values.to_floats(),
               (std::vector<float>{1, 255}));
-    EXPECT_EQ(parse(binary_file("char", "\x01\xFF"s)).values, (std::vector<float>{1, -1}));
-    EXPECT_EQ(parse(binary_file("unsigned_short", "\x01\x02\xFF\xFF"s)).values,
+    EXPECT_EQ(parse(binary_file("char", "\x01\xFF"s)).values.to_floats(), (std::vector<float>{1, -1}));
+    EXPECT_EQ(parse(binary_file("unsigned_short", "\x01\x02\xFF\xFF"s)).values.to_floats(),
               (std::vector<float>{258, 65535}));
-    EXPECT_EQ(parse(binary_file("short", "\x01\x02\xFF\xFE"s)).values,
+    EXPECT_EQ(parse(binary_file("short", "\x01\x02\xFF\xFE"s)).values.to_floats(),
               (std::vector<float>{258, -2}));
-    EXPECT_EQ(parse(binary_file("unsigned_int", "\x00\x01\x00\x00\xFF\xFF\xFF\xFF"s)).values,
+    EXPECT_EQ(parse(binary_file("unsigned_int", "\x00\x01\x00\x00\xFF\xFF\xFF\xFF"s)).values.to_floats(),
               (std::vector<float>{65536, 4294967295.0f}));
-    EXPECT_EQ(parse(binary_file("int", "\x00\x00\x01\x00\xFF\xFF\xFF\xFD"s)).values,
+    EXPECT_EQ(parse(binary_file("int", "\x00\x00\x01\x00\xFF\xFF\xFF\xFD"s)).values.to_floats(),
               (std::vector<float>{256, -3}));
     // 1.5f = 0x3FC00000, -2.0 = 0xC000000000000000
-    EXPECT_EQ(parse(binary_file("float", "\x3F\xC0\x00\x00\x3F\x80\x00\x00"s)).values,
+    EXPECT_EQ(parse(binary_file("float", "\x3F\xC0\x00\x00\x3F\x80\x00\x00"s)).values.to_floats(),
               (std::vector<float>{1.5f, 1.0f}));
     const Volume d = parse(binary_file("double", "\xC0\x00\x00\x00\x00\x00\x00\x00"s
                                                  "\x40\x00\x00\x00\x00\x00\x00\x00"s));
-    EXPECT_EQ(d.values, (std::vector<float>{-2.0f, 2.0f}));
+    EXPECT_EQ(d.values.to_floats(), (std::vector<float>{-2.0f, 2.0f}));
     EXPECT_EQ(d.source_type, VoxelType::F64);
 }
 
@@ -101,7 +101,7 @@ TEST(VtkLegacy, AsciiVariantsVtkAccepts) {
               "origin 1 2 3\r\naspect_ratio 2 2 2\r\ndimensions 2 2 1\r\n"
               "point_data 4\r\nscalars v int\r\n-1 2\r\n3\r\n   4e0\r\n");
     EXPECT_EQ(v.dims, glm::ivec3(2, 2, 1));
-    EXPECT_EQ(v.values, (std::vector<float>{-1, 2, 3, 4}));
+    EXPECT_EQ(v.values.to_floats(), (std::vector<float>{-1, 2, 3, 4}));
     EXPECT_EQ(v.spacing(), glm::dvec3(2.0));
     EXPECT_EQ(glm::dvec3(v.world_from_index[3]), glm::dvec3(1, 2, 3));
     EXPECT_EQ(v.source_type, VoxelType::I32);

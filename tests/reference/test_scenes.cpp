@@ -8,12 +8,13 @@ std::shared_ptr<const Volume> make_volume(const glm::ivec3& dims,
                                           const glm::dmat4& world_from_index) {
     auto v = std::make_shared<Volume>();
     v->dims = dims;
-    v->values.resize(v->voxel_count());
+    std::vector<float> values(v->voxel_count());
     std::size_t n = 0;
     for (int k = 0; k < dims.z; ++k)
         for (int j = 0; j < dims.y; ++j)
             for (int i = 0; i < dims.x; ++i)
-                v->values[n++] = float(value(i, j, k));
+                values[n++] = float(value(i, j, k));
+    v->values = std::move(values);
     v->world_from_index = world_from_index;
     v->source = "procedural:test";
     v->compute_range();

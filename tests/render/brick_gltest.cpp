@@ -357,15 +357,18 @@ TEST_P(GpuBudget, FloatVolumeDrawnFromTheLevelThatFits) {
     expect_level("float", scene, 200 * 1024, 1);
 }
 
-TEST_P(GpuBudget, IntegerLevelsAreQuantisedToSixteenBits) {
-    // The same blobs as uint8 values 0..255 (R16 at full resolution, 2 bytes a texel, 600 kB):
-    // their averaged levels are not integers and go to R16 quantised to 65535 steps of their
-    // range. 100 kB asks for level 1 (35^3 texels, 86 kB).
+TEST_P(GpuBudget, IntegerLevelsStayIntegers) {
+    // The same blobs as uint8 values 0..255 (R16 at full resolution on llvmpipe, 2 bytes a
+    // texel, 600 kB): their levels are uint8 too, rounded box averages, exact in R16 (or R8).
+    // 100 kB asks for level 1 (35^3 texels, 86 kB).
     auto v = std::make_shared<Volume>(*blob_volume({64, 64, 64}, {0.6, 0.6, 0.6}, 32));
-    for (float& x : v->values)
-        x = std::round(255.0f * x);
+    std::vector<std::uint8_t> bytes;
+    for (float x : v->values.to_floats())
+        bytes.push_back(std::uint8_t(std::lround(255.0f * x)));
+    v->values = VoxelData::owned(std::move(bytes));
     v->source_type = VoxelType::U8;
     v->compute_range();
+    EXPECT_EQ(downsample(*v, 2).values.type(), VoxelType::U8);
     SceneVolume sv = centred_volume(v, {0, 1, 1}, 35.0, {0.4, 0.8, 0.9}, 0.5);
     sv.window_lo = 0.0;
     sv.window_hi = 255.0;
@@ -423,16 +426,17 @@ std::shared_ptr<Volume> tall_volume() {
             blob1_xy.push_back(0.8 * gauss(i, 70.0, 30.0) * gauss(j, 180.0, 30.0));
             blob2_xy.push_back(0.7 * gauss(i, 190.0, 35.0) * gauss(j, 80.0, 35.0));
         }
-    v->values.resize(v->voxel_count());
+    std::vector<float> values(v->voxel_count());
     std::size_t n = 0;
     for (int k = 0; k < dims.z; ++k) {
         const double bands = 0.55 + 0.45 * std::sin(2.0 * kPi * k / 350.0 + 0.3);
         const double blob1_z = gauss(k, 2040.0, 120.0);
         const double blob2_z = gauss(k, 400.0, 200.0);
         for (std::size_t ij = 0; ij < column_xy.size(); ++ij)
-            v->values[n++] = float(std::min(1.0, column_xy[ij] * bands + blob1_xy[ij] * blob1_z +
+            values[n++] = float(std::min(1.0, column_xy[ij] * bands + blob1_xy[ij] * blob1_z +
                                                      blob2_xy[ij] * blob2_z));
     }
+    v->values = std::move(values);
     v->compute_range();
     return v;
 }

@@ -64,7 +64,7 @@ TEST(Occupancy, BoundaryOfOneBrickIsACube) {
     constexpr int n = render::kBrickSize;
     auto v = std::make_shared<Volume>();
     v->dims = {n, n, n};
-    v->values.assign(std::size_t(n * n * n), 1.0f);
+    v->values = std::vector<float>(std::size_t(n * n * n), 1.0f);
     v->compute_range();
     SceneVolume sv;
     sv.volume = v;
@@ -97,7 +97,7 @@ TEST(Occupancy, CoplanarFacesAreMerged) {
     constexpr int n = render::kBrickSize;
     auto v = std::make_shared<Volume>();
     v->dims = {3 * n, 2 * n, n};
-    v->values.assign(v->voxel_count(), 1.0f);
+    v->values = std::vector<float>(v->voxel_count(), 1.0f);
     v->compute_range();
     SceneVolume sv;
     sv.volume = v;

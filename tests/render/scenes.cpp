@@ -23,7 +23,7 @@ std::shared_ptr<Volume> blob_volume(glm::ivec3 dims, glm::dvec3 spacing, unsigne
     for (int b = 0; b < 6; ++b)
         blobs.push_back({glm::dvec3(u(rng), u(rng), u(rng)) * 0.6 + 0.2, 0.12 + 0.15 * u(rng),
                          0.5 + 0.5 * u(rng)});
-    v->values.resize(v->voxel_count());
+    std::vector<float> values(v->voxel_count());
     std::size_t n = 0;
     for (int k = 0; k < dims.z; ++k)
         for (int j = 0; j < dims.y; ++j)
@@ -34,8 +34,9 @@ std::shared_ptr<Volume> blob_volume(glm::ivec3 dims, glm::dvec3 spacing, unsigne
                     const glm::dvec3 d = (p - b.c) / b.r;
                     s += b.a * std::exp(-glm::dot(d, d));
                 }
-                v->values[n++] = float(std::min(s, 1.0));
+                values[n++] = float(std::min(s, 1.0));
             }
+    v->values = std::move(values);
     v->compute_range();
     return v;
 }

@@ -42,9 +42,10 @@ TEST(BrickLayout, AskedSizeIsCappedByTheAxisAndTheLimit) {
 TEST(BrickLayout, TexelsAreTheClampedVoxelsOfTheBrickAndItsApron) {
     Volume v;
     v.dims = {11, 7, 9};
-    v.values.resize(v.voxel_count());
-    for (std::size_t i = 0; i < v.values.size(); ++i)
-        v.values[i] = float(i);
+    std::vector<float> values(v.voxel_count());
+    for (std::size_t i = 0; i < values.size(); ++i)
+        values[i] = float(i);
+    v.values = std::move(values);
     const BrickLayout l = make_brick_layout(v.dims, 4, 2048);
     for (std::int64_t b = 0; b < l.brick_count(); ++b) {
         const glm::ivec3 pos = l.position(b);

@@ -356,8 +356,8 @@ TEST(Procedural, KindsHaveTheirDocumentedValues) {
     const volfuse::Volume b = volfuse::scene::make_procedural(spec);
     spec.seed = 2;
     const volfuse::Volume c = volfuse::scene::make_procedural(spec);
-    EXPECT_EQ(a.values, b.values); // deterministic
-    EXPECT_NE(a.values, c.values); // the seed moves the blobs
+    EXPECT_EQ(a.values.to_floats(), b.values.to_floats()); // deterministic
+    EXPECT_NE(a.values.to_floats(), c.values.to_floats()); // the seed moves the blobs
     EXPECT_GE(a.min_value, 0.0f);
     EXPECT_LE(a.max_value, 10.0f);
     EXPECT_GT(a.max_value, 5.0f); // a blob's peak (amplitude >= 0.5) lies inside the box

@@ -2,53 +2,29 @@
 #include "occupancy.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <limits>
+
+#include <volfuse/parallel.hpp>
 
 namespace volfuse::render {
 
 namespace {
 
-std::size_t offset(glm::ivec3 p, glm::ivec3 n) { // x fastest
-    return (std::size_t(p.z) * std::size_t(n.y) + std::size_t(p.y)) * std::size_t(n.x) +
-           std::size_t(p.x);
+// The cell edge for `dims`: kBrickSize voxels, doubled until no axis has more than
+// kMaxCellsPerAxis cells (finer grids cost more in the flood fill and the boundary than
+// they skip).
+int cell_size(const glm::ivec3& dims) {
+    int cell = kBrickSize;
+    while ((std::max({dims.x, dims.y, dims.z}) + cell - 1) / cell > kMaxCellsPerAxis)
+        cell *= 2;
+    return cell;
 }
 
-// A voxel value as a (min, max) range, and a range as itself.
-glm::vec2 range_of(float x) {
-    return {x, x};
-}
-glm::vec2 range_of(glm::vec2 r) {
-    return r;
-}
-
-// Min and max of `in` over each brick's window along one axis: `in` has n[axis] entries
-// along it, the output one per brick, over the brick's voxels and a one-voxel apron each
-// side (clamped to the grid), as (min, max) pairs. `n` is the shape of `in` (x fastest);
-// the output has the same shape with n[axis] replaced by the brick count.
-template <typename T>
-std::vector<glm::vec2> brick_window(const std::vector<T>& in, glm::ivec3 n, int axis, int bricks) {
-    glm::ivec3 m = n;
-    m[axis] = bricks;
-    const std::size_t step = axis == 0 ? 1 : axis == 1 ? std::size_t(n.x) : std::size_t(n.x) * n.y;
-    std::vector<glm::vec2> out(std::size_t(m.x) * std::size_t(m.y) * std::size_t(m.z));
-    glm::ivec3 p(0);
-    for (p.z = 0; p.z < m.z; ++p.z)
-        for (p.y = 0; p.y < m.y; ++p.y)
-            for (p.x = 0; p.x < m.x; ++p.x) {
-                const int b = p[axis];
-                const int lo = std::max(b * kBrickSize - 1, 0);
-                const int hi = std::min((b + 1) * kBrickSize, n[axis] - 1);
-                glm::ivec3 q = p;
-                q[axis] = lo;
-                std::size_t i = offset(q, n);
-                glm::vec2 r = range_of(in[i]);
-                for (int c = lo + 1; c <= hi; ++c) {
-                    i += step;
-                    const glm::vec2 e = range_of(in[i]);
-                    r = {std::min(r.x, e.x), std::max(r.y, e.y)};
-                }
-                out[offset(p, m)] = r;
-            }
-    return out;
+// The voxels [lo, hi] a trilinear sample in cell c (of `cell` voxels) along an axis of n
+// voxels can touch: the cell and a one-voxel apron each side, clamped.
+glm::ivec2 cell_window(int c, int cell, int n) {
+    return {std::max(c * cell - 1, 0), std::min((c + 1) * cell, n - 1)};
 }
 
 } // namespace
@@ -56,24 +32,61 @@ std::vector<glm::vec2> brick_window(const std::vector<T>& in, glm::ivec3 n, int 
 BrickOccupancy compute_occupancy(const SceneVolume& sv) {
     const Volume& v = *sv.volume;
     BrickOccupancy occ;
-    occ.bricks = (v.dims + kBrickSize - 1) / kBrickSize;
+    occ.cell = cell_size(v.dims);
+    occ.bricks = (v.dims + occ.cell - 1) / occ.cell;
+    const glm::ivec3 n = v.dims, g = occ.bricks;
+    occ.occupied.assign(std::size_t(g.x) * std::size_t(g.y) * std::size_t(g.z), 0);
+    const std::size_t nx = std::size_t(n.x), nxy = nx * std::size_t(n.y);
 
-    // Min and max per brick over its voxels and a one-voxel apron, in three separable
-    // passes (x, then y, then z), each on the previous pass's smaller grid.
-    std::vector<glm::vec2> range = brick_window(v.values, v.dims, 0, occ.bricks.x);
-    glm::ivec3 n(occ.bricks.x, v.dims.y, v.dims.z);
-    for (int axis = 1; axis < 3; ++axis) {
-        range = brick_window(range, n, axis, occ.bricks[axis]);
-        n[axis] = occ.bricks[axis];
-    }
-    occ.occupied.assign(range.size(), 0);
-    for (std::size_t i = 0; i < range.size(); ++i) {
-        // normalize() is monotone, so the s-range is the image of [min, max].
-        if (sv.tf.any_extinction(sv.normalize(range[i].x), sv.normalize(range[i].y))) {
-            occ.occupied[i] = 1;
-            ++occ.occupied_count;
-        }
-    }
+    // Per slab of cells along z, separably: the min and max over each cell's x window for
+    // every row of the slab's z window, then over the y windows, then over z; memory for one
+    // slab only. Slabs are taken by the threads in turn.
+    std::atomic<int> next{0};
+    v.values.visit([&](auto voxels) {
+        run_on_threads(worker_count(0, std::size_t(g.z)), [&](unsigned) {
+            std::vector<glm::vec2> rows, columns;
+            for (int cz; (cz = next++) < g.z;) {
+                const glm::ivec2 wz = cell_window(cz, occ.cell, n.z);
+                const int depth = wz.y - wz.x + 1;
+                rows.assign(std::size_t(depth) * std::size_t(n.y) * std::size_t(g.x), {});
+                for (int z = 0; z < depth; ++z)
+                    for (int y = 0; y < n.y; ++y) {
+                        const auto* row =
+                            voxels.data() + std::size_t(wz.x + z) * nxy + std::size_t(y) * nx;
+                        for (int cx = 0; cx < g.x; ++cx) {
+                            const glm::ivec2 wx = cell_window(cx, occ.cell, n.x);
+                            float lo = float(row[wx.x]), hi = lo;
+                            for (int x = wx.x + 1; x <= wx.y; ++x) {
+                                lo = std::min(lo, float(row[x]));
+                                hi = std::max(hi, float(row[x]));
+                            }
+                            rows[(std::size_t(z) * n.y + std::size_t(y)) * g.x + std::size_t(cx)] =
+                                {lo, hi};
+                        }
+                    }
+                columns.assign(
+                    std::size_t(g.y) * std::size_t(g.x),
+                    {std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest()});
+                for (int z = 0; z < depth; ++z)
+                    for (int cy = 0; cy < g.y; ++cy) {
+                        const glm::ivec2 wy = cell_window(cy, occ.cell, n.y);
+                        for (int y = wy.x; y <= wy.y; ++y)
+                            for (int cx = 0; cx < g.x; ++cx) {
+                                const glm::vec2 r =
+                                    rows[(std::size_t(z) * n.y + std::size_t(y)) * g.x +
+                                         std::size_t(cx)];
+                                glm::vec2& c = columns[std::size_t(cy) * g.x + std::size_t(cx)];
+                                c = {std::min(c.x, r.x), std::max(c.y, r.y)};
+                            }
+                    }
+                for (std::size_t i = 0; i < columns.size(); ++i)
+                    // normalize() is monotone, so the s-range is the image of [min, max].
+                    occ.occupied[std::size_t(cz) * columns.size() + i] = sv.tf.any_extinction(
+                        sv.normalize(columns[i].x), sv.normalize(columns[i].y));
+            }
+        });
+    });
+    occ.occupied_count = std::size_t(std::count(occ.occupied.begin(), occ.occupied.end(), 1));
     return occ;
 }
 
@@ -129,7 +142,7 @@ void append_occupancy_boundary(const SceneVolume& sv, const BrickOccupancy& occ,
     };
     // Index-space position of a brick grid point, clamped to the volume box.
     auto grid_point = [&](glm::ivec3 g) {
-        return glm::min(glm::dvec3(g * kBrickSize), glm::dvec3(dims)) - 0.5;
+        return glm::min(glm::dvec3(g * occ.cell), glm::dvec3(dims)) - 0.5;
     };
     // Per axis and side, per slice of bricks, the faces to emit form a 2D mask over the other
     // two axes (u, w), merged greedily into rectangles: far fewer triangles to rasterize.

@@ -1,7 +1,8 @@
 // Empty-space skipping geometry: which bricks of a volume can give any extinction
 // under its window and transfer function, and the boundary faces of those bricks.
 //
-// A brick is a block of kBrickSize^3 voxels; its region is the part of the volume box
+// A brick is a block of cell^3 voxels (kBrickSize, doubled for volumes of more than
+// kMaxCellsPerAxis * kBrickSize voxels along an axis); its region is the part of the volume box
 // [-0.5, dims - 0.5] (index space) its voxels own. It is occupied when the TF's largest
 // extinction over the s-range of the voxels a trilinear sample inside the region can
 // touch (the brick plus a one-voxel apron) is above zero. Every sample position outside
@@ -18,8 +19,10 @@
 namespace volfuse::render {
 
 inline constexpr int kBrickSize = 4;
+inline constexpr int kMaxCellsPerAxis = 256;
 
 struct BrickOccupancy {
+    int cell = kBrickSize;              // voxels per brick edge
     glm::ivec3 bricks{0};               // bricks along each axis
     std::vector<std::uint8_t> occupied; // 1 when occupied, x fastest
     std::size_t occupied_count = 0;

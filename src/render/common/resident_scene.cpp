@@ -34,7 +34,7 @@ ResidentScene::ResidentScene(const Scene& scene, const char* who) : scene_(&scen
         auto& levels = pyramids[i];
         while (int(levels.size()) <= level) {
             auto next = std::make_shared<Volume>(downsample(*levels.back(), 2));
-            pyramid_bytes_ += next->voxel_count() * sizeof(float);
+            pyramid_bytes_ += next->values.bytes();
             levels.push_back(std::move(next));
         }
         SceneVolume sv = scene.volumes[i];

@@ -36,15 +36,16 @@ struct VolumeParams {
 };
 static_assert(sizeof(VolumeParams) == 224, "VolumeParams must match common/volumes.glsl");
 
+// True when every value is an integer: values of an integer type, or floats that happen
+// to be (converted files, procedural volumes).
 bool all_integers(const Volume& v) {
-    for (float x : v.values)
-        if (x != std::floor(x))
-            return false;
-    return true;
-}
-
-bool integer_type(VoxelType t) {
-    return t != VoxelType::F32 && t != VoxelType::F64;
+    return v.values.visit([](auto voxels) {
+        if constexpr (std::is_integral_v<typename decltype(voxels)::value_type>)
+            return true;
+        else
+            return std::all_of(voxels.begin(), voxels.end(),
+                               [](auto x) { return x == std::floor(x); });
+    });
 }
 
 // How a volume is stored: its texel format, raw value = offset + texel * scale (texel in
@@ -57,8 +58,7 @@ struct Storage {
 };
 
 // R8 for uint8 data (not on llvmpipe), R16 for integer data spanning at most 65535 steps
-// (exact) and for the averaged levels of integer data (quantised to 65535 steps of their
-// range: a level of 8- or 16-bit data keeps at least the source's precision), else R32F.
+// (exact; the levels of integer data are integers too, downsample()), else R32F.
 Storage storage_of(const SceneVolume& sv, const RenderSettings& settings, int max_size);
 
 int texel_bytes(TexelFormat f);
@@ -109,18 +109,24 @@ void upload_gradient_brick(const SceneVolume& sv, const VolumeBricks& vb, const 
     const glm::ivec3 last = v.dims - 1;
     std::vector<std::int16_t> texels(4 * std::size_t(size.x) * std::size_t(size.y) *
                                      std::size_t(size.z));
-    auto s = [&](int i, int j, int k) { return sv.normalize(v.at(i, j, k)); };
     auto snorm = [](double g) {
         return std::int16_t(std::lround(std::clamp(2.0 * g, -1.0, 1.0) * 32767.0));
     };
-    sampling::for_each_brick_voxel(vb.layout, b, [&](std::size_t t, int i, int j, int k) {
-        const double gx = s(std::min(i + 1, last.x), j, k) - s(std::max(i - 1, 0), j, k);
-        const double gy = s(i, std::min(j + 1, last.y), k) - s(i, std::max(j - 1, 0), k);
-        const double gz = s(i, j, std::min(k + 1, last.z)) - s(i, j, std::max(k - 1, 0));
-        texels[4 * t] = snorm(0.5 * gx);
-        texels[4 * t + 1] = snorm(0.5 * gy);
-        texels[4 * t + 2] = snorm(0.5 * gz);
-        texels[4 * t + 3] = 0;
+    const std::size_t nx = std::size_t(v.dims.x), nxy = nx * std::size_t(v.dims.y);
+    v.values.visit([&](auto voxels) {
+        auto s = [&](int i, int j, int k) {
+            return sv.normalize(
+                double(voxels[std::size_t(k) * nxy + std::size_t(j) * nx + std::size_t(i)]));
+        };
+        sampling::for_each_brick_voxel(vb.layout, b, [&](std::size_t t, int i, int j, int k) {
+            const double gx = s(std::min(i + 1, last.x), j, k) - s(std::max(i - 1, 0), j, k);
+            const double gy = s(i, std::min(j + 1, last.y), k) - s(i, std::max(j - 1, 0), k);
+            const double gz = s(i, j, std::min(k + 1, last.z)) - s(i, j, std::max(k - 1, 0));
+            texels[4 * t] = snorm(0.5 * gx);
+            texels[4 * t + 1] = snorm(0.5 * gy);
+            texels[4 * t + 2] = snorm(0.5 * gz);
+            texels[4 * t + 3] = 0;
+        });
     });
     glTextureSubImage3D(atlas, 0, origin.x, origin.y, origin.z, size.x, size.y, size.z, GL_RGBA,
                         GL_SHORT, texels.data());
@@ -196,18 +202,13 @@ Storage storage_of(const SceneVolume& sv, const RenderSettings& settings, int ma
     Storage st;
     const bool integers = all_integers(v);
     const double range = double(v.max_value) - double(v.min_value);
-    if (v.source_type == VoxelType::U8 && v.min_value >= 0.0f && v.max_value <= 255.0f &&
-        integers && !gl::GlContext::instance().llvmpipe()) {
+    if (v.values.type() == VoxelType::U8 && !gl::GlContext::instance().llvmpipe()) {
         st.format = TexelFormat::R8;
         st.scale = 255.0;
     } else if (integers && range <= 65535.0) {
         st.format = TexelFormat::R16;
         st.offset = v.min_value;
         st.scale = 65535.0;
-    } else if (integer_type(v.source_type) && range > 0.0) { // a level of integer data
-        st.format = TexelFormat::R16;
-        st.offset = v.min_value;
-        st.scale = range;
     }
     st.gradient = sv.shading.enabled && settings.gradients == GradientMode::Precomputed;
     st.layout = sampling::make_brick_layout(v.dims, settings.brick_size, max_size);
