@@ -120,6 +120,11 @@ int run_bench(const BenchOptions& o) {
                     double(last.volume_bytes) / double(1 << 20));
         for (int l : last.levels)
             std::printf(" %d", l);
+        if (!last.brick_levels.empty()) {
+            std::printf(", bricks per level");
+            for (std::uint64_t b : last.brick_levels)
+                std::printf(" %llu", static_cast<unsigned long long>(b));
+        }
         std::printf("\n");
     }
     std::printf("load %.1f ms, set_scene %.1f ms\n", load_ms, setup_ms);
@@ -146,6 +151,7 @@ int run_bench(const BenchOptions& o) {
                                {"atlases", last.atlases},
                                {"volume_bytes", last.volume_bytes},
                                {"levels", last.levels},
+                               {"brick_levels", last.brick_levels},
                                {"pyramid_ms", last.pyramid_ms},
                                {"pyramid_bytes", last.pyramid_bytes},
                                {"program_switches_per_frame", double(switches) / double(o.frames)},

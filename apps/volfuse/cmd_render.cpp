@@ -52,6 +52,7 @@ int run_render(const RenderOptions& o) {
                                {"atlases", st.atlases},
                                {"volume_bytes", st.volume_bytes},
                                {"levels", st.levels},
+                               {"brick_levels", st.brick_levels},
                                {"pyramid_ms", st.pyramid_ms},
                                {"pyramid_bytes", st.pyramid_bytes},
                                {"load_ms", load_ms},
@@ -70,11 +71,11 @@ int run_render(const RenderOptions& o) {
     if (st.cells > 0)
         std::cout << ", " << st.cells << " cells, " << st.programs_compiled
                   << " shader variants compiled, " << st.program_switches << " program switches";
-    if (std::any_of(st.levels.begin(), st.levels.end(), [](int l) { return l > 0; })) {
-        std::cout << ", volumes from pyramid levels";
-        for (int l : st.levels)
-            std::cout << " " << l;
-        std::cout << " (render.gpu_memory; levels built in " << st.pyramid_ms << " ms, "
+    if (!st.brick_levels.empty()) {
+        std::cout << ", " << st.bricks << " bricks on the GPU by level (render.gpu_memory):";
+        for (std::uint64_t b : st.brick_levels)
+            std::cout << " " << b;
+        std::cout << " (planned and levels built in " << st.pyramid_ms << " ms, "
                   << (st.pyramid_bytes >> 20) << " MiB)";
     }
     std::cout << "\n";

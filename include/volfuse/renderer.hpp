@@ -29,9 +29,12 @@ struct RenderStats {
     std::uint64_t bricks = 0;            // GL: volume bricks on the GPU
     std::uint64_t atlases = 0;           // GL: 3D textures holding them
     std::uint64_t volume_bytes = 0;      // GL: bytes of those textures (values and gradients)
-    // GL: per scene volume, the pyramid level drawn (0: full resolution; the GPU memory
-    // budget, RenderSettings::gpu_memory, may ask for coarser ones).
+    // GL: per scene volume, the finest pyramid level drawn (0: full resolution; the GPU
+    // memory budget, RenderSettings::gpu_memory, may ask for coarser ones).
     std::vector<int> levels;
+    // GL, under a budget that asked for levels: the bricks on the GPU per level (index),
+    // over all volumes; empty when every volume is drawn as it is.
+    std::vector<std::uint64_t> brick_levels;
     double pyramid_ms = 0.0;         // GL: time set_scene spent on the budget and its levels
     std::uint64_t pyramid_bytes = 0; // GL: host bytes of the coarser levels built
     // GPU ms per stage of the frame, in order (A-buffer: bounds, fill, classify, resolve).

@@ -40,10 +40,16 @@ layout(std140, binding = VF_UBO_VOLUMES) uniform Volumes {
     VolumeParams u_volumes[NUM_VOLUMES];
     vec4 u_atlas_scale[VF_MAX_ATLASES]; // xyz: 1 / atlas a's texels per axis
 };
-// Per brick: xyz added to an index position in the brick gives its atlas texel; w: the atlas
-// (a bricked volume's bricks may lie in several).
+// Per level-0 brick of a paged volume: index position q in the brick lies at atlas texel
+// q * level.xyz + place.xyz of atlas place.w (a volume's bricks may lie in several); level.xyz
+// is 2^-l for a brick drawn from pyramid level l. An empty brick (place.w < 0: no sample in it
+// can be seen) reads level.w everywhere.
+struct BrickEntry {
+    vec4 place;
+    vec4 level;
+};
 layout(std430, binding = VF_SSBO_BRICKS) readonly buffer Bricks {
-    vec4 brick_entry[];
+    BrickEntry brick_entry[];
 };
 layout(binding = VF_UNIT_ATLAS) uniform sampler3D u_atlas[ATLAS_COUNT];
 // Beside each atlas, the gradients of its shaded volumes: (s(+1) - s(-1)) per index axis.
@@ -82,8 +88,8 @@ float atlas_fetch(int i, vec3 u) {
     return textureLod(u_atlas[VF_ATLAS_OF(i)], u, 0.0).r;
 }
 
-// The page-table entry of the brick holding clamped index position q of bricked volume i.
-vec4 brick_entry_of(int i, vec3 q) {
+// The page-table entry of the brick holding clamped index position q of paged volume i.
+BrickEntry brick_entry_of(int i, vec3 q) {
     const ivec3 grid = u_volumes[i].bricks.xyz;
     const ivec3 b = min(ivec3(q * u_volumes[i].brick_scale.xyz), grid - 1);
     return brick_entry[u_volumes[i].bricks.w + b.x + grid.x * (b.y + grid.y * b.z)];
@@ -101,10 +107,16 @@ vec4 brick_entry_of(int i, vec3 q) {
             result = textureLod(atlases[k], u, 0.0);
 #endif
 
-float bricked_texel(int i, vec3 q, vec4 entry, vec3 d) {
+// Atlas coordinates of index position q (clamped) in brick `entry`.
+vec3 brick_coord(vec3 q, BrickEntry entry) {
+    return (q * entry.level.xyz + entry.place.xyz) * u_atlas_scale[max(int(entry.place.w), 0)].xyz;
+}
+
+float bricked_texel(int i, vec3 q, BrickEntry entry, vec3 d) {
+    if (entry.place.w < 0.0)
+        return entry.level.w;
     vec4 texel = vec4(0.0);
-    VF_FETCH_IN(u_atlas, entry.w, (clamp_coord(i, q + d) + entry.xyz) *
-                                      u_atlas_scale[int(entry.w)].xyz, texel);
+    VF_FETCH_IN(u_atlas, entry.place.w, brick_coord(clamp_coord(i, q + d), entry), texel);
     return texel.r;
 }
 
@@ -140,15 +152,19 @@ vec3 volume_gradient(int i, vec3 c) {
     const vec3 q = clamp_coord(i, c);
     vec4 g = vec4(0.0);
     if (kVolumeBricked[i]) {
-        const vec4 entry = brick_entry_of(i, q);
+        const BrickEntry entry = brick_entry_of(i, q);
+        if (entry.place.w < 0.0)
+            return vec3(0.0);
         if (kVolumeGradients[i]) {
-            VF_FETCH_IN(u_gradients, entry.w, (q + entry.xyz) * u_atlas_scale[int(entry.w)].xyz,
-                        g);
-        } else {
+            VF_FETCH_IN(u_gradients, entry.place.w, brick_coord(q, entry), g);
+            g.xyz *= entry.level.xyz; // a level's differences are 2^l voxels apart
+        } else { // one voxel of the brick's level apart
+            const vec3 e = 1.0 / entry.level.xyz;
 #define VF_S_AT(d) volume_s_of(i, bricked_texel(i, q, entry, d))
-            g.xyz = vec3(VF_S_AT(vec3(1, 0, 0)) - VF_S_AT(vec3(-1, 0, 0)),
-                         VF_S_AT(vec3(0, 1, 0)) - VF_S_AT(vec3(0, -1, 0)),
-                         VF_S_AT(vec3(0, 0, 1)) - VF_S_AT(vec3(0, 0, -1)));
+            g.xyz = vec3(VF_S_AT(vec3(e.x, 0, 0)) - VF_S_AT(vec3(-e.x, 0, 0)),
+                         VF_S_AT(vec3(0, e.y, 0)) - VF_S_AT(vec3(0, -e.y, 0)),
+                         VF_S_AT(vec3(0, 0, e.z)) - VF_S_AT(vec3(0, 0, -e.z))) *
+                    entry.level.xyz;
 #undef VF_S_AT
         }
         return u_volumes[i].normal_from_index * (0.5 * g.xyz);
@@ -201,7 +217,7 @@ vec4 volume_step_sample(int i, vec3 c, vec2 tf_map, vec3 view_dir) {
 // brick's entry and how many steps from q on stay in the brick's core (the first and last
 // bricks of an axis reach to the box's faces): at least 1, since q itself lies in it up to
 // rounding, which the apron covers.
-int brick_segment(int i, vec3 q, vec3 dq, out vec4 entry) {
+int brick_segment(int i, vec3 q, vec3 dq, out BrickEntry entry) {
     const vec3 qc = clamp_coord(i, q);
     const ivec3 grid = u_volumes[i].bricks.xyz;
     const ivec3 b = min(ivec3(qc * u_volumes[i].brick_scale.xyz), grid - 1);
@@ -215,8 +231,9 @@ int brick_segment(int i, vec3 q, vec3 dq, out vec4 entry) {
 }
 
 // The sample for one whole step at index position q of bricked volume i, at atlas
-// coordinates u in atlas entry.w (brick_segment's entry): as volume_step_sample.
-vec4 brick_step_sample(int i, vec3 q, vec3 u, float atlas, vec2 tf_map, vec3 view_dir) {
+// coordinates u in brick `entry` (brick_segment's): as volume_step_sample.
+vec4 brick_step_sample(int i, vec3 q, vec3 u, BrickEntry entry, vec2 tf_map, vec3 view_dir) {
+    const float atlas = entry.place.w;
     vec4 texel = vec4(0.0);
     VF_FETCH_IN(u_atlas, atlas, u, texel);
     const float coord = clamp(texel.r * tf_map.x + tf_map.y, kTfOffset, 1.0 - kTfOffset);
@@ -226,7 +243,7 @@ vec4 brick_step_sample(int i, vec3 q, vec3 u, float atlas, vec2 tf_map, vec3 vie
         if (kVolumeGradients[i]) {
             vec4 stored = vec4(0.0);
             VF_FETCH_IN(u_gradients, atlas, u, stored);
-            g = u_volumes[i].normal_from_index * (0.5 * stored.xyz);
+            g = u_volumes[i].normal_from_index * (0.5 * stored.xyz * entry.level.xyz);
         } else {
             g = volume_gradient(i, q); // its neighbours need clamping at the volume's faces
         }
@@ -247,15 +264,20 @@ int volume_march_steps(int i, inout vec3 p, vec3 dp, int count, float keep, vec3
     int k = 0;
     if (kVolumeBricked[i]) {
         while (k < count && !terminated_at(1.0 - keep * (1.0 - acc.a))) {
-            vec4 entry;
+            BrickEntry entry;
             const int steps = min(brick_segment(i, p, dp, entry), count - k);
-            const vec3 scale = u_atlas_scale[int(entry.w)].xyz;
-            vec3 u = (p + entry.xyz) * scale;
-            const vec3 du = dp * scale;
+            if (entry.place.w < 0.0) { // no sample in an empty brick adds anything
+                k += steps;
+                p += float(steps) * dp;
+                continue;
+            }
+            const vec3 scale = u_atlas_scale[int(entry.place.w)].xyz;
+            vec3 u = brick_coord(p, entry);
+            const vec3 du = dp * entry.level.xyz * scale;
             int s = 0;
             for (; s < steps && !terminated_at(1.0 - keep * (1.0 - acc.a)); ++s, u += du)
                 acc += (1.0 - acc.a) *
-                       brick_step_sample(i, p + float(s) * dp, u, entry.w, tf_map, view_dir);
+                       brick_step_sample(i, p + float(s) * dp, u, entry, tf_map, view_dir);
             k += s;
             p += float(s) * dp;
         }

@@ -103,12 +103,12 @@ std::vector<std::uint8_t> inflate(std::span<const std::uint8_t> compressed, std:
 
 namespace volfuse {
 
-std::size_t max_voxel_count() {
+std::size_t max_voxel_count(std::size_t bytes_per_voxel) {
     const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
     const std::uint64_t bytes = pages > 0 && page > 0
                                     ? std::uint64_t(pages) * std::uint64_t(page)
                                     : std::uint64_t(8) << 30; // unknown: assume 8 GiB
-    return std::size_t(bytes / sizeof(float));
+    return std::size_t(bytes / std::max<std::size_t>(bytes_per_voxel, 1));
 }
 
 } // namespace volfuse
@@ -134,15 +134,15 @@ std::size_t checked_voxel_count(const glm::i64vec3& dims, std::size_t bytes_per_
     }
     // Each factor is <= 2^31 and the limit below 2^62, so the products are checked before
     // they can overflow 64 bits.
-    const std::uint64_t limit = max_voxel_count();
+    const std::uint64_t limit = max_voxel_count(bytes_per_voxel);
     std::uint64_t count = std::uint64_t(dims.x) * std::uint64_t(dims.y);
     if (count > limit || count * std::uint64_t(dims.z) > limit) {
         char need[96];
-        std::snprintf(need, sizeof(need),
-                      " need %.1f GiB as float, more than this machine's "
-                      "memory (%.1f GiB)",
-                      double(dims.x) * double(dims.y) * double(dims.z) * 4.0 / double(1 << 30),
-                      double(limit) * 4.0 / double(1 << 30));
+        std::snprintf(
+            need, sizeof(need), " need %.1f GiB, more than this machine's memory (%.1f GiB)",
+            double(dims.x) * double(dims.y) * double(dims.z) *
+                double(std::max<std::size_t>(bytes_per_voxel, 1)) / double(1 << 30),
+            double(limit) * double(std::max<std::size_t>(bytes_per_voxel, 1)) / double(1 << 30));
         throw InputError(where, "dimensions " + dims_text() + need);
     }
     count *= std::uint64_t(dims.z);

@@ -31,8 +31,9 @@ std::vector<std::uint8_t> inflate(std::span<const std::uint8_t> compressed, std:
                                   const std::string& where);
 bool looks_gzipped(std::span<const std::uint8_t> bytes);
 
-// Throws InputError(where, ...) unless every dimension is >= 1 and the voxel count times
-// `bytes_per_voxel` fits in max_voxel_count() voxels and in size_t. Call before allocating.
+// Throws InputError(where, ...) unless every dimension is >= 1 and the voxel count fits in
+// max_voxel_count(bytes_per_voxel) and, times `bytes_per_voxel`, in size_t. Call before
+// allocating.
 std::size_t checked_voxel_count(const glm::i64vec3& dims, std::size_t bytes_per_voxel,
                                 const std::string& where);
 

@@ -293,7 +293,10 @@ Volume read_payload_volume(const Payload& payload, const glm::i64vec3& dims, Vox
                            const std::filesystem::path& path, const std::string& where,
                            const Progress& progress, double slope, double intercept) {
     Volume volume;
-    const std::size_t count = checked_voxel_count(dims, voxel_type_size(type), where);
+    const bool floats = payload.encoding == PayloadEncoding::Ascii || slope != 1.0 ||
+                        intercept != 0.0; // read_payload's rule
+    const std::size_t count =
+        checked_voxel_count(dims, floats ? sizeof(float) : voxel_type_size(type), where);
     volume.values = read_payload(payload, count, type, order, sub_progress(progress, 0.0, 0.5),
                                  slope, intercept);
     volume.dims = glm::ivec3(dims);

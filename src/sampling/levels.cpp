@@ -27,11 +27,13 @@ choose_levels(const std::function<std::int64_t(std::size_t, int)>& bytes,
     return levels;
 }
 
-int coarsest_level(int dims_x, int dims_y, int dims_z) {
-    int level = 0;
-    for (int d = std::max({dims_x, dims_y, dims_z}); d > 1; d /= 2)
-        ++level;
-    return level;
+std::vector<glm::ivec3> pyramid_dims(glm::ivec3 dims) {
+    std::vector<glm::ivec3> levels{dims};
+    while (glm::any(glm::greaterThan(dims, glm::ivec3(1)))) {
+        dims = glm::max(dims / 2, glm::ivec3(1));
+        levels.push_back(dims);
+    }
+    return levels;
 }
 
 } // namespace volfuse::sampling

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <glm/glm.hpp>
 #include <optional>
 #include <vector>
 
@@ -17,8 +18,9 @@ std::optional<std::vector<int>>
 choose_levels(const std::function<std::int64_t(std::size_t, int)>& bytes,
               const std::vector<int>& coarsest, std::int64_t budget);
 
-// The number of levels below level 0 a volume of `dims` voxels has: halving every axis
-// longer than one voxel until none is (downsample() keeps an axis of 1 at 1).
-int coarsest_level(int dims_x, int dims_y, int dims_z);
+// The voxels per axis of every level of a volume of `dims` voxels, level 0 first: halving
+// every axis longer than one voxel (rounding down, as downsample() does; an axis of 1 stays
+// 1) until none is.
+std::vector<glm::ivec3> pyramid_dims(glm::ivec3 dims);
 
 } // namespace volfuse::sampling

@@ -23,9 +23,10 @@ using testing::input_error;
 TEST(CheckedVoxelCount, CountsAndRefusesBeforeAllocating) {
     EXPECT_EQ(checked_voxel_count({181, 217, 181}, 1, "f"), std::size_t(181) * 217 * 181);
     EXPECT_EQ(checked_voxel_count({1, 1, 1}, 8, "f"), 1u);
-    // The limit itself (what physical memory holds as float) is allowed, one row more is not;
-    // nothing is allocated. Past 2^31 voxels when the machine has more than 8 GiB.
-    const std::int64_t rows = std::int64_t(max_voxel_count() >> 20);
+    // The limit itself (what physical memory holds, here of one-byte voxels) is allowed, one
+    // row more is not; nothing is allocated. Past 2^31 voxels when the machine has more than
+    // 2 GiB.
+    const std::int64_t rows = std::int64_t(max_voxel_count(1) >> 20);
     EXPECT_EQ(checked_voxel_count({1 << 20, rows, 1}, 1, "f"), std::size_t(rows) << 20);
     EXPECT_NE(input_error([&] {
                   checked_voxel_count({1 << 20, rows + 1, 1}, 1, "f");
@@ -177,8 +178,8 @@ TEST(ReadPayload, ReportsProgressFromZeroToOne) {
     // In the other byte order the voxels are read chunk by chunk (not mapped).
     const Endian other = native_endian() == Endian::Little ? Endian::Big : Endian::Little;
     Payload raw{dir / "v.raw", 0, PayloadEncoding::Raw, 0, false};
-    auto values = read_payload(raw, count, VoxelType::U16, other,
-                               [&](double f) { calls.push_back(f); });
+    auto values =
+        read_payload(raw, count, VoxelType::U16, other, [&](double f) { calls.push_back(f); });
     EXPECT_EQ(values.size(), count);
     EXPECT_FALSE(values.mapped());
     EXPECT_EQ(values[count - 1], float(0x0303));

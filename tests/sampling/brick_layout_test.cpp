@@ -124,11 +124,12 @@ TEST(Levels, TheLargestVolumeGoesCoarserUntilAllFit) {
     EXPECT_FALSE(choose_levels(bytes, {1, 1}, 10)); // 100 + 12 at their coarsest
 }
 
-TEST(Levels, CoarsestLevelHalvesTheLongestAxisToOne) {
-    EXPECT_EQ(coarsest_level(1, 1, 1), 0);
-    EXPECT_EQ(coarsest_level(2, 1, 1), 1);
-    EXPECT_EQ(coarsest_level(181, 217, 181), 7); // 217 108 54 27 13 6 3 1
-    EXPECT_EQ(coarsest_level(2048, 2048, 2048), 11);
+TEST(Levels, PyramidHalvesEveryAxisUntilOneVoxel) {
+    EXPECT_EQ(pyramid_dims({1, 1, 1}).size(), 1u);
+    EXPECT_EQ(pyramid_dims({2, 1, 1}).size(), 2u);
+    EXPECT_EQ(pyramid_dims({181, 217, 181}).size(), 8u); // 217 108 54 27 13 6 3 1
+    EXPECT_EQ(pyramid_dims({181, 217, 181})[1], glm::ivec3(90, 108, 90));
+    EXPECT_EQ(pyramid_dims({2048, 2048, 2048}).size(), 12u);
 }
 
 } // namespace

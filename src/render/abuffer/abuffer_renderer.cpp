@@ -119,7 +119,7 @@ void ABufferRenderer::set_scene(const Scene& given) {
     scene_ = &scene;
     width_ = scene.width;
     height_ = scene.height;
-    volumes_ = VolumeAtlas(scene, "abuffer");
+    volumes_ = VolumeAtlas(scene, resident_, "abuffer");
     if (!scene.volumes.empty()) {
         tf_ = upload_transfer_functions(scene.volumes);
         tf_step_ = upload_step_transfer_functions(scene.volumes, scene.render.step);

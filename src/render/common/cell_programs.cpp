@@ -37,7 +37,7 @@ const Scene& checked(const Scene& scene) {
 CellScene::CellScene(const Scene& scene, const char* who)
     : resident_(checked(scene), who),
       cells_(fusion::build_scene_cells(resident_.scene(), bsp_options(scene))),
-      volumes_(resident_.scene(), who) {
+      volumes_(resident_.scene(), resident_, who) {
     if (!scene.volumes.empty()) {
         tf_ = upload_transfer_functions(scene.volumes);
         tf_step_ = upload_step_transfer_functions(scene.volumes, scene.render.step);

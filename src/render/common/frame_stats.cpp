@@ -24,6 +24,7 @@ void add_volume_stats(Frame& frame, const VolumeAtlas& volumes, const ResidentSc
     frame.stats.atlases = volumes.atlases();
     frame.stats.volume_bytes = std::uint64_t(volumes.bytes());
     frame.stats.levels = resident.levels();
+    frame.stats.brick_levels = resident.brick_levels();
     frame.stats.pyramid_ms = resident.pyramid_ms();
     frame.stats.pyramid_bytes = resident.pyramid_bytes();
 }

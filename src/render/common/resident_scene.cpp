@@ -1,16 +1,60 @@
-// Pyramid levels under the GPU memory budget (see resident_scene.hpp).
+// Bricks and levels under the GPU memory budget (see resident_scene.hpp).
 #include "render/common/resident_scene.hpp"
 
 #include <chrono>
 #include <string>
 
 #include <volfuse/error.hpp>
+#include <volfuse/progress.hpp>
 
 #include "gl/context.hpp"
 #include "render/common/volume_atlas.hpp"
 #include "sampling/levels.hpp"
+#include "sampling/residency.hpp"
 
 namespace volfuse::render {
+
+namespace {
+
+// Voxels past which building a level shows a progress bar (about a second of work).
+constexpr std::size_t kProgressVoxels = std::size_t(1) << 26;
+
+// The plan's inputs for one volume: its level-0 layout and, per level, the layout and bytes
+// of a brick; which level-0 bricks are empty and their distance to the camera's eye.
+sampling::ResidencyVolume residency_input(const SceneVolume& sv, const Scene& scene,
+                                          VolumeLevels& levels) {
+    const BrickStorage st = VolumeAtlas::storage(sv, scene.render, true);
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_size);
+    sampling::ResidencyVolume in;
+    levels.layout = st.layout;
+    in.grid = st.layout.grid;
+    for (const glm::ivec3& d : sampling::pyramid_dims(sv.volume->dims)) {
+        const sampling::BrickLayout layout =
+            sampling::make_brick_layout(d, st.layout.core.x, max_size);
+        const glm::ivec3 s = layout.stored();
+        levels.level_layouts.push_back(layout);
+        in.level_grid.push_back(layout.grid);
+        in.brick_bytes.push_back(std::int64_t(s.x) * s.y * s.z * st.texel_bytes);
+    }
+    const std::vector<glm::vec2> ranges = sampling::brick_value_ranges(*sv.volume, st.layout);
+    const glm::dmat4 m = sv.world_from_index();
+    for (std::int64_t b = 0; b < st.layout.brick_count(); ++b) {
+        const glm::vec2 r = ranges[std::size_t(b)];
+        in.empty.push_back(!sv.tf.any_extinction(sv.normalize(r.x), sv.normalize(r.y)));
+        levels.brick_min.push_back(r.x);
+        const glm::ivec3 p = st.layout.position(b);
+        const glm::dvec3 centre =
+            glm::min(glm::dvec3(p * st.layout.core) + 0.5 * glm::dvec3(st.layout.core),
+                     glm::dvec3(sv.volume->dims)) -
+            0.5;
+        in.priority.push_back(
+            glm::length(glm::dvec3(m * glm::dvec4(centre, 1.0)) - scene.camera.eye));
+    }
+    return in;
+}
+
+} // namespace
 
 std::uint64_t gpu_memory_budget(const RenderSettings& settings) {
     if (settings.gpu_memory > 0)
@@ -22,40 +66,66 @@ std::uint64_t gpu_memory_budget(const RenderSettings& settings) {
 ResidentScene::ResidentScene(const Scene& scene, const char* who) : scene_(&scene) {
     const auto start = std::chrono::steady_clock::now();
     const std::size_t n = scene.volumes.size();
-    // pyramids[i][l]: level l of volume i, level 0 the scene's own.
-    std::vector<std::vector<std::shared_ptr<const Volume>>> pyramids(n);
-    std::vector<int> coarsest(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        pyramids[i] = {scene.volumes[i].volume};
-        const glm::ivec3 d = scene.volumes[i].volume->dims;
-        coarsest[i] = sampling::coarsest_level(d.x, d.y, d.z);
-    }
-    auto bytes = [&](std::size_t i, int level) {
-        auto& levels = pyramids[i];
-        while (int(levels.size()) <= level) {
-            auto next = std::make_shared<Volume>(downsample(*levels.back(), 2));
-            pyramid_bytes_ += next->values.bytes();
-            levels.push_back(std::move(next));
-        }
-        SceneVolume sv = scene.volumes[i];
-        sv.volume = levels[std::size_t(level)];
-        return VolumeAtlas::estimate_bytes(sv, scene.render);
-    };
     const std::uint64_t budget = gpu_memory_budget(scene.render);
-    const auto chosen = sampling::choose_levels(bytes, coarsest, std::int64_t(budget));
-    if (!chosen)
+    levels_.assign(n, 0);
+    std::uint64_t whole = 0;
+    for (const SceneVolume& sv : scene.volumes) {
+        const BrickStorage st = VolumeAtlas::storage(sv, scene.render, false);
+        const glm::ivec3 s = st.layout.stored();
+        whole += std::uint64_t(st.layout.brick_count()) * std::uint64_t(s.x) * std::uint64_t(s.y) *
+                 std::uint64_t(s.z) * std::uint64_t(st.texel_bytes);
+    }
+    if (whole <= budget)
+        return;
+
+    planned_.resize(n);
+    std::vector<sampling::ResidencyVolume> inputs;
+    for (std::size_t i = 0; i < n; ++i)
+        inputs.push_back(residency_input(scene.volumes[i], scene, planned_[i]));
+    const auto plan = sampling::plan_residency(inputs, std::int64_t(budget));
+    if (!plan)
         throw InputError(scene.source, "render.gpu_memory: the " + std::string(who) +
                                            " renderer cannot fit the scene's volumes in " +
                                            std::to_string(budget >> 20) +
                                            " MiB even at their coarsest levels; raise it");
-    levels_ = *chosen;
-    bool coarser = false;
-    for (int l : levels_)
-        coarser = coarser || l > 0;
-    if (coarser) {
-        copy_ = std::make_unique<Scene>(scene);
-        for (std::size_t i = 0; i < n; ++i)
-            copy_->volumes[i].volume = pyramids[i][std::size_t(levels_[i])];
+    for (std::size_t i = 0; i < n; ++i) {
+        VolumeLevels& v = planned_[i];
+        v.brick_level = plan->level[i];
+        int finest = -1, coarsest = 0;
+        std::vector<std::vector<std::uint8_t>> drawn(v.level_layouts.size());
+        for (std::size_t l = 0; l < drawn.size(); ++l)
+            drawn[l].assign(std::size_t(v.level_layouts[l].brick_count()), 0);
+        for (std::size_t b = 0; b < v.brick_level.size(); ++b) {
+            const int l = v.brick_level[b];
+            if (l == sampling::kEmptyBrick)
+                continue;
+            finest = finest < 0 ? l : std::min(finest, l);
+            coarsest = std::max(coarsest, l);
+            const sampling::BrickLayout& at = v.level_layouts[std::size_t(l)];
+            drawn[std::size_t(l)][std::size_t(at.index(
+                sampling::parent_brick(v.layout.position(std::int64_t(b)), l, at.grid)))] = 1;
+        }
+        levels_[i] = std::max(finest, 0);
+        v.level_layouts.resize(std::size_t(coarsest) + 1);
+        v.resident.resize(v.level_layouts.size());
+        brick_levels_.resize(std::max(brick_levels_.size(), v.resident.size()), 0);
+        for (std::size_t l = 0; l < v.resident.size(); ++l) {
+            for (std::size_t b = 0; b < drawn[l].size(); ++b)
+                if (drawn[l][b])
+                    v.resident[l].push_back(std::int64_t(b));
+            brick_levels_[l] += v.resident[l].size();
+        }
+        v.pyramid = {scene.volumes[i].volume};
+        while (int(v.pyramid.size()) <= coarsest) {
+            const Volume& last = *v.pyramid.back();
+            const Progress progress = last.voxel_count() > kProgressVoxels
+                                          ? terminal_progress(std::string(who) + ": level " +
+                                                              std::to_string(v.pyramid.size()))
+                                          : Progress();
+            auto next = std::make_shared<Volume>(downsample(last, 2, progress));
+            pyramid_bytes_ += next->values.bytes();
+            v.pyramid.push_back(std::move(next));
+        }
     }
     pyramid_ms_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

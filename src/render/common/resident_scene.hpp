@@ -1,10 +1,13 @@
-// The scene a GL renderer draws under its GPU memory budget (RenderSettings::gpu_memory,
-// DESIGN.md §1 "Bricks and levels"): the scene itself when its volumes' bricks fit, else a
-// copy in which volumes are replaced by coarser levels of their pyramids, chosen by
-// sampling::choose_levels (the volume taking the most bytes goes one level coarser until
-// all fit). Level l is downsample(volume, 2^l), built from level l - 1 by a 2x2x2 box
-// average, only as far as the budget asks; the levels built and the time they took are
-// reported in the frame statistics.
+// Which bricks of a scene's volumes a GL renderer keeps on the GPU, and from which level of
+// their pyramids, under its GPU memory budget (RenderSettings::gpu_memory, DESIGN.md §1
+// "Bricks and levels"). When every volume fits at full resolution nothing is planned: the
+// atlas takes them as they are. Otherwise every volume is bricked (render.brick_size, or
+// bricks of sampling::kDefaultBrickSize), bricks that no sample can see under the transfer
+// function are left out, and sampling::plan_residency gives every other brick the finest
+// level that fits, refining first the bricks nearest the camera. Level l is
+// downsample(level l - 1, 2), a 2x2x2 box average in the voxels' own type, built once and
+// only as far as the plan asks; the levels drawn, the time the plan and the levels took
+// and their host memory are reported in the frame statistics.
 #pragma once
 
 #include <cstdint>
@@ -13,11 +16,23 @@
 
 #include <volfuse/scene.hpp>
 
+#include "sampling/brick_layout.hpp"
+
 namespace volfuse::render {
 
 // The budget for `settings`: gpu_memory when set, else three quarters of the device's
 // dedicated memory where the driver reports it, else kDefaultGpuMemory.
 std::uint64_t gpu_memory_budget(const RenderSettings& settings);
+
+// A planned volume: its pyramid and, per level-0 brick, the level drawn.
+struct VolumeLevels {
+    sampling::BrickLayout layout;                       // level 0's bricks
+    std::vector<std::shared_ptr<const Volume>> pyramid; // levels 0 .. the coarsest drawn
+    std::vector<sampling::BrickLayout> level_layouts;   // per level in `pyramid`
+    std::vector<int> brick_level; // per level-0 brick: its level, or sampling::kEmptyBrick
+    std::vector<float> brick_min; // per level-0 brick: its smallest value (an empty one's)
+    std::vector<std::vector<std::int64_t>> resident; // per level: its bricks drawn from
+};
 
 class ResidentScene {
 public:
@@ -27,16 +42,23 @@ public:
     ResidentScene(const Scene& scene, const char* who);
 
     // What the renderer draws; valid while the scene given lives (DESIGN: renderers keep
-    // the scene alive) and this object does.
-    const Scene& scene() const { return copy_ ? *copy_ : *scene_; }
-    const std::vector<int>& levels() const { return levels_; } // per volume
-    double pyramid_ms() const { return pyramid_ms_; }          // the budget's work in set_scene
+    // the scene alive).
+    const Scene& scene() const { return *scene_; }
+    // Per volume: its plan, or null when it is drawn whole at full resolution.
+    const VolumeLevels* levels_of(std::size_t volume) const {
+        return planned_.empty() ? nullptr : &planned_[volume];
+    }
+    const std::vector<int>& levels() const { return levels_; } // per volume, its finest drawn
+    // Resident bricks per level (index), over all planned volumes; empty when none is.
+    const std::vector<std::uint64_t>& brick_levels() const { return brick_levels_; }
+    double pyramid_ms() const { return pyramid_ms_; } // the budget's work in set_scene
     std::uint64_t pyramid_bytes() const { return pyramid_bytes_; }
 
 private:
     const Scene* scene_ = nullptr;
-    std::unique_ptr<Scene> copy_; // the scene with coarser levels, when the budget asks
-    std::vector<int> levels_;     // per volume
+    std::vector<VolumeLevels> planned_; // per volume, when the budget asks for a plan
+    std::vector<int> levels_;
+    std::vector<std::uint64_t> brick_levels_;
     double pyramid_ms_ = 0.0;
     std::uint64_t pyramid_bytes_ = 0; // host bytes of the levels built
 };

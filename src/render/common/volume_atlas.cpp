@@ -15,6 +15,7 @@
 #include "gl/context.hpp"
 #include "render/common/bindings.hpp"
 #include "sampling/atlas_packing.hpp"
+#include "sampling/residency.hpp"
 
 namespace volfuse::render {
 namespace {
@@ -59,7 +60,8 @@ struct Storage {
 
 // R8 for uint8 data (not on llvmpipe), R16 for integer data spanning at most 65535 steps
 // (exact; the levels of integer data are integers too, downsample()), else R32F.
-Storage storage_of(const SceneVolume& sv, const RenderSettings& settings, int max_size);
+Storage storage_of(const SceneVolume& sv, const RenderSettings& settings, int max_size,
+                   bool leveled);
 
 int texel_bytes(TexelFormat f);
 
@@ -70,10 +72,11 @@ int texel_bytes(TexelFormat f) {
     return f == TexelFormat::R8 ? 1 : f == TexelFormat::R16 ? 2 : 4;
 }
 
-// Uploads brick b of `v` at `origin` of `atlas`, converted to its format.
-void upload_brick(const Volume& v, const VolumeBricks& vb, TexelFormat format, const glm::ivec3& b,
-                  const glm::ivec3& origin, GLuint atlas) {
-    const glm::ivec3 size = vb.layout.stored();
+// Uploads brick b of `v` (cut by `layout`) at `origin` of `atlas`, converted to its format
+// (raw value = offset + texel * scale).
+void upload_brick(const Volume& v, const sampling::BrickLayout& layout, const VolumeBricks& vb,
+                  TexelFormat format, const glm::ivec3& b, const glm::ivec3& origin, GLuint atlas) {
+    const glm::ivec3 size = layout.stored();
     const std::size_t count = std::size_t(size.x) * std::size_t(size.y) * std::size_t(size.z);
     auto upload = [&](GLenum type, const void* data) {
         glTextureSubImage3D(atlas, 0, origin.x, origin.y, origin.z, size.x, size.y, size.z, GL_RED,
@@ -81,31 +84,32 @@ void upload_brick(const Volume& v, const VolumeBricks& vb, TexelFormat format, c
     };
     if (format == TexelFormat::R32F) {
         std::vector<float> texels(count);
-        sampling::for_each_brick_texel(v, vb.layout, b,
+        sampling::for_each_brick_texel(v, layout, b,
                                        [&](std::size_t i, float x) { texels[i] = x; });
         upload(GL_FLOAT, texels.data());
     } else if (format == TexelFormat::R16) {
         std::vector<std::uint16_t> texels(count);
         const double offset = vb.value_offset, steps = 65535.0 / vb.value_scale;
-        sampling::for_each_brick_texel(v, vb.layout, b, [&](std::size_t i, float x) {
+        sampling::for_each_brick_texel(v, layout, b, [&](std::size_t i, float x) {
             texels[i] = std::uint16_t(std::lround((double(x) - offset) * steps));
         });
         upload(GL_UNSIGNED_SHORT, texels.data());
     } else {
         std::vector<std::uint8_t> texels(count);
         sampling::for_each_brick_texel(
-            v, vb.layout, b, [&](std::size_t i, float x) { texels[i] = std::uint8_t(x); });
+            v, layout, b, [&](std::size_t i, float x) { texels[i] = std::uint8_t(x); });
         upload(GL_UNSIGNED_BYTE, texels.data());
     }
 }
 
-// Uploads brick b's gradient texels at `origin` of the gradient atlas: per voxel the central
+// Uploads brick b's gradient texels (of `v`, sv's volume or one of its levels, cut by
+// `layout`) at `origin` of the gradient atlas: per voxel the central
 // differences of s one voxel apart along each index axis (neighbours clamped to the
 // volume), (s(+1) - s(-1)) / 2 in [-0.5, 0.5], stored doubled as RGBA16 snorm (a = 0).
-void upload_gradient_brick(const SceneVolume& sv, const VolumeBricks& vb, const glm::ivec3& b,
+void upload_gradient_brick(const SceneVolume& sv, const Volume& v,
+                           const sampling::BrickLayout& layout, const glm::ivec3& b,
                            const glm::ivec3& origin, GLuint atlas) {
-    const Volume& v = *sv.volume;
-    const glm::ivec3 size = vb.layout.stored();
+    const glm::ivec3 size = layout.stored();
     const glm::ivec3 last = v.dims - 1;
     std::vector<std::int16_t> texels(4 * std::size_t(size.x) * std::size_t(size.y) *
                                      std::size_t(size.z));
@@ -118,7 +122,7 @@ void upload_gradient_brick(const SceneVolume& sv, const VolumeBricks& vb, const 
             return sv.normalize(
                 double(voxels[std::size_t(k) * nxy + std::size_t(j) * nx + std::size_t(i)]));
         };
-        sampling::for_each_brick_voxel(vb.layout, b, [&](std::size_t t, int i, int j, int k) {
+        sampling::for_each_brick_voxel(layout, b, [&](std::size_t t, int i, int j, int k) {
             const double gx = s(std::min(i + 1, last.x), j, k) - s(std::max(i - 1, 0), j, k);
             const double gy = s(i, std::min(j + 1, last.y), k) - s(i, std::max(j - 1, 0), k);
             const double gz = s(i, j, std::min(k + 1, last.z)) - s(i, j, std::max(k - 1, 0));
@@ -157,12 +161,20 @@ std::int64_t max_atlas_bytes() { // read at each use: tests set it between rende
     return asked > 0 ? std::min<std::int64_t>(asked, kDefaultMaxAtlasBytes) : kDefaultMaxAtlasBytes;
 }
 
+// A brick to upload: level `level` of a volume's pyramid (0: the volume), brick `brick` of
+// that level's layout.
+struct Upload {
+    int level = 0;
+    std::int64_t brick = 0;
+    glm::ivec3 stored{0};
+};
+
 // An atlas being planned: its texel format, whether a gradient atlas goes beside it, the
-// bricks it holds (volume, brick) and where they go.
+// bricks it holds (volume, its upload) and where they go.
 struct AtlasPlan {
     TexelFormat format;
     bool gradients = false;
-    std::vector<std::pair<std::size_t, std::int64_t>> bricks;
+    std::vector<std::pair<std::size_t, std::size_t>> bricks;
     sampling::AtlasPlacement placement;
 };
 
@@ -173,11 +185,11 @@ std::int64_t plan_texel_bytes(const AtlasPlan& plan) {
 
 // Packs the plan's bricks; false when they do not fit one texture of `max_size` texels per
 // axis and max_atlas_bytes() per texture.
-bool place(AtlasPlan& plan, const std::vector<VolumeBricks>& volumes, int max_size) {
+bool place(AtlasPlan& plan, const std::vector<std::vector<Upload>>& uploads, int max_size) {
     std::vector<glm::ivec3> boxes;
     boxes.reserve(plan.bricks.size());
-    for (const auto& [i, b] : plan.bricks)
-        boxes.push_back(volumes[i].layout.stored());
+    for (const auto& [i, k] : plan.bricks)
+        boxes.push_back(uploads[i][k].stored);
     auto placed = sampling::pack_boxes(boxes, max_size);
     if (!placed)
         return false;
@@ -188,19 +200,23 @@ bool place(AtlasPlan& plan, const std::vector<VolumeBricks>& volumes, int max_si
     return true;
 }
 
-// The plan with bricks [first, first + count) of volume i added.
-AtlasPlan with_bricks(AtlasPlan plan, std::size_t i, std::int64_t first, std::int64_t count,
+// The plan with uploads [first, first + count) of volume i added.
+AtlasPlan with_bricks(AtlasPlan plan, std::size_t i, std::size_t first, std::size_t count,
                       bool gradient) {
-    for (std::int64_t b = first; b < first + count; ++b)
-        plan.bricks.emplace_back(i, b);
+    for (std::size_t k = first; k < first + count; ++k)
+        plan.bricks.emplace_back(i, k);
     plan.gradients = plan.gradients || gradient;
     return plan;
 }
 
-Storage storage_of(const SceneVolume& sv, const RenderSettings& settings, int max_size) {
+// With `leveled` (the volume drawn from its pyramid, ResidentScene) the format holds every
+// level: integers only for an integer type, whose levels are integers too; and the volume
+// is always cut into bricks (of kDefaultBrickSize unless the scene names a size).
+Storage storage_of(const SceneVolume& sv, const RenderSettings& settings, int max_size,
+                   bool leveled) {
     const Volume& v = *sv.volume;
     Storage st;
-    const bool integers = all_integers(v);
+    const bool integers = leveled ? integer_voxel_type(v.values.type()) : all_integers(v);
     const double range = double(v.max_value) - double(v.min_value);
     if (v.values.type() == VoxelType::U8 && !gl::GlContext::instance().llvmpipe()) {
         st.format = TexelFormat::R8;
@@ -211,6 +227,12 @@ Storage storage_of(const SceneVolume& sv, const RenderSettings& settings, int ma
         st.scale = 65535.0;
     }
     st.gradient = sv.shading.enabled && settings.gradients == GradientMode::Precomputed;
+    if (leveled) {
+        st.layout = sampling::make_brick_layout(
+            v.dims, settings.brick_size ? settings.brick_size : sampling::kDefaultBrickSize,
+            max_size);
+        return st;
+    }
     st.layout = sampling::make_brick_layout(v.dims, settings.brick_size, max_size);
     const glm::ivec3 stored = st.layout.stored();
     const std::int64_t whole_bytes =
@@ -235,7 +257,7 @@ std::string list(const std::vector<std::string>& items) {
 
 } // namespace
 
-VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
+VolumeAtlas::VolumeAtlas(const Scene& scene, const ResidentScene& resident, const char* who) {
     const std::size_t n = scene.volumes.size();
     const std::string renderer = "the " + std::string(who) + " renderer";
     if (n > std::size_t(kMaxVolumes))
@@ -247,20 +269,34 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
     GLint max_size = 0;
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_size);
 
-    // Layouts and formats; which volumes get gradient bricks.
+    // Layouts and formats; which volumes get gradient bricks; the bricks to upload: every
+    // brick of a volume drawn as it is, the resident bricks of every level of a planned one.
     std::vector<TexelFormat> formats(n);
     std::vector<bool> gradient(n);
+    std::vector<std::vector<Upload>> uploads(n);
+    std::int64_t entry_count = 0;
     volumes_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-        const Storage st = storage_of(scene.volumes[i], scene.render, max_size);
+        const VolumeLevels* levels = resident.levels_of(i);
+        const Storage st = storage_of(scene.volumes[i], scene.render, max_size, levels);
         VolumeBricks& vb = volumes_[i];
         formats[i] = st.format;
         gradient[i] = st.gradient;
         vb.layout = st.layout;
+        vb.paged = levels || !st.layout.whole();
         vb.value_offset = st.offset;
         vb.value_scale = st.scale;
-        vb.first_entry = bricks_;
-        bricks_ += vb.layout.brick_count();
+        vb.first_entry = entry_count;
+        entry_count += vb.layout.brick_count();
+        if (levels) {
+            for (std::size_t l = 0; l < levels->resident.size(); ++l)
+                for (std::int64_t b : levels->resident[l])
+                    uploads[i].push_back({int(l), b, levels->level_layouts[l].stored()});
+        } else {
+            for (std::int64_t b = 0; b < vb.layout.brick_count(); ++b)
+                uploads[i].push_back({0, b, vb.layout.stored()});
+        }
+        bricks_ += std::int64_t(uploads[i].size());
     }
 
     // Bricks of one format share an atlas while its texture stays within max_atlas_bytes() (a
@@ -273,31 +309,31 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
         for (std::size_t i = 0; i < n; ++i) {
             if (int(formats[i]) != f)
                 continue;
-            const std::int64_t count = volumes_[i].layout.brick_count();
-            for (std::int64_t next = 0; next < count;) {
+            const std::size_t count = uploads[i].size();
+            for (std::size_t next = 0; next < count;) {
                 // The most of the volume's remaining bricks the open atlas takes.
-                auto fits = [&](std::int64_t m) {
+                auto fits = [&](std::size_t m) {
                     AtlasPlan grown = with_bricks(open, i, next, m, gradient[i]);
-                    return place(grown, volumes_, max_size);
+                    return place(grown, uploads, max_size);
                 };
-                std::int64_t lo = 0, hi = count - next; // fits(lo); the answer is in [lo, hi]
+                std::size_t lo = 0, hi = count - next; // fits(lo); the answer is in [lo, hi]
                 if (!fits(hi))
                     while (hi - lo > 1) {
-                        const std::int64_t mid = (lo + hi) / 2;
+                        const std::size_t mid = (lo + hi) / 2;
                         (fits(mid) ? lo : hi) = mid;
                     }
                 else
                     lo = hi;
                 if (lo > 0) {
                     open = with_bricks(std::move(open), i, next, lo, gradient[i]);
-                    place(open, volumes_, max_size);
+                    place(open, uploads, max_size);
                     next += lo;
                     continue;
                 }
                 if (open.bricks.empty()) { // one brick alone does not fit
                     gradient[i] = false;
                     AtlasPlan alone = with_bricks(open, i, next, 1, false);
-                    if (!place(alone, volumes_, max_size)) {
+                    if (!place(alone, uploads, max_size)) {
                         const SceneVolume& sv = scene.volumes[i];
                         const glm::ivec3 d = sv.volume->dims;
                         throw InputError(scene.source,
@@ -317,6 +353,8 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
         if (!open.bricks.empty())
             plans.push_back(std::move(open));
     }
+    if (plans.empty() && n > 0) // every brick empty: one texel keeps the samplers defined
+        plans.push_back(AtlasPlan{TexelFormat::R32F, false, {}, {glm::ivec3(1), {}}});
     if (plans.size() > std::size_t(VF_MAX_ATLASES))
         throw InputError(scene.source,
                          "volumes: " + renderer + " needs " + std::to_string(plans.size()) +
@@ -324,14 +362,17 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
                              " MiB for the scene's volumes, at most " +
                              std::to_string(VF_MAX_ATLASES) + " are bound; downsample the volumes");
 
-    // The atlases, their bricks, and the page table in scene order; a bar on stderr (a
-    // terminal) for more than 2^26 voxels, about a second of work.
-    std::vector<glm::vec4> entries(static_cast<std::size_t>(bricks_));
+    // The atlases and their bricks; a bar on stderr (a terminal) for more than 2^26 voxels,
+    // about a second of work. placed[i][k]: upload k of volume i's atlas texel and atlas.
+    std::vector<std::vector<glm::vec4>> placed(n);
+    for (std::size_t i = 0; i < n; ++i)
+        placed[i].resize(uploads[i].size());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    std::int64_t voxels = 0, uploaded = 0;
-    for (const SceneVolume& sv : scene.volumes)
-        voxels += std::int64_t(sv.volume->voxel_count());
-    const Progress progress = voxels > (std::int64_t(1) << 26)
+    std::int64_t texels_to_upload = 0, uploaded = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        for (const Upload& u : uploads[i])
+            texels_to_upload += std::int64_t(u.stored.x) * u.stored.y * u.stored.z;
+    const Progress progress = texels_to_upload > (std::int64_t(1) << 26)
                                   ? terminal_progress(std::string(who) + ": bricks")
                                   : Progress();
     for (const AtlasPlan& plan : plans) {
@@ -346,30 +387,76 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
             bytes_ += texels * kGradientBytes;
         }
         for (std::size_t k = 0; k < plan.bricks.size(); ++k) {
-            const auto [i, b] = plan.bricks[k];
+            const auto [i, u] = plan.bricks[k];
+            const Upload& up = uploads[i][u];
             VolumeBricks& vb = volumes_[i];
-            if (b == 0)
+            if (u == 0)
                 vb.atlas = int(atlases_.size());
-            const glm::ivec3 pos = vb.layout.position(b);
+            const VolumeLevels* levels = resident.levels_of(i);
+            const Volume& v =
+                levels ? *levels->pyramid[std::size_t(up.level)] : *scene.volumes[i].volume;
+            const sampling::BrickLayout& layout =
+                levels ? levels->level_layouts[std::size_t(up.level)] : vb.layout;
+            const glm::ivec3 pos = layout.position(up.brick);
             const glm::ivec3 origin = plan.placement.origins[k];
-            upload_brick(*scene.volumes[i].volume, vb, plan.format, pos, origin, tex.id());
+            upload_brick(v, layout, vb, plan.format, pos, origin, tex.id());
             if (gradient[i])
-                upload_gradient_brick(scene.volumes[i], vb, pos, origin, gradients.id());
+                upload_gradient_brick(scene.volumes[i], v, layout, pos, origin, gradients.id());
             if (progress) {
-                const glm::ivec3 core =
-                    glm::min(vb.layout.core, vb.layout.dims - pos * vb.layout.core);
-                uploaded += std::int64_t(core.x) * core.y * core.z;
-                progress(double(uploaded) / double(voxels));
+                uploaded += std::int64_t(up.stored.x) * up.stored.y * up.stored.z;
+                progress(double(uploaded) / double(texels_to_upload));
             }
-            // Index position q of a voxel in this brick lies at texel q + entry.xyz of atlas w.
-            entries[std::size_t(vb.first_entry + b)] =
-                glm::vec4(glm::vec3(origin - vb.layout.first_voxel(pos)) + 0.5f, atlas);
+            placed[i][u] = glm::vec4(glm::vec3(origin - layout.first_voxel(pos)), atlas);
         }
         atlas_scale_.push_back(glm::vec4(glm::vec3(1.0f) / glm::vec3(e), 0.0f));
         atlases_.push_back(std::move(tex));
         gradient_atlases_.push_back(std::move(gradients));
     }
 
+    // The page table: per level-0 brick of a paged volume, where index position q lies in
+    // the atlas: texel q * level.xyz + place.xyz of atlas place.w (see volume_atlas.hpp).
+    std::vector<glm::vec4> entries(2 * std::size_t(entry_count));
+    for (std::size_t i = 0; i < n; ++i) {
+        const VolumeBricks& vb = volumes_[i];
+        glm::vec4* entry = entries.data() + 2 * vb.first_entry;
+        const VolumeLevels* levels = resident.levels_of(i);
+        if (!levels) {
+            for (std::size_t k = 0; k < uploads[i].size(); ++k) {
+                entry[2 * k] = placed[i][k] + glm::vec4(0.5f, 0.5f, 0.5f, 0.0f);
+                entry[2 * k + 1] = glm::vec4(1.0f, 1.0f, 1.0f, 0.0f);
+            }
+            continue;
+        }
+        // Where each level's resident bricks went, and each level's scale per axis.
+        std::vector<std::vector<std::size_t>> upload_of(levels->level_layouts.size());
+        for (std::size_t l = 0; l < upload_of.size(); ++l)
+            upload_of[l].assign(std::size_t(levels->level_layouts[l].brick_count()), 0);
+        for (std::size_t k = 0; k < uploads[i].size(); ++k)
+            upload_of[std::size_t(uploads[i][k].level)][std::size_t(uploads[i][k].brick)] = k;
+        std::vector<glm::vec3> inv_factor{glm::vec3(1.0f)};
+        for (std::size_t l = 1; l < levels->pyramid.size(); ++l) // downsample()'s min(2, n)
+            inv_factor.push_back(
+                glm::mix(glm::vec3(1.0f), glm::vec3(0.5f),
+                         glm::greaterThan(levels->pyramid[l - 1]->dims, glm::ivec3(1))) *
+                inv_factor.back());
+        for (std::int64_t b = 0; b < vb.layout.brick_count(); ++b) {
+            const int l = levels->brick_level[std::size_t(b)];
+            if (l == sampling::kEmptyBrick) {
+                // Sampled nowhere: every fetch in it reads its smallest value.
+                const float texel = float(
+                    (double(levels->brick_min[std::size_t(b)]) - vb.value_offset) / vb.value_scale);
+                entry[2 * b] = glm::vec4(0.0f, 0.0f, 0.0f, -1.0f);
+                entry[2 * b + 1] = glm::vec4(1.0f, 1.0f, 1.0f, texel);
+                continue;
+            }
+            const sampling::BrickLayout& at = levels->level_layouts[std::size_t(l)];
+            const std::size_t k = upload_of[std::size_t(l)][std::size_t(
+                at.index(sampling::parent_brick(vb.layout.position(b), l, at.grid)))];
+            const glm::vec3 f = inv_factor[std::size_t(l)];
+            entry[2 * b] = placed[i][k] + glm::vec4(0.5f * f, 0.0f);
+            entry[2 * b + 1] = glm::vec4(f, 0.0f);
+        }
+    }
     // The parameter block.
     std::vector<VolumeParams> params(n);
     std::vector<std::string> atlas_of, bricked, shaded, gradients;
@@ -378,10 +465,10 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
         VolumeBricks& vb = volumes_[i];
         VolumeParams& p = params[i];
         const glm::dmat4 index_from_world = glm::inverse(sv.world_from_index());
-        const glm::vec3 scale(atlas_scale_[std::size_t(vb.atlas)]);
-        if (vb.layout.whole()) {
+        if (!vb.paged) {
+            const glm::vec3 scale(atlas_scale_[std::size_t(vb.atlas)]);
             // Voxel q of the one brick at texel q + entry.xyz, in texture coordinates.
-            const glm::dvec3 entry(entries[std::size_t(vb.first_entry)]);
+            const glm::dvec3 entry(entries[2 * std::size_t(vb.first_entry)]);
             const glm::dmat4 atlas_from_index = glm::scale(glm::dmat4(1.0), glm::dvec3(scale)) *
                                                 glm::translate(glm::dmat4(1.0), entry);
             copy_matrix(glm::mat4(atlas_from_index * index_from_world), p.coord_from_world);
@@ -416,7 +503,7 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
         for (int a = 0; a < 3; ++a)
             p.brick_scale[a] = 1.0f / float(vb.layout.core[a]);
         atlas_of.push_back(std::to_string(vb.atlas));
-        bricked.push_back(vb.layout.whole() ? "false" : "true");
+        bricked.push_back(vb.paged ? "true" : "false");
         shaded.push_back(sv.shading.enabled ? "true" : "false");
         gradients.push_back(gradient[i] ? "true" : "false");
     }
@@ -444,14 +531,12 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const char* who) {
                 std::string("EARLY_TERMINATION ") + (scene.render.early_termination ? "1" : "0")};
 }
 
-std::int64_t VolumeAtlas::estimate_bytes(const SceneVolume& volume,
-                                         const RenderSettings& settings) {
+BrickStorage VolumeAtlas::storage(const SceneVolume& volume, const RenderSettings& settings,
+                                  bool leveled) {
     GLint max_size = 0;
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_size);
-    const Storage st = storage_of(volume, settings, max_size);
-    const glm::ivec3 stored = st.layout.stored();
-    return st.layout.brick_count() * stored.x * stored.y * stored.z *
-           (texel_bytes(st.format) + (st.gradient ? kGradientBytes : 0));
+    const Storage st = storage_of(volume, settings, max_size, leveled);
+    return {st.layout, texel_bytes(st.format) + (st.gradient ? int(kGradientBytes) : 0)};
 }
 
 void VolumeAtlas::bind() const {

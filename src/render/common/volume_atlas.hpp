@@ -15,10 +15,13 @@
 //   whole volume (one brick): coord_from_world maps world points straight to atlas texture
 //     coordinates; the shaders clamp to [coord_lo, coord_hi], the centres of the edge
 //     voxels, which is the clamp-to-edge reconstruction of DESIGN.md §1;
-//   bricked volume: coord_from_world maps to index space; the shader finds the brick of
-//     the clamped index position and reads its page-table entry (a storage buffer of vec4
-//     per brick: xyz added to the index position gives atlas texels, w the atlas, since a
-//     bricked volume's bricks may fill several). A whole volume is never split.
+//   paged volume (bricked, or drawn from its pyramid): coord_from_world maps to index
+//     space; the shader finds the level-0 brick of the clamped index position and reads its
+//     page-table entry (a storage buffer of two vec4 per brick, place and level): index
+//     position q lies at atlas texel q * level.xyz + place.xyz of atlas place.w, since a
+//     volume's bricks may fill several; level.xyz is 2^-l per axis for a brick drawn from
+//     pyramid level l (ResidentScene), whose texels are level l's. A brick that no sample
+//     can see has place.w = -1 and reads level.w everywhere. A whole volume is never split.
 // The raw voxel value is value_offset + texel * value_scale.
 #pragma once
 
@@ -29,6 +32,7 @@
 #include <volfuse/scene.hpp>
 
 #include "gl/objects.hpp"
+#include "render/common/resident_scene.hpp"
 #include "sampling/brick_layout.hpp"
 
 namespace volfuse::render {
@@ -37,8 +41,16 @@ namespace volfuse::render {
 // atlases) and GL 4.5 guarantees 16 KiB per uniform block (llvmpipe and NVIDIA give 64 KiB).
 inline constexpr int kMaxVolumes = 64;
 
-struct VolumeBricks {
+// How a volume's bricks take GPU memory: their layout and bytes per texel (value and
+// gradient).
+struct BrickStorage {
     sampling::BrickLayout layout;
+    int texel_bytes = 0;
+};
+
+struct VolumeBricks {
+    sampling::BrickLayout layout; // level 0's
+    bool paged = false;           // reached through the page table
     int atlas = 0; // the atlas (among the scene's) of its first brick: all of a whole volume
     double value_offset = 0.0; // raw value = offset + texel * scale
     double value_scale = 1.0;
@@ -48,24 +60,26 @@ struct VolumeBricks {
 class VolumeAtlas {
 public:
     VolumeAtlas() = default;
-    // Bricks and uploads every volume of `scene`. Throws InputError naming the scene (and
-    // `who`, the renderer) for more than kMaxVolumes volumes or bricks that do not fit the
-    // driver's 3D texture limit.
-    VolumeAtlas(const Scene& scene, const char* who);
+    // Bricks and uploads every volume of `scene`, as `resident` (made from the same scene)
+    // plans. Throws InputError naming the scene (and `who`, the renderer) for more than
+    // kMaxVolumes volumes or bricks that do not fit the driver's 3D texture limit.
+    VolumeAtlas(const Scene& scene, const ResidentScene& resident, const char* who);
 
     // The defines common/volumes.glsl needs: NUM_VOLUMES, ATLAS_COUNT, VOLUME_ATLAS,
     // VOLUME_BRICKED, VOLUME_SHADED, VOLUME_GRADIENTS, TF_SIZE, TERMINATION_ALPHA,
     // EARLY_TERMINATION.
     const std::vector<std::string>& defines() const { return defines_; }
-    // The bytes `volume`'s bricks (and gradient bricks) take on the GPU under `settings`,
-    // before packing: what the GPU memory budget counts.
-    static std::int64_t estimate_bytes(const SceneVolume& volume, const RenderSettings& settings);
+    // How `volume`'s bricks (and gradient bricks) are laid out and take GPU memory under
+    // `settings`, before packing: what the GPU memory budget counts; `leveled`: drawn from
+    // its pyramid (ResidentScene's plan).
+    static BrickStorage storage(const SceneVolume& volume, const RenderSettings& settings,
+                                bool leveled);
 
     // Binds the atlases, the parameter block and the page table at their bindings.
     void bind() const;
 
     const std::vector<VolumeBricks>& volumes() const { return volumes_; }
-    std::int64_t bricks() const { return bricks_; }
+    std::int64_t bricks() const { return bricks_; } // uploaded
     std::size_t atlases() const { return atlases_.size(); }
     std::int64_t bytes() const { return bytes_; } // texels of all atlases, in bytes
 

@@ -45,7 +45,7 @@ public:
                              "meshes: the raycast renderer draws volumes only; use cell-raycast "
                              "(convex meshes) or the reference");
         scene_ = &scene;
-        volumes_ = VolumeAtlas(scene, "raycast");
+        volumes_ = VolumeAtlas(scene, resident_, "raycast");
         tf_ = upload_transfer_functions(scene.volumes);
         tf_step_ = upload_step_transfer_functions(scene.volumes, scene.render.step);
         bounds_ = RayBounds(scene, "raycast");
