@@ -113,13 +113,14 @@ std::optional<Residency> plan_residency(const std::vector<ResidencyVolume>& volu
     return r;
 }
 
-std::vector<glm::vec2> brick_value_ranges(const Volume& volume, const BrickLayout& layout) {
+std::vector<glm::vec2> brick_value_ranges(const Volume& volume, const BrickLayout& layout,
+                                          const Progress& progress) {
     std::vector<glm::vec2> ranges(std::size_t(layout.brick_count()));
     const glm::ivec3 n = volume.dims;
     const std::size_t nx = std::size_t(n.x), nxy = nx * std::size_t(n.y);
     std::atomic<std::int64_t> next{0};
     volume.values.visit([&](auto voxels) {
-        run_on_threads(worker_count(0, ranges.size()), [&](unsigned) {
+        run_on_threads(worker_count(0, ranges.size()), [&](unsigned thread) {
             for (std::int64_t b; (b = next++) < layout.brick_count();) {
                 const glm::ivec3 p = layout.position(b);
                 const glm::ivec3 lo = glm::max(p * layout.core - 1, glm::ivec3(0));
@@ -136,6 +137,8 @@ std::vector<glm::vec2> brick_value_ranges(const Volume& volume, const BrickLayou
                         }
                     }
                 ranges[std::size_t(b)] = {min, max};
+                if (thread == 0 && progress)
+                    progress(double(b + 1) / double(layout.brick_count()));
             }
         });
     });

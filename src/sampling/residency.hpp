@@ -15,6 +15,8 @@
 #include <optional>
 #include <vector>
 
+#include <volfuse/progress.hpp>
+
 #include "sampling/brick_layout.hpp"
 
 namespace volfuse::sampling {
@@ -47,6 +49,8 @@ std::optional<Residency> plan_residency(const std::vector<ResidencyVolume>& volu
 
 // Per brick of `layout` (x fastest), the (min, max) of `volume`'s values over the voxels its
 // samples and their central differences read: the core and one voxel each side, clamped.
-std::vector<glm::vec2> brick_value_ranges(const Volume& volume, const BrickLayout& layout);
+// `progress` (called from the calling thread) may be empty.
+std::vector<glm::vec2> brick_value_ranges(const Volume& volume, const BrickLayout& layout,
+                                          const Progress& progress = {});
 
 } // namespace volfuse::sampling

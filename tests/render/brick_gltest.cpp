@@ -379,6 +379,74 @@ TEST_P(GpuBudget, IntegerLevelsStayIntegers) {
     expect_level("uint8", scene, 100 * 1024, 1);
 }
 
+// Blobs in one octant of a 64^3 float volume, zero elsewhere (where the transfer function
+// is transparent), in bricks of 16: 64 bricks of 19^3 texels, of which the 3x3x3 at the
+// octant (its own and those whose apron reaches into it) may hold something a sample can
+// see.
+Scene octant_scene() {
+    auto v = std::make_shared<Volume>(*blob_volume({64, 64, 64}, {0.6, 0.6, 0.6}, 34));
+    std::vector<float> values = v->values.to_floats();
+    for (int k = 0; k < 64; ++k)
+        for (int j = 0; j < 64; ++j)
+            for (int i = 0; i < 64; ++i)
+                values[std::size_t((k * 64 + j) * 64 + i)] =
+                    i >= 32 || j >= 32 || k >= 32
+                        ? 0.0f
+                        : std::min(1.0f, 1.5f * values[std::size_t((k * 64 + j) * 64 + i)]);
+    v->values = std::move(values);
+    v->compute_range();
+    Scene scene = near_scene(centred_volume(v, {1, 0, 1}, 25.0, {0.9, 0.5, 0.2}, 1.0));
+    scene.camera.eye *= 0.7; // the octant fills more of the image
+    scene.width = scene.height = 96;
+    scene.render.brick_size = 16;
+    return scene;
+}
+constexpr std::uint64_t kOctantBrickBytes = 19 * 19 * 19 * 4;
+
+TEST_P(GpuBudget, EmptyBricksTakeNoMemory) {
+    // 40 bricks' worth: not the volume's 64, enough for the at most 27 that are not empty,
+    // which are then drawn at full resolution: the image is the one of the whole budget.
+    Scene scene = octant_scene();
+    const Frame full = render(GetParam(), scene);
+    scene.render.gpu_memory = 40 * kOctantBrickBytes;
+    const Frame budgeted = render(GetParam(), scene);
+    ASSERT_EQ(budgeted.stats.brick_levels.size(), 1u);
+    EXPECT_GE(budgeted.stats.brick_levels[0], 8u);
+    EXPECT_LE(budgeted.stats.brick_levels[0], 27u);
+    EXPECT_EQ(budgeted.stats.bricks, budgeted.stats.brick_levels[0]);
+    EXPECT_EQ(budgeted.stats.levels, std::vector<int>{0});
+    const std::string label = "budget-empty-" + GetParam();
+    expect_lit(label, full.image, scene);
+    EXPECT_TRUE(images_match(label, budgeted.image, full.image, kSeams));
+}
+
+TEST_P(GpuBudget, BricksNearestTheCameraAreRefinedFirst) {
+    // 18 bricks' worth: level 1 (8 bricks) fits, and about 10 level-0 bricks beside it:
+    // those nearest the eye. The image is closer to the full-resolution one than level 1's
+    // (the volume's level 1 given directly). The atlas may pass the budget by its packing's
+    // slack (the budget counts bricks).
+    Scene scene = octant_scene();
+    const Frame full = render(GetParam(), scene);
+    scene.render.gpu_memory = 18 * kOctantBrickBytes;
+    const Frame mixed = render(GetParam(), scene);
+    ASSERT_EQ(mixed.stats.brick_levels.size(), 2u);
+    EXPECT_GT(mixed.stats.brick_levels[0], 4u);
+    EXPECT_GT(mixed.stats.brick_levels[1], 0u);
+    EXPECT_LE(mixed.stats.volume_bytes, 18 * kOctantBrickBytes * 13 / 10);
+    Scene level1 = scene; // the volume's level 1 given directly, full budget
+    level1.render.gpu_memory = 0;
+    level1.volumes[0].volume = std::make_shared<Volume>(downsample(*scene.volumes[0].volume, 2));
+    const Frame coarse = render(GetParam(), level1);
+    const std::string label = "budget-mixed-" + GetParam();
+    expect_lit(label, mixed.image, scene);
+    const double mixed_db = compare_images(mixed.image, full.image).psnr_db;
+    const double coarse_db = compare_images(coarse.image, full.image).psnr_db;
+    std::cout << "[psnr] " << label << ": mixed " << mixed_db << " dB, level 1 " << coarse_db
+              << " dB against full resolution\n";
+    EXPECT_GT(mixed_db, coarse_db);
+    EXPECT_GT(coarse_db, 25.0);
+}
+
 TEST_P(GpuBudget, TooSmallForTheCoarsestLevelIsAnInputError) {
     Scene scene = test_scene({centred_volume(blob_volume({16, 16, 16}, {1.0, 1.0, 1.0}, 33),
                                              {0, 0, 1}, 0.0, {1.0, 1.0, 1.0}, 0.5)});
@@ -434,7 +502,7 @@ std::shared_ptr<Volume> tall_volume() {
         const double blob2_z = gauss(k, 400.0, 200.0);
         for (std::size_t ij = 0; ij < column_xy.size(); ++ij)
             values[n++] = float(std::min(1.0, column_xy[ij] * bands + blob1_xy[ij] * blob1_z +
-                                                     blob2_xy[ij] * blob2_z));
+                                                  blob2_xy[ij] * blob2_z));
     }
     v->values = std::move(values);
     v->compute_range();

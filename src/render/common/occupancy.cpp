@@ -29,7 +29,7 @@ glm::ivec2 cell_window(int c, int cell, int n) {
 
 } // namespace
 
-BrickOccupancy compute_occupancy(const SceneVolume& sv) {
+BrickOccupancy compute_occupancy(const SceneVolume& sv, const Progress& progress) {
     const Volume& v = *sv.volume;
     BrickOccupancy occ;
     occ.cell = cell_size(v.dims);
@@ -43,7 +43,7 @@ BrickOccupancy compute_occupancy(const SceneVolume& sv) {
     // slab only. Slabs are taken by the threads in turn.
     std::atomic<int> next{0};
     v.values.visit([&](auto voxels) {
-        run_on_threads(worker_count(0, std::size_t(g.z)), [&](unsigned) {
+        run_on_threads(worker_count(0, std::size_t(g.z)), [&](unsigned thread) {
             std::vector<glm::vec2> rows, columns;
             for (int cz; (cz = next++) < g.z;) {
                 const glm::ivec2 wz = cell_window(cz, occ.cell, n.z);
@@ -83,6 +83,8 @@ BrickOccupancy compute_occupancy(const SceneVolume& sv) {
                     // normalize() is monotone, so the s-range is the image of [min, max].
                     occ.occupied[std::size_t(cz) * columns.size() + i] = sv.tf.any_extinction(
                         sv.normalize(columns[i].x), sv.normalize(columns[i].y));
+                if (thread == 0 && progress)
+                    progress(double(cz + 1) / double(g.z));
             }
         });
     });

@@ -14,6 +14,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include <volfuse/progress.hpp>
 #include <volfuse/scene.hpp>
 
 namespace volfuse::render {
@@ -33,7 +34,8 @@ struct BrickOccupancy {
     }
 };
 
-BrickOccupancy compute_occupancy(const SceneVolume& volume);
+// `progress` (called from the calling thread) may be empty.
+BrickOccupancy compute_occupancy(const SceneVolume& volume, const Progress& progress = {});
 
 // The occupied bricks with every cavity filled: 1 for bricks that are occupied or not
 // reachable from outside the grid through empty bricks (6-connected), x fastest.

@@ -35,7 +35,11 @@ RayBounds::RayBounds(const Scene& scene, const std::string& owner)
                   glm::dvec3(-std::numeric_limits<double>::infinity())};
     for (const SceneVolume& sv : scene.volumes) {
         first_.push_back(GLint(triangles.size()));
-        append_occupancy_boundary(sv, compute_occupancy(sv), triangles);
+        // A bar on stderr (a terminal) past 2^26 voxels, about a second of work.
+        const Progress progress = sv.volume->voxel_count() > (std::size_t(1) << 26)
+                                      ? terminal_progress(owner + ": occupancy")
+                                      : Progress();
+        append_occupancy_boundary(sv, compute_occupancy(sv, progress), triangles);
         count_.push_back(GLsizei(triangles.size()) - first_.back());
         const Box3 b = world_bounds(sv.world_from_index(), sv.volume->dims);
         union_.lo = glm::min(union_.lo, b.lo);

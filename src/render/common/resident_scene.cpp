@@ -22,7 +22,7 @@ constexpr std::size_t kProgressVoxels = std::size_t(1) << 26;
 // The plan's inputs for one volume: its level-0 layout and, per level, the layout and bytes
 // of a brick; which level-0 bricks are empty and their distance to the camera's eye.
 sampling::ResidencyVolume residency_input(const SceneVolume& sv, const Scene& scene,
-                                          VolumeLevels& levels) {
+                                          VolumeLevels& levels, const char* who) {
     const BrickStorage st = VolumeAtlas::storage(sv, scene.render, true);
     GLint max_size = 0;
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_size);
@@ -37,7 +37,11 @@ sampling::ResidencyVolume residency_input(const SceneVolume& sv, const Scene& sc
         in.level_grid.push_back(layout.grid);
         in.brick_bytes.push_back(std::int64_t(s.x) * s.y * s.z * st.texel_bytes);
     }
-    const std::vector<glm::vec2> ranges = sampling::brick_value_ranges(*sv.volume, st.layout);
+    const std::vector<glm::vec2> ranges =
+        sampling::brick_value_ranges(*sv.volume, st.layout,
+                                     sv.volume->voxel_count() > kProgressVoxels
+                                         ? terminal_progress(std::string(who) + ": empty bricks")
+                                         : Progress());
     const glm::dmat4 m = sv.world_from_index();
     for (std::int64_t b = 0; b < st.layout.brick_count(); ++b) {
         const glm::vec2 r = ranges[std::size_t(b)];
@@ -81,7 +85,7 @@ ResidentScene::ResidentScene(const Scene& scene, const char* who) : scene_(&scen
     planned_.resize(n);
     std::vector<sampling::ResidencyVolume> inputs;
     for (std::size_t i = 0; i < n; ++i)
-        inputs.push_back(residency_input(scene.volumes[i], scene, planned_[i]));
+        inputs.push_back(residency_input(scene.volumes[i], scene, planned_[i], who));
     const auto plan = sampling::plan_residency(inputs, std::int64_t(budget));
     if (!plan)
         throw InputError(scene.source, "render.gpu_memory: the " + std::string(who) +
