@@ -56,7 +56,7 @@ int run_bench(const BenchOptions& o) {
     std::vector<double> gpu_ms, wall_ms;
     std::vector<std::uint64_t> samples;
     std::uint64_t total_samples = 0, total_rays = 0, programs = 0, switches = 0, cells = 0;
-    std::uint64_t fragments = 0, dropped = 0, max_depth = 0;
+    std::uint64_t fragments = 0, dropped = 0, max_depth = 0, uploads = 0;
     RenderStats last; // the last frame's, for what does not change from frame to frame
     std::vector<std::pair<std::string, std::vector<double>>> stage_ms; // in the frames' order
     for (int i = 0; i < o.frames; ++i) {
@@ -74,6 +74,7 @@ int run_bench(const BenchOptions& o) {
         cells += frame.stats.cells;
         fragments += frame.stats.fragments;
         dropped += frame.stats.dropped;
+        uploads += frame.stats.bricks_uploaded;
         max_depth = std::max<std::uint64_t>(max_depth, frame.stats.max_depth);
         last = frame.stats;
         for (const auto& [name, ms] : frame.stats.stages) {
@@ -124,6 +125,8 @@ int run_bench(const BenchOptions& o) {
             std::printf(", bricks per level");
             for (std::uint64_t b : last.brick_levels)
                 std::printf(" %llu", static_cast<unsigned long long>(b));
+            std::printf(" (last frame), %.1f uploaded per frame following the camera",
+                        double(uploads) / double(o.frames));
         }
         std::printf("\n");
     }
@@ -152,6 +155,7 @@ int run_bench(const BenchOptions& o) {
                                {"volume_bytes", last.volume_bytes},
                                {"levels", last.levels},
                                {"brick_levels", last.brick_levels},
+                               {"bricks_uploaded_per_frame", double(uploads) / double(o.frames)},
                                {"pyramid_ms", last.pyramid_ms},
                                {"pyramid_bytes", last.pyramid_bytes},
                                {"program_switches_per_frame", double(switches) / double(o.frames)},

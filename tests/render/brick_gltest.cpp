@@ -447,6 +447,29 @@ TEST_P(GpuBudget, BricksNearestTheCameraAreRefinedFirst) {
     EXPECT_GT(coarse_db, 25.0);
 }
 
+TEST_P(GpuBudget, BricksFollowTheCamera) {
+    // Under the mixed budget, a renderer turned to the far side uploads the bricks now
+    // nearest the eye into its slots (free ones, then the least recently used) and draws
+    // what a renderer set up for that view draws; turned back, the same image as at first.
+    Scene scene = octant_scene();
+    scene.render.gpu_memory = 18 * kOctantBrickBytes;
+    Scene far_side = scene;
+    far_side.camera = orbit(scene.camera, 180.0);
+    auto r = make_renderer(GetParam());
+    r->set_scene(scene);
+    const Frame near = r->render(scene.camera);
+    const Frame turned = r->render(far_side.camera);
+    const Frame back = r->render(scene.camera);
+    EXPECT_GT(turned.stats.bricks_uploaded, 0u);
+    EXPECT_GT(back.stats.bricks_uploaded, 0u);
+    EXPECT_LE(turned.stats.bricks, 18u);
+    const Frame fresh = render(GetParam(), far_side);
+    const std::string label = "budget-follow-" + GetParam();
+    expect_lit(label, turned.image, scene);
+    EXPECT_TRUE(images_match(label + "-turned", turned.image, fresh.image, kSeams));
+    EXPECT_TRUE(images_match(label + "-back", back.image, near.image, kSeams));
+}
+
 TEST_P(GpuBudget, TooSmallForTheCoarsestLevelIsAnInputError) {
     Scene scene = test_scene({centred_volume(blob_volume({16, 16, 16}, {1.0, 1.0, 1.0}, 33),
                                              {0, 0, 1}, 0.0, {1.0, 1.0, 1.0}, 0.5)});

@@ -365,6 +365,7 @@ void ABufferRenderer::resolve(const Camera& camera) {
 Frame ABufferRenderer::render(const Camera& camera) {
     const auto start = std::chrono::steady_clock::now();
     const Scene& scene = *scene_;
+    const std::uint64_t uploaded = volumes_.follow_camera(resident_, camera);
     programs_.reset_counters();
     const glm::mat4 view_proj =
         view_projection(camera, width_, height_, depth_range(camera, bounds_));
@@ -407,6 +408,7 @@ Frame ABufferRenderer::render(const Camera& camera) {
     frame.stats.dropped = counters[VF_STAT_DROPPED];
     frame.stats.fragments = produced.total;
     add_volume_stats(frame, volumes_, resident_);
+    frame.stats.bricks_uploaded = uploaded;
     frame.stats.stages = stage_timer_.read();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     double gpu_ms = 0.0;

@@ -44,12 +44,17 @@ public:
     // Binds the TF textures and the volume atlases.
     void bind_textures() const;
     // Sets the scene-wide uniforms of `program` (mesh materials) once per frame (after
-    // begin_frame()); true when it did (the program's first use this frame).
+    // begin_frame); true when it did (the program's first use this frame).
     bool prepare_program(GLuint program);
     // For the per-count scheme, sets the slots' volumes (u_cell_volume) of the cell. Call
     // after prepare_program.
     void set_cell_uniforms(GLuint program, const fusion::Cell& cell) const;
-    void begin_frame() { prepared_.clear(); }
+    // Before each frame: the bricks for `camera` (VolumeAtlas::follow_camera); returns the
+    // bricks uploaded.
+    std::uint64_t begin_frame(const Camera& camera) {
+        prepared_.clear();
+        return volumes_.follow_camera(resident_, camera);
+    }
 
 private:
     ResidentScene resident_; // first: the members below are made from its scene

@@ -4,7 +4,8 @@
 // atlas takes them as they are. Otherwise every volume is bricked (render.brick_size, or
 // bricks of sampling::kDefaultBrickSize), bricks that no sample can see under the transfer
 // function are left out, and sampling::plan_residency gives every other brick the finest
-// level that fits, refining first the bricks nearest the camera. Level l is
+// level that fits, refining first the bricks nearest the camera, and again for each frame's
+// camera (follow) within the volume's share of the budget. Level l is
 // downsample(level l - 1, 2), a 2x2x2 box average in the voxels' own type, built once and
 // only as far as the plan asks; the levels drawn, the time the plan and the levels took
 // and their host memory are reported in the frame statistics.
@@ -17,6 +18,7 @@
 #include <volfuse/scene.hpp>
 
 #include "sampling/brick_layout.hpp"
+#include "sampling/residency.hpp"
 
 namespace volfuse::render {
 
@@ -32,6 +34,11 @@ struct VolumeLevels {
     std::vector<int> brick_level; // per level-0 brick: its level, or sampling::kEmptyBrick
     std::vector<float> brick_min; // per level-0 brick: its smallest value (an empty one's)
     std::vector<std::vector<std::int64_t>> resident; // per level: its bricks drawn from
+    std::vector<glm::dvec3> centres;                 // per level-0 brick: its centre in the world
+    // A volume of several bricks: GPU bytes of a slot (level 0's brick) and the slots it
+    // has, which hold its bricks at any level; 0 for a volume of one brick, packed as it is.
+    std::int64_t slot_bytes = 0;
+    std::int64_t slots = 0;
 };
 
 class ResidentScene {
@@ -48,6 +55,11 @@ public:
     const VolumeLevels* levels_of(std::size_t volume) const {
         return planned_.empty() ? nullptr : &planned_[volume];
     }
+    // Plans the bricks of every volume of several bricks again, nearest `eye` first, each
+    // within its slots; true when any brick changed level (VolumeAtlas::follow_camera then
+    // uploads what is missing).
+    bool follow(const glm::dvec3& eye);
+
     const std::vector<int>& levels() const { return levels_; } // per volume, its finest drawn
     // Resident bricks per level (index), over all planned volumes; empty when none is.
     const std::vector<std::uint64_t>& brick_levels() const { return brick_levels_; }
@@ -55,8 +67,12 @@ public:
     std::uint64_t pyramid_bytes() const { return pyramid_bytes_; }
 
 private:
+    void apply(std::size_t volume, std::vector<int> brick_level); // and its resident lists
+    void summarize();                                             // levels_, brick_levels_
+
     const Scene* scene_ = nullptr;
     std::vector<VolumeLevels> planned_; // per volume, when the budget asks for a plan
+    std::vector<sampling::ResidencyVolume> inputs_;
     std::vector<int> levels_;
     std::vector<std::uint64_t> brick_levels_;
     double pyramid_ms_ = 0.0;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -289,14 +290,22 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const ResidentScene& resident, cons
         vb.first_entry = entry_count;
         entry_count += vb.layout.brick_count();
         if (levels) {
+            // A volume with slots packs every brick in a slot of level 0's size, and its
+            // spare slots (level -1) with them.
+            const bool slotted = levels->slot_bytes > 0;
             for (std::size_t l = 0; l < levels->resident.size(); ++l)
                 for (std::int64_t b : levels->resident[l])
-                    uploads[i].push_back({int(l), b, levels->level_layouts[l].stored()});
+                    uploads[i].push_back(
+                        {int(l), b,
+                         slotted ? vb.layout.stored() : levels->level_layouts[l].stored()});
+            while (slotted && std::int64_t(uploads[i].size()) < levels->slots)
+                uploads[i].push_back({-1, -1, vb.layout.stored()});
         } else {
             for (std::int64_t b = 0; b < vb.layout.brick_count(); ++b)
                 uploads[i].push_back({0, b, vb.layout.stored()});
         }
-        bricks_ += std::int64_t(uploads[i].size());
+        for (const Upload& u : uploads[i])
+            bricks_ += u.level >= 0;
     }
 
     // Bricks of one format share an atlas while its texture stays within max_atlas_bytes() (a
@@ -363,10 +372,13 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const ResidentScene& resident, cons
                              std::to_string(VF_MAX_ATLASES) + " are bound; downsample the volumes");
 
     // The atlases and their bricks; a bar on stderr (a terminal) for more than 2^26 voxels,
-    // about a second of work. placed[i][k]: upload k of volume i's atlas texel and atlas.
-    std::vector<std::vector<glm::vec4>> placed(n);
+    // about a second of work. slots_[i][k]: where upload k of volume i went.
+    for (TexelFormat f : formats)
+        formats_.push_back(int(f));
+    gradient_ = gradient;
+    slots_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
-        placed[i].resize(uploads[i].size());
+        slots_[i].resize(uploads[i].size());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     std::int64_t texels_to_upload = 0, uploaded = 0;
     for (std::size_t i = 0; i < n; ++i)
@@ -392,71 +404,24 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const ResidentScene& resident, cons
             VolumeBricks& vb = volumes_[i];
             if (u == 0)
                 vb.atlas = int(atlases_.size());
-            const VolumeLevels* levels = resident.levels_of(i);
-            const Volume& v =
-                levels ? *levels->pyramid[std::size_t(up.level)] : *scene.volumes[i].volume;
-            const sampling::BrickLayout& layout =
-                levels ? levels->level_layouts[std::size_t(up.level)] : vb.layout;
-            const glm::ivec3 pos = layout.position(up.brick);
-            const glm::ivec3 origin = plan.placement.origins[k];
-            upload_brick(v, layout, vb, plan.format, pos, origin, tex.id());
-            if (gradient[i])
-                upload_gradient_brick(scene.volumes[i], v, layout, pos, origin, gradients.id());
+            slots_[i][u] = {plan.placement.origins[k], int(atlas), up.level, up.brick, 0};
+            if (up.level >= 0)
+                upload_slot(i, slots_[i][u], tex.id(), gradient[i] ? gradients.id() : 0, resident);
             if (progress) {
                 uploaded += std::int64_t(up.stored.x) * up.stored.y * up.stored.z;
                 progress(double(uploaded) / double(texels_to_upload));
             }
-            placed[i][u] = glm::vec4(glm::vec3(origin - layout.first_voxel(pos)), atlas);
         }
         atlas_scale_.push_back(glm::vec4(glm::vec3(1.0f) / glm::vec3(e), 0.0f));
         atlases_.push_back(std::move(tex));
         gradient_atlases_.push_back(std::move(gradients));
     }
 
-    // The page table: per level-0 brick of a paged volume, where index position q lies in
-    // the atlas: texel q * level.xyz + place.xyz of atlas place.w (see volume_atlas.hpp).
-    std::vector<glm::vec4> entries(2 * std::size_t(entry_count));
-    for (std::size_t i = 0; i < n; ++i) {
-        const VolumeBricks& vb = volumes_[i];
-        glm::vec4* entry = entries.data() + 2 * vb.first_entry;
-        const VolumeLevels* levels = resident.levels_of(i);
-        if (!levels) {
-            for (std::size_t k = 0; k < uploads[i].size(); ++k) {
-                entry[2 * k] = placed[i][k] + glm::vec4(0.5f, 0.5f, 0.5f, 0.0f);
-                entry[2 * k + 1] = glm::vec4(1.0f, 1.0f, 1.0f, 0.0f);
-            }
-            continue;
-        }
-        // Where each level's resident bricks went, and each level's scale per axis.
-        std::vector<std::vector<std::size_t>> upload_of(levels->level_layouts.size());
-        for (std::size_t l = 0; l < upload_of.size(); ++l)
-            upload_of[l].assign(std::size_t(levels->level_layouts[l].brick_count()), 0);
-        for (std::size_t k = 0; k < uploads[i].size(); ++k)
-            upload_of[std::size_t(uploads[i][k].level)][std::size_t(uploads[i][k].brick)] = k;
-        std::vector<glm::vec3> inv_factor{glm::vec3(1.0f)};
-        for (std::size_t l = 1; l < levels->pyramid.size(); ++l) // downsample()'s min(2, n)
-            inv_factor.push_back(
-                glm::mix(glm::vec3(1.0f), glm::vec3(0.5f),
-                         glm::greaterThan(levels->pyramid[l - 1]->dims, glm::ivec3(1))) *
-                inv_factor.back());
-        for (std::int64_t b = 0; b < vb.layout.brick_count(); ++b) {
-            const int l = levels->brick_level[std::size_t(b)];
-            if (l == sampling::kEmptyBrick) {
-                // Sampled nowhere: every fetch in it reads its smallest value.
-                const float texel = float(
-                    (double(levels->brick_min[std::size_t(b)]) - vb.value_offset) / vb.value_scale);
-                entry[2 * b] = glm::vec4(0.0f, 0.0f, 0.0f, -1.0f);
-                entry[2 * b + 1] = glm::vec4(1.0f, 1.0f, 1.0f, texel);
-                continue;
-            }
-            const sampling::BrickLayout& at = levels->level_layouts[std::size_t(l)];
-            const std::size_t k = upload_of[std::size_t(l)][std::size_t(
-                at.index(sampling::parent_brick(vb.layout.position(b), l, at.grid)))];
-            const glm::vec3 f = inv_factor[std::size_t(l)];
-            entry[2 * b] = placed[i][k] + glm::vec4(0.5f * f, 0.0f);
-            entry[2 * b + 1] = glm::vec4(f, 0.0f);
-        }
-    }
+    entries_.resize(2 * std::size_t(entry_count));
+    for (std::size_t i = 0; i < n; ++i)
+        write_entries(i, resident);
+    std::vector<glm::vec4>& entries = entries_;
+
     // The parameter block.
     std::vector<VolumeParams> params(n);
     std::vector<std::string> atlas_of, bricked, shaded, gradients;
@@ -518,7 +483,7 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const ResidentScene& resident, cons
         glNamedBufferStorage(params_.id(), GLsizeiptr(block.size()), block.data(), 0);
         page_table_ = gl::create_buffer();
         glNamedBufferStorage(page_table_.id(), GLsizeiptr(entries.size() * sizeof(glm::vec4)),
-                             entries.data(), 0);
+                             entries.data(), GL_DYNAMIC_STORAGE_BIT);
     }
     defines_ = {"NUM_VOLUMES " + std::to_string(n),
                 "ATLAS_COUNT " + std::to_string(atlases_.size()),
@@ -529,6 +494,124 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const ResidentScene& resident, cons
                 "TF_SIZE " + std::to_string(TransferFunction::kTableSize),
                 "TERMINATION_ALPHA " + std::to_string(kEarlyTerminationAlpha),
                 std::string("EARLY_TERMINATION ") + (scene.render.early_termination ? "1" : "0")};
+}
+
+void VolumeAtlas::upload_slot(std::size_t i, const Slot& slot, GLuint atlas, GLuint gradients,
+                              const ResidentScene& resident) {
+    const VolumeBricks& vb = volumes_[i];
+    const VolumeLevels* levels = resident.levels_of(i);
+    const SceneVolume& sv = resident.scene().volumes[i];
+    const Volume& v = levels ? *levels->pyramid[std::size_t(slot.level)] : *sv.volume;
+    const sampling::BrickLayout& layout =
+        levels ? levels->level_layouts[std::size_t(slot.level)] : vb.layout;
+    const glm::ivec3 pos = layout.position(slot.brick);
+    upload_brick(v, layout, vb, TexelFormat(formats_.empty() ? 0 : formats_[i]), pos, slot.origin,
+                 atlas);
+    if (gradients)
+        upload_gradient_brick(sv, v, layout, pos, slot.origin, gradients);
+}
+
+void VolumeAtlas::write_entries(std::size_t i, const ResidentScene& resident) {
+    const VolumeBricks& vb = volumes_[i];
+    glm::vec4* entry = entries_.data() + 2 * vb.first_entry;
+    const VolumeLevels* levels = resident.levels_of(i);
+    // Index position q of slot k's brick lies at texel q * f + place, place = origin -
+    // first voxel of the brick (in its level's index) + 0.5 texel + the level's shift.
+    auto place = [&](const Slot& slot, const glm::vec3& f) {
+        const sampling::BrickLayout& layout =
+            levels ? levels->level_layouts[std::size_t(slot.level)] : vb.layout;
+        const glm::ivec3 first = layout.first_voxel(layout.position(slot.brick));
+        return glm::vec4(glm::vec3(slot.origin - first) + 0.5f * f, float(slot.atlas));
+    };
+    if (!levels) {
+        for (std::size_t k = 0; k < slots_[i].size(); ++k) {
+            entry[2 * k] = place(slots_[i][k], glm::vec3(1.0f));
+            entry[2 * k + 1] = glm::vec4(1.0f, 1.0f, 1.0f, 0.0f);
+        }
+        return;
+    }
+    // The slot of each level's resident bricks, and each level's scale per axis.
+    std::vector<std::vector<std::size_t>> slot_of(levels->level_layouts.size());
+    for (std::size_t l = 0; l < slot_of.size(); ++l)
+        slot_of[l].assign(std::size_t(levels->level_layouts[l].brick_count()), 0);
+    for (std::size_t k = 0; k < slots_[i].size(); ++k)
+        if (slots_[i][k].level >= 0)
+            slot_of[std::size_t(slots_[i][k].level)][std::size_t(slots_[i][k].brick)] = k;
+    std::vector<glm::vec3> inv_factor{glm::vec3(1.0f)};
+    for (std::size_t l = 1; l < levels->pyramid.size(); ++l) // downsample()'s min(2, n)
+        inv_factor.push_back(
+            glm::mix(glm::vec3(1.0f), glm::vec3(0.5f),
+                     glm::greaterThan(levels->pyramid[l - 1]->dims, glm::ivec3(1))) *
+            inv_factor.back());
+    for (std::int64_t b = 0; b < vb.layout.brick_count(); ++b) {
+        const int l = levels->brick_level[std::size_t(b)];
+        if (l == sampling::kEmptyBrick) {
+            // Sampled nowhere: every fetch in it reads its smallest value.
+            const float texel = float(
+                (double(levels->brick_min[std::size_t(b)]) - vb.value_offset) / vb.value_scale);
+            entry[2 * b] = glm::vec4(0.0f, 0.0f, 0.0f, -1.0f);
+            entry[2 * b + 1] = glm::vec4(1.0f, 1.0f, 1.0f, texel);
+            continue;
+        }
+        const sampling::BrickLayout& at = levels->level_layouts[std::size_t(l)];
+        const std::size_t k = slot_of[std::size_t(l)][std::size_t(
+            at.index(sampling::parent_brick(vb.layout.position(b), l, at.grid)))];
+        const glm::vec3 f = inv_factor[std::size_t(l)];
+        entry[2 * b] = place(slots_[i][k], f);
+        entry[2 * b + 1] = glm::vec4(f, 0.0f);
+    }
+}
+
+std::uint64_t VolumeAtlas::follow_camera(ResidentScene& resident, const Camera& camera) {
+    if (!resident.follow(camera.eye))
+        return 0;
+    ++frame_;
+    std::uint64_t uploads = 0;
+    for (std::size_t i = 0; i < volumes_.size(); ++i) {
+        const VolumeLevels* levels = resident.levels_of(i);
+        if (!levels || levels->slot_bytes == 0)
+            continue;
+        // The bricks the plan draws from; those already in a slot are used this frame.
+        std::vector<std::vector<std::uint8_t>> needed(levels->level_layouts.size());
+        for (std::size_t l = 0; l < needed.size(); ++l)
+            needed[l].assign(std::size_t(levels->level_layouts[l].brick_count()), 0);
+        for (std::size_t l = 0; l < levels->resident.size(); ++l)
+            for (std::int64_t b : levels->resident[l])
+                needed[l][std::size_t(b)] = 1;
+        for (Slot& slot : slots_[i])
+            if (slot.level >= 0 && needed[std::size_t(slot.level)][std::size_t(slot.brick)]) {
+                needed[std::size_t(slot.level)][std::size_t(slot.brick)] = 2; // in place
+                slot.used = frame_;
+            }
+        // Each missing brick takes a free slot, else the least recently used one that the
+        // plan does not draw from (there is always one: the plan fits the slots).
+        for (std::size_t l = 0; l < needed.size(); ++l)
+            for (std::size_t b = 0; b < needed[l].size(); ++b) {
+                if (needed[l][b] != 1)
+                    continue;
+                Slot* victim = nullptr;
+                for (Slot& slot : slots_[i])
+                    if (slot.used != frame_ && (!victim || slot.level < 0 ||
+                                                (victim->level >= 0 && slot.used < victim->used)))
+                        victim = &slot;
+                assert(victim && "VolumeAtlas::follow_camera(): no slot for a planned brick");
+                *victim = {victim->origin, victim->atlas, int(l), std::int64_t(b), frame_};
+                upload_slot(i, *victim, atlases_[std::size_t(victim->atlas)].id(),
+                            gradient_[i] ? gradient_atlases_[std::size_t(victim->atlas)].id() : 0,
+                            resident);
+                ++uploads;
+            }
+        write_entries(i, resident);
+        glNamedBufferSubData(page_table_.id(),
+                             GLintptr(2 * volumes_[i].first_entry * GLintptr(sizeof(glm::vec4))),
+                             GLsizeiptr(2 * volumes_[i].layout.brick_count() * sizeof(glm::vec4)),
+                             entries_.data() + 2 * volumes_[i].first_entry);
+    }
+    bricks_ = 0;
+    for (const auto& slots : slots_)
+        for (const Slot& slot : slots)
+            bricks_ += slot.level >= 0;
+    return uploads;
 }
 
 BrickStorage VolumeAtlas::storage(const SceneVolume& volume, const RenderSettings& settings,

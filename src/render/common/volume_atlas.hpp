@@ -78,13 +78,37 @@ public:
     // Binds the atlases, the parameter block and the page table at their bindings.
     void bind() const;
 
+    // Before a frame through `camera`: plans the bricks of volumes with slots again for its
+    // eye (ResidentScene::follow) and uploads the bricks the plan draws from that no slot
+    // holds, each into a free slot or the one used least recently; rewrites their page
+    // table. Returns the bricks uploaded.
+    std::uint64_t follow_camera(ResidentScene& resident, const Camera& camera);
+
     const std::vector<VolumeBricks>& volumes() const { return volumes_; }
     std::int64_t bricks() const { return bricks_; } // uploaded
     std::size_t atlases() const { return atlases_.size(); }
     std::int64_t bytes() const { return bytes_; } // texels of all atlases, in bytes
 
 private:
+    // Where an uploaded brick lies: its atlas texel and atlas, its level (-1: a free slot)
+    // and brick there, and the frame it was last drawn from.
+    struct Slot {
+        glm::ivec3 origin{0};
+        int atlas = 0;
+        int level = 0;
+        std::int64_t brick = 0;
+        std::uint64_t used = 0;
+    };
+    void upload_slot(std::size_t volume, const Slot& slot, GLuint atlas, GLuint gradients,
+                     const ResidentScene& resident);
+    void write_entries(std::size_t volume, const ResidentScene& resident);
+
     std::vector<VolumeBricks> volumes_;
+    std::vector<std::vector<Slot>> slots_; // per volume
+    std::vector<int> formats_;             // per volume, its texel format
+    std::vector<bool> gradient_;           // per volume: it has gradient bricks
+    std::vector<glm::vec4> entries_;       // the page table
+    std::uint64_t frame_ = 0;
     std::vector<gl::Texture> atlases_;
     std::vector<glm::vec4> atlas_scale_;        // per atlas: 1 / its texels per axis
     std::vector<gl::Texture> gradient_atlases_; // per atlas; empty when none of its volumes has one

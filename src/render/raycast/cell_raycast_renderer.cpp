@@ -125,7 +125,7 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     const bool perspective = camera.projection == Projection::Perspective;
     const int width = scene.width, height = scene.height;
     programs_.reset_counters();
-    cs.begin_frame();
+    const std::uint64_t uploaded = cs.begin_frame(camera);
     glViewport(0, 0, width, height);
     stats_.clear();
 
@@ -229,6 +229,7 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     frame.stats.rays = counters[VF_STAT_RAYS]; // cell segments: a ray crossing n cells counts n
     frame.stats.cells = queue.size();
     add_volume_stats(frame, cs.volumes(), cs.resident());
+    frame.stats.bricks_uploaded = uploaded;
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "cell-raycast");
     return frame;
 }

@@ -78,6 +78,7 @@ private:
 Frame RaycastRenderer::render(const Camera& camera) {
     const auto start = std::chrono::steady_clock::now();
     const Scene& scene = *scene_;
+    const std::uint64_t uploaded = volumes_.follow_camera(resident_, camera);
     const bool perspective = camera.projection == Projection::Perspective;
     programs_.reset_counters();
     const int width = scene.width, height = scene.height;
@@ -115,6 +116,7 @@ Frame RaycastRenderer::render(const Camera& camera) {
     frame.stats.samples = counters[VF_STAT_SAMPLES];
     frame.stats.rays = counters[VF_STAT_RAYS];
     add_volume_stats(frame, volumes_, resident_);
+    frame.stats.bricks_uploaded = uploaded;
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "raycast");
     return frame;
 }

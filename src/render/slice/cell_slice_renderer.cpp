@@ -232,7 +232,7 @@ Frame CellSliceRenderer::render(const Camera& camera) {
     const bool perspective = camera.projection == Projection::Perspective;
     const int width = scene.width, height = scene.height;
     programs_.reset_counters();
-    cs.begin_frame();
+    const std::uint64_t uploaded = cs.begin_frame(camera);
 
     const CameraBasis basis = camera_basis(camera);
     view_ = {camera.eye, basis.right, basis.up, basis.forward, perspective};
@@ -362,6 +362,7 @@ Frame CellSliceRenderer::render(const Camera& camera) {
     frame.stats.samples = stats_.read()[VF_STAT_SAMPLES];
     frame.stats.cells = draws.size();
     add_volume_stats(frame, cs.volumes(), cs.resident());
+    frame.stats.bricks_uploaded = uploaded;
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "cell-slice");
     return frame;
 }
