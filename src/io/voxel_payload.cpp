@@ -318,27 +318,9 @@ void convert_voxels_into(std::span<const std::uint8_t> bytes, VoxelType type, En
     if (bytes.size() < out.size() * voxel_type_size(type))
         throw std::logic_error("convert_voxels_into(): byte block smaller than the output");
     const bool swap = order != native_endian();
-    auto run = [&](auto tag) {
+    with_voxel_type(type, [&](auto tag) {
         convert_typed<decltype(tag)>(bytes, swap, out, where, slope, intercept, first_index);
-    };
-    switch (type) {
-    case VoxelType::U8:
-        return run(std::uint8_t{});
-    case VoxelType::I8:
-        return run(std::int8_t{});
-    case VoxelType::U16:
-        return run(std::uint16_t{});
-    case VoxelType::I16:
-        return run(std::int16_t{});
-    case VoxelType::U32:
-        return run(std::uint32_t{});
-    case VoxelType::I32:
-        return run(std::int32_t{});
-    case VoxelType::F32:
-        return run(float{});
-    case VoxelType::F64:
-        return run(double{});
-    }
+    });
 }
 
 std::uint64_t skip_lines(const std::filesystem::path& file, std::uint64_t offset,
