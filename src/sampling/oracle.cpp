@@ -1,0 +1,126 @@
+// The sampling-distance oracle (see oracle.hpp).
+#include "sampling/oracle.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+#include "sampling/distance_transform.hpp"
+
+namespace volfuse::sampling {
+
+namespace {
+
+constexpr int kMaxCellsPerAxis = 128;
+
+int cell_edge(const glm::ivec3& dims, int asked) {
+    if (asked > 0)
+        return asked;
+    int cell = 4;
+    while ((std::max({dims.x, dims.y, dims.z}) + cell - 1) / cell > kMaxCellsPerAxis)
+        cell *= 2;
+    return cell;
+}
+
+} // namespace
+
+OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_index,
+                           const std::function<double(double)>& opacity,
+                           const OracleOptions& options, const Progress& progress) {
+    assert(options.lmax >= 0 && options.lmax <= 7 && "compute_oracle(): lmax out of range");
+    OracleField field;
+    field.cell = cell_edge(volume.dims, options.cell);
+    field.cells = (volume.dims + field.cell - 1) / field.cell;
+    const std::size_t count =
+        std::size_t(field.cells.x) * std::size_t(field.cells.y) * std::size_t(field.cells.z);
+    const int largest = 1 << options.lmax;
+    if (options.kind == OracleKind::Minimum) {
+        field.steps.assign(count, 1);
+        return field;
+    }
+
+    // Feature cells: a voxel whose opacity changes by more than the threshold per voxel,
+    // from three slices of opacities at a time.
+    const glm::ivec3 n = volume.dims;
+    const std::size_t nx = std::size_t(n.x), slice = nx * std::size_t(n.y);
+    std::vector<std::uint8_t> feature(count, 0);
+    volume.values.visit([&](auto voxels) {
+        using T = typename decltype(voxels)::value_type;
+        // Types of at most 16 bits tabulate the transfer function over every value.
+        std::vector<float> table;
+        if constexpr (sizeof(T) <= 2 && std::is_integral_v<T>) {
+            table.resize(std::size_t(1) << (8 * sizeof(T)));
+            for (std::size_t v = 0; v < table.size(); ++v)
+                table[v] = float(opacity(double(T(std::numeric_limits<T>::min() + v))));
+        }
+        auto alpha_of = [&](T x) {
+            if constexpr (sizeof(T) <= 2 && std::is_integral_v<T>)
+                return table[std::size_t(int(x) - int(std::numeric_limits<T>::min()))];
+            else
+                return float(opacity(double(x)));
+        };
+        std::vector<float> slices[3];
+        auto load = [&](int k, std::vector<float>& out) {
+            out.resize(slice);
+            const T* in = voxels.data() + std::size_t(k) * slice;
+            for (std::size_t i = 0; i < slice; ++i)
+                out[i] = alpha_of(in[i]);
+        };
+        load(0, slices[1]);
+        slices[0] = slices[1];
+        const double t2 = options.threshold * options.threshold;
+        for (int k = 0; k < n.z; ++k) {
+            if (k + 1 < n.z)
+                load(k + 1, slices[2]);
+            else
+                slices[2] = slices[1];
+            const std::vector<float>&below = slices[0], &at = slices[1], &above = slices[2];
+            for (int j = 0; j < n.y; ++j) {
+                const std::size_t row = std::size_t(j) * nx;
+                const std::size_t up = std::size_t(std::min(j + 1, n.y - 1)) * nx;
+                const std::size_t down = std::size_t(std::max(j - 1, 0)) * nx;
+                for (int i = 0; i < n.x; ++i) {
+                    const std::size_t x = std::size_t(i);
+                    const double gx = double(at[row + std::size_t(std::min(i + 1, n.x - 1))]) -
+                                      double(at[row + std::size_t(std::max(i - 1, 0))]);
+                    const double gy = double(at[up + x]) - double(at[down + x]);
+                    const double gz = double(above[row + x]) - double(below[row + x]);
+                    if (0.25 * (gx * gx + gy * gy + gz * gz) > t2) {
+                        const glm::ivec3 c = glm::ivec3(i, j, k) / field.cell;
+                        feature[(std::size_t(c.z) * std::size_t(field.cells.y) + std::size_t(c.y)) *
+                                    std::size_t(field.cells.x) +
+                                std::size_t(c.x)] = 1;
+                    }
+                }
+            }
+            std::swap(slices[0], slices[1]);
+            std::swap(slices[1], slices[2]);
+            if (progress && k % 16 == 0)
+                progress(0.8 * double(k + 1) / double(n.z));
+        }
+    });
+    field.features = std::uint64_t(std::count(feature.begin(), feature.end(), 1));
+
+    // Distances between cell centres in world units; from anywhere in a cell to the nearest
+    // feature voxel at least that less one cell diagonal (both points may lie at corners).
+    const glm::dvec3 spacing(glm::length(glm::dvec3(world_from_index[0])),
+                             glm::length(glm::dvec3(world_from_index[1])),
+                             glm::length(glm::dvec3(world_from_index[2])));
+    const glm::dvec3 cell_size = spacing * double(field.cell);
+    const std::vector<float> distance = distance_transform(feature, field.cells, cell_size);
+    const double diagonal = glm::length(cell_size);
+    field.steps.resize(count);
+    for (std::size_t c = 0; c < count; ++c) {
+        const double free = std::max(0.0, double(distance[c]) - diagonal) / options.base_step;
+        int steps = 1;
+        while (steps < largest && 2.0 * steps <= free)
+            steps *= 2;
+        field.steps[c] = std::uint8_t(steps);
+    }
+    if (progress)
+        progress(1.0);
+    return field;
+}
+
+} // namespace volfuse::sampling

@@ -1,0 +1,49 @@
+// The sampling-distance oracle of adaptive sampling (seed 000, Kraus et al., §3): per cell of
+// a volume, the sampling distance a renderer may take there, in base steps 1 … 2^lmax.
+//
+// The minimum oracle always answers 1, the worst case of the adaptive renderer. The data
+// oracle is the paper's "distance to the nearest voxel that features a gradient magnitude
+// of the opacity greater than some threshold": the classified opacity of every voxel, its
+// central-difference gradient, the cells holding a voxel whose gradient magnitude passes
+// the threshold, and the exact Euclidean distance transform of those cells
+// (sampling/distance_transform.hpp). A step no longer than that distance cannot pass over
+// such a voxel. The answer is stored at the cells' reduced resolution, as the power of two
+// of base steps at most the distance from anywhere in the cell (so conservative by the
+// cell's half diagonal), clamped to [1, 2^lmax]. Plain C++; recomputed when the transfer
+// function changes.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <glm/glm.hpp>
+#include <vector>
+
+#include <volfuse/progress.hpp>
+#include <volfuse/volume.hpp>
+
+namespace volfuse::sampling {
+
+enum class OracleKind { Minimum, Data };
+
+struct OracleOptions {
+    OracleKind kind = OracleKind::Data;
+    int lmax = 3;            // sampling distances 1 … 2^lmax base steps
+    double base_step = 0.5;  // the base step, in world units
+    double threshold = 0.01; // data: opacity gradient magnitude per voxel that is a feature
+    int cell = 0;            // voxels per cell edge; 0: 4, doubled until <= 128 cells an axis
+};
+
+struct OracleField {
+    int cell = 4;                    // voxels per cell edge
+    glm::ivec3 cells{0};             // cells per axis
+    std::vector<std::uint8_t> steps; // per cell (x fastest): base steps, a power of two
+    std::uint64_t features = 0;      // data: cells holding a feature voxel
+};
+
+// The oracle of `volume` (index i spacing from world_from_index) for classified opacity
+// opacity(raw value) in [0, 1]. `progress` may be empty.
+OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_index,
+                           const std::function<double(double)>& opacity,
+                           const OracleOptions& options, const Progress& progress = {});
+
+} // namespace volfuse::sampling

@@ -1,0 +1,134 @@
+// The exact distance transform against brute force, and the sampling-distance oracle: the
+// minimum oracle's ones, the data oracle's powers of two that never step past a voxel whose
+// opacity gradient passes the threshold, capped at 2^lmax.
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+#include <limits>
+#include <random>
+
+#include <volfuse/volume.hpp>
+
+#include "sampling/distance_transform.hpp"
+#include "sampling/oracle.hpp"
+
+namespace volfuse::sampling {
+namespace {
+
+TEST(DistanceTransform, MatchesBruteForceWithAnisotropicSpacing) {
+    const glm::ivec3 dims(9, 7, 5);
+    const glm::dvec3 spacing(1.0, 2.5, 0.75);
+    std::mt19937 random(5);
+    std::vector<std::uint8_t> feature(std::size_t(dims.x * dims.y * dims.z), 0);
+    std::vector<glm::ivec3> points;
+    for (int n = 0; n < 6; ++n) {
+        const glm::ivec3 p(int(random() % 9), int(random() % 7), int(random() % 5));
+        feature[std::size_t((p.z * dims.y + p.y) * dims.x + p.x)] = 1;
+        points.push_back(p);
+    }
+    const std::vector<float> d = distance_transform(feature, dims, spacing);
+    for (int z = 0; z < dims.z; ++z)
+        for (int y = 0; y < dims.y; ++y)
+            for (int x = 0; x < dims.x; ++x) {
+                double best = std::numeric_limits<double>::infinity();
+                for (const glm::ivec3& p : points)
+                    best =
+                        std::min(best, glm::length(glm::dvec3(glm::ivec3(x, y, z) - p) * spacing));
+                EXPECT_NEAR(d[std::size_t((z * dims.y + y) * dims.x + x)], best, 1e-4)
+                    << x << " " << y << " " << z;
+            }
+}
+
+TEST(DistanceTransform, NoFeatureIsInfinitelyFar) {
+    const std::vector<float> d =
+        distance_transform(std::vector<std::uint8_t>(8, 0), {2, 2, 2}, glm::dvec3(1.0));
+    for (float x : d)
+        EXPECT_TRUE(std::isinf(x));
+}
+
+// A 64^3 volume whose values step from 0 to 1 on a sphere of radius 10 voxels at the centre;
+// opacity = value, so the feature voxels are the sphere's shell.
+Volume sphere() {
+    Volume v;
+    v.dims = {64, 64, 64};
+    std::vector<float> values;
+    for (int k = 0; k < 64; ++k)
+        for (int j = 0; j < 64; ++j)
+            for (int i = 0; i < 64; ++i)
+                values.push_back(glm::length(glm::dvec3(i, j, k) - 31.5) < 10.0 ? 1.0f : 0.0f);
+    v.values = std::move(values);
+    v.compute_range();
+    return v;
+}
+
+TEST(Oracle, MinimumAlwaysAnswersOne) {
+    OracleOptions o;
+    o.kind = OracleKind::Minimum;
+    const OracleField f = compute_oracle(
+        sphere(), glm::dmat4(1.0), [](double x) { return x; }, o);
+    EXPECT_EQ(f.cells, glm::ivec3(16));
+    for (std::uint8_t s : f.steps)
+        EXPECT_EQ(s, 1);
+}
+
+TEST(Oracle, DataNeverStepsPastAFeature) {
+    const Volume v = sphere();
+    const glm::dmat4 m = glm::scale(glm::dmat4(1.0), glm::dvec3(0.5)); // 0.5 mm voxels
+    OracleOptions o;
+    o.lmax = 3;
+    o.base_step = 0.25; // half a voxel
+    const OracleField f = compute_oracle(
+        v, m, [](double x) { return x; }, o);
+    ASSERT_EQ(f.cell, 4);
+    EXPECT_GT(f.features, 0u);
+    // The feature voxels: where the value has a neighbour on the other side of the shell.
+    std::vector<glm::dvec3> shell;
+    for (int k = 1; k < 63; ++k)
+        for (int j = 1; j < 63; ++j)
+            for (int i = 1; i < 63; ++i) {
+                const double r = glm::length(glm::dvec3(i, j, k) - 31.5);
+                if (r > 8.5 && r < 11.5)
+                    shell.push_back(glm::dvec3(i, j, k) * 0.5);
+            }
+    int largest = 0, ones = 0;
+    for (int cz = 0; cz < f.cells.z; ++cz)
+        for (int cy = 0; cy < f.cells.y; ++cy)
+            for (int cx = 0; cx < f.cells.x; ++cx) {
+                const int steps = f.steps[std::size_t((cz * f.cells.y + cy) * f.cells.x + cx)];
+                EXPECT_TRUE(steps == 1 || steps == 2 || steps == 4 || steps == 8) << steps;
+                largest = std::max(largest, steps);
+                ones += steps == 1;
+                // A cell stepping over more than the base step: every point of it (voxels
+                // 4c .. 4c + 3) is at least steps * base_step from every shell voxel that
+                // passes the threshold.
+                const glm::dvec3 lo = glm::dvec3(glm::ivec3(cx, cy, cz) * 4) * 0.5;
+                const glm::dvec3 hi = lo + 1.5;
+                for (const glm::dvec3& p : shell) {
+                    const glm::dvec3 d = glm::max(glm::max(lo - p, p - hi), glm::dvec3(0.0));
+                    const double r = glm::length(p / 0.5 - 31.5);
+                    if (steps > 1 && r > 9.0 && r < 11.0) { // surely a feature
+                        EXPECT_LE(steps * o.base_step, glm::length(d) + 1e-9);
+                    }
+                }
+            }
+    EXPECT_EQ(largest, 8); // the corners are far from the sphere
+    EXPECT_GT(ones, 0);    // and the shell's own cells step one by one
+}
+
+TEST(Oracle, AHigherThresholdFindsFewerFeatures) {
+    const Volume v = sphere();
+    OracleOptions o;
+    o.threshold = 0.01;
+    const auto low = compute_oracle(
+        v, glm::dmat4(1.0), [](double x) { return 0.3 * x; }, o);
+    o.threshold = 0.3; // the shell's gradient is at most 0.15 sqrt(3) = 0.26: no feature
+    const auto high = compute_oracle(
+        v, glm::dmat4(1.0), [](double x) { return 0.3 * x; }, o);
+    EXPECT_GT(low.features, 0u);
+    EXPECT_EQ(high.features, 0u);
+    for (std::uint8_t s : high.steps)
+        EXPECT_EQ(s, 8);
+}
+
+} // namespace
+} // namespace volfuse::sampling
