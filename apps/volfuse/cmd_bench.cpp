@@ -155,6 +155,7 @@ int run_bench(const BenchOptions& o) {
                                {"volume_bytes", last.volume_bytes},
                                {"levels", last.levels},
                                {"brick_levels", last.brick_levels},
+                               {"oracle_ms", last.oracle_ms},
                                {"bricks_uploaded_per_frame", double(uploads) / double(o.frames)},
                                {"pyramid_ms", last.pyramid_ms},
                                {"pyramid_bytes", last.pyramid_bytes},

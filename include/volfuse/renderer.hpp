@@ -37,6 +37,7 @@ struct RenderStats {
     std::vector<std::uint64_t> brick_levels;
     // GL: bricks uploaded before this frame because its camera asked for other levels.
     std::uint64_t bricks_uploaded = 0;
+    double oracle_ms = 0.0;          // time set_scene spent on the sampling oracle (render.oracle)
     double pyramid_ms = 0.0;         // GL: time set_scene spent on the budget and its levels
     std::uint64_t pyramid_bytes = 0; // GL: host bytes of the coarser levels built
     // GPU ms per stage of the frame, in order (A-buffer: bounds, fill, classify, resolve).

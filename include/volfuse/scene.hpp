@@ -108,6 +108,8 @@ enum class GradientMode {
     CentralDifferences, // six fetches of the value brick
 };
 
+enum class OracleMode { None, Minimum, Data };
+
 struct RenderSettings {
     std::string renderer = "raycast"; // a name make_renderer() knows
     double step = 0.5;                // sampling distance along rays, world units
@@ -121,10 +123,18 @@ struct RenderSettings {
     int brick_size = 0;
     GradientMode gradients = GradientMode::Precomputed; // shaded volumes only
     // Bytes the GL renderers' volumes may take on the GPU; 0: three quarters of the
-    // device's dedicated memory where the driver reports it, else kDefaultGpuMemory. Volumes
+    // device's dedicated memory where the driver reports it, else kDefaultGpuMemory. Bricks
     // that do not fit are drawn from coarser levels of their 2x2x2 box-average pyramids.
     std::uint64_t gpu_memory = 0;
+    // The sampling-distance oracle (sampling/oracle.hpp) for renderers that can vary their
+    // step: none (every step), minimum (the oracle that always answers one step) or data,
+    // with its opacity-gradient threshold per voxel.
+    OracleMode oracle = OracleMode::None;
+    double oracle_threshold = 0.01;
 };
+
+// The longest step the oracle gives: 2^kOracleLmax steps of RenderSettings::step.
+inline constexpr int kOracleLmax = 3;
 
 inline constexpr int kMinBrickSize = 8;
 inline constexpr std::uint64_t kDefaultGpuMemory = std::uint64_t(4) << 30;

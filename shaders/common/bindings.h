@@ -13,6 +13,7 @@
 #define VF_UNIT_CELL_EXIT 19 // cell raycaster: the exit pass' (t_exit, alpha, cell id, surface)
 #define VF_UNIT_ACCUMULATED 20 // the colour accumulated so far: the cell raycaster's exit pass,
                                // the cell slicer's termination mask
+#define VF_UNIT_ORACLE 21      // usampler3D: the raycaster's lone volume's oracle (base steps)
 
 // Image units.
 #define VF_IMAGE_OUTPUT 2 // A-buffer: the resolved colour

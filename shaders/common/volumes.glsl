@@ -10,6 +10,10 @@
 // clamp for a whole volume when c lies inside its box, where the brick's apron of edge
 // voxels gives the same value.
 //
+// With ORACLE 1 (the raycaster's lone volume under render.oracle) volume_march_steps takes
+// the steps the sampling-distance oracle allows (sampling/oracle.hpp), u_oracle, each one
+// sample at its centre standing for its whole length.
+//
 // Defines (VolumeAtlas::defines()): NUM_VOLUMES (0: terminated_at only), ATLAS_COUNT, and
 // one entry per volume in VOLUME_ATLAS (its atlas), VOLUME_BRICKED, VOLUME_SHADED and
 // VOLUME_GRADIENTS (whether it has gradient bricks); TF_SIZE, TERMINATION_ALPHA and
@@ -17,6 +21,10 @@
 // and llvmpipe computes implicit derivatives in loops at a cost.
 #include "common/bindings.h"
 #include "common/shading.glsl"
+
+#ifndef ORACLE
+#define ORACLE 0
+#endif
 
 // True when accumulated opacity `alpha` ends the ray.
 bool terminated_at(float alpha) {
@@ -252,6 +260,31 @@ vec4 brick_step_sample(int i, vec3 q, vec3 u, BrickEntry entry, vec2 tf_map, vec
     return s;
 }
 
+// Steps volume_march_steps left unsampled: the oracle's longer steps stood for them.
+int g_steps_skipped = 0;
+
+#if ORACLE
+layout(binding = VF_UNIT_ORACLE) uniform usampler3D u_oracle; // volume 0: base steps per cell
+uniform vec3 u_oracle_scale;  // volume coordinates -> cell coordinates: c * scale + offset
+uniform vec3 u_oracle_offset;
+
+// The base steps the oracle allows from volume coordinates c of volume 0.
+int oracle_steps(vec3 c) {
+    const ivec3 cells = textureSize(u_oracle, 0);
+    const ivec3 cell = clamp(ivec3(floor(c * u_oracle_scale + u_oracle_offset)), ivec3(0),
+                             cells - 1);
+    return int(texelFetch(u_oracle, cell, 0).r);
+}
+
+// The sample of one base step (premultiplied (alpha_d rgb, alpha_d)) made the sample of m
+// base steps of the same medium: alpha = 1 - (1 - alpha_d)^m, the colour scaled with it.
+vec4 lengthen_step(vec4 s, int m) {
+    if (m == 1 || s.a <= 0.0)
+        return s;
+    return s * ((1.0 - pow(max(1.0 - s.a, 0.0), float(m))) / s.a);
+}
+#endif
+
 // Marches up to `count` whole steps of the step table's length through volume i alone,
 // from volume coordinates p (inside its box) in steps of dp, compositing front to back into
 // acc until the ray's opacity 1 - keep (1 - acc.a) ends it (keep: the transmittance in
@@ -275,16 +308,42 @@ int volume_march_steps(int i, inout vec3 p, vec3 dp, int count, float keep, vec3
             vec3 u = brick_coord(p, entry);
             const vec3 du = dp * entry.level.xyz * scale;
             int s = 0;
+#if ORACLE
+            while (s < steps && !terminated_at(1.0 - keep * (1.0 - acc.a))) {
+                const int m = min(oracle_steps(p + float(s) * dp), steps - s);
+                const float centre = 0.5 * float(m - 1);
+                acc += (1.0 - acc.a) *
+                       lengthen_step(brick_step_sample(i, p + (float(s) + centre) * dp,
+                                                       u + centre * du, entry, tf_map, view_dir),
+                                     m);
+                s += m;
+                u += float(m) * du;
+                g_steps_skipped += m - 1;
+            }
+#else
             for (; s < steps && !terminated_at(1.0 - keep * (1.0 - acc.a)); ++s, u += du)
                 acc += (1.0 - acc.a) *
                        brick_step_sample(i, p + float(s) * dp, u, entry, tf_map, view_dir);
+#endif
             k += s;
             p += float(s) * dp;
         }
         return k;
     }
+#if ORACLE
+    while (k < count && !terminated_at(1.0 - keep * (1.0 - acc.a))) {
+        const int m = min(oracle_steps(p), count - k);
+        acc += (1.0 - acc.a) *
+               lengthen_step(volume_step_sample(i, p + 0.5 * float(m - 1) * dp, tf_map, view_dir),
+                             m);
+        k += m;
+        p += float(m) * dp;
+        g_steps_skipped += m - 1;
+    }
+#else
     for (; k < count && !terminated_at(1.0 - keep * (1.0 - acc.a)); ++k, p += dp)
         acc += (1.0 - acc.a) * volume_step_sample(i, p, tf_map, view_dir);
+#endif
     return k;
 }
 

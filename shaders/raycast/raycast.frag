@@ -124,7 +124,7 @@ void main() {
 #endif
         for (; k < k1 && !terminated_at(acc.a); ++k)
             acc += (1.0 - acc.a) * sample_mixed((float(k) + 0.5) * u_step);
-        add_stat(VF_STAT_SAMPLES, uint(k - k0) * uint(NUM_VOLUMES));
+        add_stat(VF_STAT_SAMPLES, uint(k - k0 - g_steps_skipped) * uint(NUM_VOLUMES));
         add_stat(VF_STAT_RAYS, 1u);
     }
     o_color = acc; // the background is composited under at read-back

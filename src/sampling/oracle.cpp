@@ -17,7 +17,7 @@ constexpr int kMaxCellsPerAxis = 128;
 int cell_edge(const glm::ivec3& dims, int asked) {
     if (asked > 0)
         return asked;
-    int cell = 4;
+    int cell = 2;
     while ((std::max({dims.x, dims.y, dims.z}) + cell - 1) / cell > kMaxCellsPerAxis)
         cell *= 2;
     return cell;

@@ -30,11 +30,11 @@ struct OracleOptions {
     int lmax = 3;            // sampling distances 1 … 2^lmax base steps
     double base_step = 0.5;  // the base step, in world units
     double threshold = 0.01; // data: opacity gradient magnitude per voxel that is a feature
-    int cell = 0;            // voxels per cell edge; 0: 4, doubled until <= 128 cells an axis
+    int cell = 0;            // voxels per cell edge; 0: 2, doubled until <= 128 cells an axis
 };
 
 struct OracleField {
-    int cell = 4;                    // voxels per cell edge
+    int cell = 2;                    // voxels per cell edge
     glm::ivec3 cells{0};             // cells per axis
     std::vector<std::uint8_t> steps; // per cell (x fastest): base steps, a power of two
     std::uint64_t features = 0;      // data: cells holding a feature voxel

@@ -419,7 +419,7 @@ T one_of(const JsonValue& v, const char* a, T value_a, const char* b, T value_b)
 
 RenderSettings parse_render(const JsonValue& v) {
     const JsonObject o(v, {"renderer", "step", "early_termination", "bsp", "shaders", "abuffer",
-                           "brick_size", "gradients", "gpu_memory"});
+                           "brick_size", "gradients", "gpu_memory", "oracle", "oracle_threshold"});
     RenderSettings r;
     if (auto p = o.get("abuffer")) {
         const JsonObject a(*p, {"arrays", "paging", "initial_pool"});
@@ -456,6 +456,19 @@ RenderSettings parse_render(const JsonValue& v) {
                              GradientMode::CentralDifferences);
     if (auto p = o.get("gpu_memory")) // MiB
         r.gpu_memory = std::uint64_t(p->number_in(0.0, double(1 << 30), true) * double(1 << 20));
+    if (auto p = o.get("oracle")) {
+        const std::string s = p->non_empty_string();
+        if (s == "none")
+            r.oracle = OracleMode::None;
+        else if (s == "minimum")
+            r.oracle = OracleMode::Minimum;
+        else if (s == "data")
+            r.oracle = OracleMode::Data;
+        else
+            p->fail("expected \"none\", \"minimum\" or \"data\", got \"" + s + "\"");
+    }
+    if (auto p = o.get("oracle_threshold"))
+        r.oracle_threshold = p->number_in(0.0, 1.0, true);
     if (auto p = o.get("brick_size")) {
         r.brick_size = int(p->integer_in(0, 1 << 16));
         if (r.brick_size != 0 && r.brick_size < kMinBrickSize)

@@ -10,3 +10,4 @@ volfuse_test(cell_slice_gltest LABEL gl SOURCES cell_slice_gltest.cpp scenes.cpp
 volfuse_test(abuffer_gltest LABEL gl SOURCES abuffer_gltest.cpp scenes.cpp
              LIBS volfuse_render volfuse_geometry volfuse_io)
 volfuse_test(brick_gltest LABEL gl SOURCES brick_gltest.cpp scenes.cpp LIBS volfuse_render)
+volfuse_test(oracle_gltest LABEL gl SOURCES oracle_gltest.cpp scenes.cpp LIBS volfuse_render)

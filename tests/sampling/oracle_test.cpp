@@ -66,7 +66,7 @@ TEST(Oracle, MinimumAlwaysAnswersOne) {
     o.kind = OracleKind::Minimum;
     const OracleField f = compute_oracle(
         sphere(), glm::dmat4(1.0), [](double x) { return x; }, o);
-    EXPECT_EQ(f.cells, glm::ivec3(16));
+    EXPECT_EQ(f.cells, glm::ivec3(32)); // cells of 2 voxels
     for (std::uint8_t s : f.steps)
         EXPECT_EQ(s, 1);
 }
@@ -79,7 +79,7 @@ TEST(Oracle, DataNeverStepsPastAFeature) {
     o.base_step = 0.25; // half a voxel
     const OracleField f = compute_oracle(
         v, m, [](double x) { return x; }, o);
-    ASSERT_EQ(f.cell, 4);
+    ASSERT_EQ(f.cell, 2);
     EXPECT_GT(f.features, 0u);
     // The feature voxels: where the value has a neighbour on the other side of the shell.
     std::vector<glm::dvec3> shell;
@@ -99,10 +99,10 @@ TEST(Oracle, DataNeverStepsPastAFeature) {
                 largest = std::max(largest, steps);
                 ones += steps == 1;
                 // A cell stepping over more than the base step: every point of it (voxels
-                // 4c .. 4c + 3) is at least steps * base_step from every shell voxel that
+                // 2c .. 2c + 1) is at least steps * base_step from every shell voxel that
                 // passes the threshold.
-                const glm::dvec3 lo = glm::dvec3(glm::ivec3(cx, cy, cz) * 4) * 0.5;
-                const glm::dvec3 hi = lo + 1.5;
+                const glm::dvec3 lo = glm::dvec3(glm::ivec3(cx, cy, cz) * 2) * 0.5;
+                const glm::dvec3 hi = lo + 0.5;
                 for (const glm::dvec3& p : shell) {
                     const glm::dvec3 d = glm::max(glm::max(lo - p, p - hi), glm::dvec3(0.0));
                     const double r = glm::length(p / 0.5 - 31.5);

@@ -76,7 +76,8 @@ TEST(SceneLoader, FullSceneParsesToTheValuesItStates) {
          "transfer_function": {"preset": "viridis"}}
       ],
       "render": {"renderer": "reference", "step": 0.25, "early_termination": false,
-                 "brick_size": 32, "gradients": "central-differences"}
+                 "brick_size": 32, "gradients": "central-differences", "oracle": "data",
+                 "oracle_threshold": 0.05}
     })");
     EXPECT_EQ(s.source, "t.json");
     EXPECT_EQ(s.camera.projection, volfuse::Projection::Orthographic);
@@ -126,6 +127,8 @@ TEST(SceneLoader, FullSceneParsesToTheValuesItStates) {
     EXPECT_FALSE(s.render.early_termination);
     EXPECT_EQ(s.render.brick_size, 32);
     EXPECT_EQ(s.render.gradients, volfuse::GradientMode::CentralDifferences);
+    EXPECT_EQ(s.render.oracle, volfuse::OracleMode::Data);
+    EXPECT_EQ(s.render.oracle_threshold, 0.05);
 }
 
 TEST(SceneLoader, DefaultsFrameTheUnionOfTheVolumes) {
@@ -196,6 +199,10 @@ TEST(SceneLoader, WrongTypesAndRangesNameTheirPath) {
         {one_volume("", R"(, "render": {"gradients": "sobel"})"),
          "t.json: render.gradients: expected \"precomputed\" or \"central-differences\", got "
          "\"sobel\""},
+        {one_volume("", R"(, "render": {"oracle": "maximum"})"),
+         "t.json: render.oracle: expected \"none\", \"minimum\" or \"data\", got \"maximum\""},
+        {one_volume("", R"(, "render": {"oracle_threshold": 0})"),
+         "t.json: render.oracle_threshold: expected a number in (0, 1], got 0"},
         {one_volume("", R"(, "render": {"bsp": "slow"})"),
          "t.json: render.bsp: expected \"fast\" or \"minimum-complexity\", got \"slow\""},
         {one_volume(R"(, "shading": {"shininess": -1})"),

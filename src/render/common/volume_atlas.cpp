@@ -437,6 +437,8 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const ResidentScene& resident, cons
             const glm::dmat4 atlas_from_index = glm::scale(glm::dmat4(1.0), glm::dvec3(scale)) *
                                                 glm::translate(glm::dmat4(1.0), entry);
             copy_matrix(glm::mat4(atlas_from_index * index_from_world), p.coord_from_world);
+            vb.index_scale = 1.0 / glm::dvec3(scale);
+            vb.index_offset = -entry;
             const glm::vec3 lo = glm::vec3(entry) * scale;
             const glm::vec3 hi = (glm::vec3(entry) + glm::vec3(vb.layout.dims - 1)) * scale;
             std::copy(&lo.x, &lo.x + 3, p.coord_lo);

@@ -55,6 +55,9 @@ struct VolumeBricks {
     double value_offset = 0.0; // raw value = offset + texel * scale
     double value_scale = 1.0;
     std::int64_t first_entry = 0; // its first brick in the page table
+    // Index position = volume coordinates * index_scale + index_offset (per axis).
+    glm::dvec3 index_scale{1.0};
+    glm::dvec3 index_offset{0.0};
 };
 
 class VolumeAtlas {

@@ -20,6 +20,7 @@
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
 #include "render/common/gpu_volume.hpp"
+#include "render/common/oracle_texture.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/ray_bounds.hpp"
 #include "render/common/resident_scene.hpp"
@@ -54,6 +55,10 @@ public:
         empty_vao_ = gl::create_vertex_array();
         clips_ = clip_uniforms(scene.volumes);
         configured_.clear();
+        // The oracle drives the march of a lone volume (the steps wholly inside its box).
+        oracle_ = {};
+        if (scene.render.oracle != OracleMode::None && scene.volumes.size() == 1)
+            oracle_ = make_oracle_texture(scene.volumes[0], volumes_.volumes()[0], scene.render);
     }
 
     Frame render(const Camera& camera) override;
@@ -66,6 +71,7 @@ private:
     VolumeAtlas volumes_;
     gl::Texture tf_, tf_step_;
     RayBounds bounds_;
+    OracleTexture oracle_;
     FrameTarget color_;
     StatCounters stats_;
     gl::VertexArray empty_vao_;
@@ -90,7 +96,8 @@ Frame RaycastRenderer::render(const Camera& camera) {
 
     std::vector<std::string> defines = volumes_.defines();
     defines.insert(defines.end(), {std::string("PERSPECTIVE ") + (perspective ? "1" : "0"),
-                                   "NUM_CLIPS " + std::to_string(clips_.planes.size())});
+                                   "NUM_CLIPS " + std::to_string(clips_.planes.size()),
+                                   std::string("ORACLE ") + (oracle_.texture ? "1" : "0")});
     const GLuint program =
         programs_.get({"common/fullscreen.vert", "raycast/raycast.frag", std::move(defines)});
     programs_.use(program);
@@ -104,6 +111,11 @@ Frame RaycastRenderer::render(const Camera& camera) {
     glBindTextureUnit(VF_UNIT_TF, tf_.id());
     glBindTextureUnit(VF_UNIT_TF_STEP, tf_step_.id());
     glBindTextureUnit(VF_UNIT_BOUNDS, bounds_.texture());
+    if (oracle_.texture) {
+        glBindTextureUnit(VF_UNIT_ORACLE, oracle_.texture.id());
+        glUniform3fv(loc("u_oracle_scale"), 1, &oracle_.scale.x);
+        glUniform3fv(loc("u_oracle_offset"), 1, &oracle_.offset.x);
+    }
     volumes_.bind();
     stats_.bind();
     glBindVertexArray(empty_vao_.id());
@@ -117,6 +129,7 @@ Frame RaycastRenderer::render(const Camera& camera) {
     frame.stats.rays = counters[VF_STAT_RAYS];
     add_volume_stats(frame, volumes_, resident_);
     frame.stats.bricks_uploaded = uploaded;
+    frame.stats.oracle_ms = oracle_.ms;
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "raycast");
     return frame;
 }

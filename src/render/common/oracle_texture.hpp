@@ -1,0 +1,28 @@
+// The sampling-distance oracle of a scene volume (sampling/oracle.hpp) as a 3D texture of
+// base steps per cell, for shaders/common/volumes.glsl's ORACLE march, and the map from the
+// volume's coordinates in the shaders to its cells.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <volfuse/scene.hpp>
+
+#include "gl/objects.hpp"
+#include "render/common/volume_atlas.hpp"
+#include "sampling/oracle.hpp"
+
+namespace volfuse::render {
+
+struct OracleTexture {
+    gl::Texture texture;                 // R8UI, one texel a cell
+    glm::vec3 scale{1.0f}, offset{0.0f}; // cell coordinates = volume coordinates * scale + offset
+    sampling::OracleField field;
+    double ms = 0.0; // the time computing the oracle took
+};
+
+// The oracle of `volume` under `settings` (render.oracle, not None; render.step the base
+// step; render.oracle_threshold) for classified opacity 1 - exp(-sigma step), uploaded.
+OracleTexture make_oracle_texture(const SceneVolume& volume, const VolumeBricks& bricks,
+                                  const RenderSettings& settings);
+
+} // namespace volfuse::render

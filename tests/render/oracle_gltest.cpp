@@ -1,0 +1,81 @@
+// The sampling-distance oracle driving the raycaster's steps (render.oracle): the minimum
+// oracle changes nothing; the data oracle takes fewer samples through a plateau of constant
+// opacity and still matches the CPU reference, whole and bricked.
+//
+// Tolerances: kSame is the seam bound of brick_gltest.cpp (the same texels in another
+// order of fetches: float rounding only); kReference is raycast_gltest.cpp's bound against
+// the reference (40 dB, 2 % of pixels over 4/255), which the oracle's longer steps must
+// keep: it steps only where the opacity is constant, where one sample stands exactly for
+// the whole step.
+#include <cmath>
+#include <gtest/gtest.h>
+
+#include <volfuse/volume.hpp>
+
+#include "scenes.hpp"
+#include "testing.hpp"
+
+namespace volfuse::testing {
+namespace {
+
+constexpr ImageTolerance kSame{50.0, 0.0, 2.0 / 255.0};
+constexpr ImageTolerance kReference{40.0, 0.02, 4.0 / 255.0};
+
+// A 48^3 ball of value 0.8 (a constant opacity under centred_volume's transfer function)
+// with a 3-voxel ramp to 0 at its surface, radius 18 voxels.
+std::shared_ptr<Volume> plateau() {
+    auto v = std::make_shared<Volume>();
+    v->dims = {48, 48, 48};
+    std::vector<float> values;
+    for (int k = 0; k < 48; ++k)
+        for (int j = 0; j < 48; ++j)
+            for (int i = 0; i < 48; ++i) {
+                const double r = glm::length(glm::dvec3(i, j, k) - 23.5);
+                values.push_back(float(0.8 * std::clamp((18.0 - r) / 3.0, 0.0, 1.0)));
+            }
+    v->values = std::move(values);
+    v->compute_range();
+    v->source = "procedural:plateau";
+    return v;
+}
+
+Scene plateau_scene(int brick_size) {
+    Scene scene = test_scene({centred_volume(plateau(), {0, 1, 0}, 20.0, {0.3, 0.6, 0.9}, 0.08)});
+    scene.camera.eye *= 0.45;
+    scene.width = scene.height = 96;
+    scene.render.brick_size = brick_size;
+    return scene;
+}
+
+class Oracle : public ::testing::TestWithParam<int> {};
+
+TEST_P(Oracle, MinimumChangesNothing) {
+    Scene scene = plateau_scene(GetParam());
+    const Frame none = render("raycast", scene);
+    scene.render.oracle = OracleMode::Minimum;
+    const Frame minimum = render("raycast", scene);
+    EXPECT_EQ(minimum.stats.samples, none.stats.samples);
+    EXPECT_TRUE(images_match("oracle-minimum-" + std::to_string(GetParam()), minimum.image,
+                             none.image, kSame));
+}
+
+TEST_P(Oracle, DataStepsThroughThePlateauAndMatchesTheReference) {
+    Scene scene = plateau_scene(GetParam());
+    const Frame none = render("raycast", scene);
+    scene.render.oracle = OracleMode::Data;
+    const Frame data = render("raycast", scene);
+    const Frame reference = render("reference", scene);
+    std::cout << "[oracle] bricks " << GetParam() << ": " << data.stats.samples << " samples of "
+              << none.stats.samples << ", oracle " << data.stats.oracle_ms << " ms\n";
+    EXPECT_LT(data.stats.samples, none.stats.samples * 85 / 100); // measured: 83 %
+    EXPECT_GT(data.stats.oracle_ms, 0.0);
+    const std::string label = "oracle-data-" + std::to_string(GetParam());
+    EXPECT_TRUE(images_match(label + "-none", none.image, reference.image, kReference));
+    EXPECT_TRUE(images_match(label, data.image, reference.image, kReference));
+}
+
+// 0: the volume whole; 16: bricks of 16, marched by per-brick segments.
+INSTANTIATE_TEST_SUITE_P(, Oracle, ::testing::Values(0, 16));
+
+} // namespace
+} // namespace volfuse::testing
