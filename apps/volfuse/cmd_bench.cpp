@@ -156,6 +156,7 @@ int run_bench(const BenchOptions& o) {
                                {"levels", last.levels},
                                {"brick_levels", last.brick_levels},
                                {"oracle_ms", last.oracle_ms},
+                               {"preintegration_ms", last.preintegration_ms},
                                {"bricks_uploaded_per_frame", double(uploads) / double(o.frames)},
                                {"pyramid_ms", last.pyramid_ms},
                                {"pyramid_bytes", last.pyramid_bytes},

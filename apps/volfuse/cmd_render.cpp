@@ -54,6 +54,7 @@ int run_render(const RenderOptions& o) {
                                {"levels", st.levels},
                                {"brick_levels", st.brick_levels},
                                {"oracle_ms", st.oracle_ms},
+                               {"preintegration_ms", st.preintegration_ms},
                                {"pyramid_ms", st.pyramid_ms},
                                {"pyramid_bytes", st.pyramid_bytes},
                                {"load_ms", load_ms},

@@ -38,6 +38,8 @@ struct RenderStats {
     // GL: bricks uploaded before this frame because its camera asked for other levels.
     std::uint64_t bricks_uploaded = 0;
     double oracle_ms = 0.0;          // time set_scene spent on the sampling oracle (render.oracle)
+    // GL: time set_scene spent on pre-integration tables (transfer_function.preintegrated).
+    double preintegration_ms = 0.0;
     double pyramid_ms = 0.0;         // GL: time set_scene spent on the budget and its levels
     std::uint64_t pyramid_bytes = 0; // GL: host bytes of the coarser levels built
     // GPU ms per stage of the frame, in order (A-buffer: bounds, fill, classify, resolve).

@@ -43,6 +43,9 @@ struct SceneVolume {
     double window_lo = 0.0;               // value window: s = clamp((v - lo) / (hi - lo), 0, 1)
     double window_hi = 1.0;               // hi > lo
     TransferFunction tf;
+    // Integrate the TF over each segment between samples (transfer/preintegration.hpp)
+    // where the renderer can (raycast, a lone volume), instead of point samples.
+    bool preintegrated = false;
     Shading shading;
     // The volume contributes only where every one of these keeps the point (the scene
     // file's top-level clip planes are folded in here, followed by the volume's own).

@@ -14,6 +14,7 @@
 #define VF_UNIT_ACCUMULATED 20 // the colour accumulated so far: the cell raycaster's exit pass,
                                // the cell slicer's termination mask
 #define VF_UNIT_ORACLE 21      // usampler3D: the raycaster's lone volume's oracle (base steps)
+#define VF_UNIT_PREINT 22      // sampler2DArray: its pre-integration tables, layer l: 2^l steps
 
 // Image units.
 #define VF_IMAGE_OUTPUT 2 // A-buffer: the resolved colour

@@ -12,7 +12,10 @@
 //
 // With ORACLE 1 (the raycaster's lone volume under render.oracle) volume_march_steps takes
 // the steps the sampling-distance oracle allows (sampling/oracle.hpp), u_oracle, each one
-// sample at its centre standing for its whole length.
+// sample at its centre standing for its whole length. With PREINTEGRATED 1 (the lone volume's
+// transfer_function.preintegrated) each step is instead the pre-integrated segment between
+// the values at its two ends (u_preint, a table per length 2^l steps, PREINT_SIZE entries a
+// side), one new fetch a step.
 //
 // Defines (VolumeAtlas::defines()): NUM_VOLUMES (0: terminated_at only), ATLAS_COUNT, and
 // one entry per volume in VOLUME_ATLAS (its atlas), VOLUME_BRICKED, VOLUME_SHADED and
@@ -24,6 +27,9 @@
 
 #ifndef ORACLE
 #define ORACLE 0
+#endif
+#ifndef PREINTEGRATED
+#define PREINTEGRATED 0
 #endif
 
 // True when accumulated opacity `alpha` ends the ray.
@@ -285,6 +291,47 @@ vec4 lengthen_step(vec4 s, int m) {
 }
 #endif
 
+#if PREINTEGRATED
+layout(binding = VF_UNIT_PREINT) uniform sampler2DArray u_preint; // volume 0: layer l, 2^l steps
+
+// The premultiplied segment from s_front to s_back, 2^level steps long.
+vec4 preintegrated_segment(float s_front, float s_back, int level) {
+    const float scale = float(PREINT_SIZE - 1) / float(PREINT_SIZE);
+    const float offset = 0.5 / float(PREINT_SIZE);
+    return textureLod(u_preint, vec3(vec2(s_front, s_back) * scale + offset, float(level)), 0.0);
+}
+
+// volume_march_steps by pre-integrated segments: step [k, k + m) from the value at its
+// start to the value at its end (m from the oracle, rounded down to a power of two, or 1),
+// each end fetched once (through the page table when bricked); shaded with the gradient at
+// the segment's centre.
+int volume_march_preintegrated(int i, inout vec3 p, vec3 dp, int count, float keep,
+                               vec3 view_dir, inout vec4 acc) {
+    int k = 0;
+    float front = volume_s(i, p - 0.5 * dp);
+    while (k < count && !terminated_at(1.0 - keep * (1.0 - acc.a))) {
+        int level = 0;
+#if ORACLE
+        const int allowed = min(oracle_steps(p), count - k);
+        level = allowed >= 8 ? 3 : allowed >= 4 ? 2 : allowed >= 2 ? 1 : 0;
+#endif
+        const int m = 1 << level;
+        const float back = volume_s(i, p + (float(m) - 0.5) * dp);
+        vec4 segment = preintegrated_segment(front, back, level);
+        if (kVolumeShaded[i])
+            segment = shade_premultiplied(u_volumes[i].shading, segment,
+                                          volume_gradient(i, p + 0.5 * float(m - 1) * dp),
+                                          view_dir);
+        acc += (1.0 - acc.a) * segment;
+        front = back;
+        k += m;
+        p += float(m) * dp;
+        g_steps_skipped += m - 1;
+    }
+    return k;
+}
+#endif
+
 // Marches up to `count` whole steps of the step table's length through volume i alone,
 // from volume coordinates p (inside its box) in steps of dp, compositing front to back into
 // acc until the ray's opacity 1 - keep (1 - acc.a) ends it (keep: the transmittance in
@@ -293,6 +340,9 @@ vec4 lengthen_step(vec4 s, int m) {
 // steps taken; p is left after the last.
 int volume_march_steps(int i, inout vec3 p, vec3 dp, int count, float keep, vec3 view_dir,
                        inout vec4 acc) {
+#if PREINTEGRATED
+    return volume_march_preintegrated(i, p, dp, count, keep, view_dir, acc);
+#endif
     const vec2 tf_map = volume_step_map(i);
     int k = 0;
     if (kVolumeBricked[i]) {

@@ -371,6 +371,7 @@ Scene build_scene(const SceneDesc& desc, const fs::path& base_dir, const Progres
         v.window_lo = window.x;
         v.window_hi = window.y;
         v.tf = make_transfer(d.transfer, desc.source);
+        v.preintegrated = d.transfer.preintegrated;
         v.shading = d.shading;
         v.clip_planes = desc.clip_planes;
         v.clip_planes.insert(v.clip_planes.end(), d.clip_planes.begin(), d.clip_planes.end());

@@ -163,7 +163,7 @@ ProceduralSpec parse_procedural(const JsonValue& v) {
 }
 
 TransferDesc parse_transfer(const JsonValue& v) {
-    const JsonObject o(v, {"preset", "points", "opacity_unit"});
+    const JsonObject o(v, {"preset", "points", "opacity_unit", "preintegrated"});
     TransferDesc t;
     t.path = v.path();
     if (o.has("preset") && o.has("points"))
@@ -186,6 +186,8 @@ TransferDesc parse_transfer(const JsonValue& v) {
     }
     if (auto p = o.get("opacity_unit"))
         t.opacity_unit = p->number_in(0.0, kInf, true);
+    if (auto p = o.get("preintegrated"))
+        t.preintegrated = p->boolean();
     return t;
 }
 

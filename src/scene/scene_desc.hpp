@@ -37,6 +37,7 @@ struct TransferDesc {
     std::string preset = "grayscale"; // used when `points` is empty
     std::vector<ControlPoint> points; // validated: s and rgba in [0, 1], in file order
     double opacity_unit = 1.0;        // > 0, world units
+    bool preintegrated = false;       // renderers that can integrate segments between samples
 };
 
 struct VolumeDesc {

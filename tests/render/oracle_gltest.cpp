@@ -1,6 +1,8 @@
 // The sampling-distance oracle driving the raycaster's steps (render.oracle): the minimum
 // oracle changes nothing; the data oracle takes fewer samples through a plateau of constant
-// opacity and still matches the CPU reference, whole and bricked.
+// opacity and still matches the CPU reference, whole and bricked. Pre-integrated segments
+// (transfer_function.preintegrated) match the reference, alone and with the oracle, and at a
+// coarse step come closer to it than point samples.
 //
 // Tolerances: kSame is the seam bound of brick_gltest.cpp (the same texels in another
 // order of fetches: float rounding only); kReference is raycast_gltest.cpp's bound against
@@ -72,6 +74,45 @@ TEST_P(Oracle, DataStepsThroughThePlateauAndMatchesTheReference) {
     const std::string label = "oracle-data-" + std::to_string(GetParam());
     EXPECT_TRUE(images_match(label + "-none", none.image, reference.image, kReference));
     EXPECT_TRUE(images_match(label, data.image, reference.image, kReference));
+}
+
+TEST_P(Oracle, PreintegratedSegmentsMatchTheReference) {
+    Scene scene = plateau_scene(GetParam());
+    scene.volumes[0].preintegrated = true;
+    const Frame reference = render("reference", scene);
+    const Frame segments = render("raycast", scene);
+    EXPECT_GT(segments.stats.preintegration_ms, 0.0);
+    scene.render.oracle = OracleMode::Data;
+    const Frame both = render("raycast", scene);
+    EXPECT_LT(both.stats.samples, segments.stats.samples * 85 / 100);
+    const std::string label = "preintegrated-" + std::to_string(GetParam());
+    EXPECT_TRUE(images_match(label, segments.image, reference.image, kReference));
+    EXPECT_TRUE(images_match(label + "-oracle", both.image, reference.image, kReference));
+}
+
+TEST_P(Oracle, PreintegrationBeatsPointSamplesAtACoarseStep) {
+    // Blobs under a transfer function with a thin opaque band: a step of 2 voxels passes
+    // over the band between samples, the segments integrate it.
+    Scene scene = test_scene({centred_volume(blob_volume({40, 40, 40}, {1.0, 1.0, 1.0}, 7),
+                                             {1, 0, 0}, 30.0, {0.9, 0.7, 0.3}, 0.5)});
+    scene.width = scene.height = 96;
+    scene.render.brick_size = GetParam();
+    scene.volumes[0].tf = TransferFunction({{0.0, {0.0, 0.0, 0.0, 0.0}},
+                                            {0.45, {0.9, 0.6, 0.2, 0.0}},
+                                            {0.5, {1.0, 0.8, 0.3, 0.9}},
+                                            {0.55, {0.9, 0.6, 0.2, 0.0}},
+                                            {1.0, {0.0, 0.0, 0.0, 0.0}}},
+                                           1.0);
+    const Frame reference = render("reference", scene); // exact, whatever the step
+    scene.render.step = 2.0;
+    const Frame points = render("raycast", scene);
+    scene.volumes[0].preintegrated = true;
+    const Frame segments = render("raycast", scene);
+    const double points_db = compare_images(points.image, reference.image).psnr_db;
+    const double segments_db = compare_images(segments.image, reference.image).psnr_db;
+    std::cout << "[preintegration] bricks " << GetParam() << ", step 2: points " << points_db
+              << " dB, segments " << segments_db << " dB against the reference\n";
+    EXPECT_GT(segments_db, points_db + 3.0);
 }
 
 // 0: the volume whole; 16: bricks of 16, marched by per-brick segments.

@@ -68,7 +68,8 @@ TEST(SceneLoader, FullSceneParsesToTheValuesItStates) {
          "transform": {"translate": [5, 6, 7], "rotate": {"axis": [0, 0, 2], "angle": 90},
                        "scale": [2, 2, 2]},
          "window": [1, 9],
-         "transfer_function": {"points": [[1, 1, 0, 0, 0.5], [0, 0, 0, 1, 0]], "opacity_unit": 2},
+         "transfer_function": {"points": [[1, 1, 0, 0, 0.5], [0, 0, 0, 1, 0]], "opacity_unit": 2,
+                               "preintegrated": true},
          "shading": {"enabled": true, "ambient": 0.1, "diffuse": 0.8, "specular": 0.5,
                      "shininess": 16}},
         {"file": "procedural", "procedural": {"kind": "ramp", "size": [5, 1, 1]},
@@ -107,6 +108,7 @@ TEST(SceneLoader, FullSceneParsesToTheValuesItStates) {
     EXPECT_EQ(ball.tf.points()[0].s, 0.0);
     EXPECT_EQ(ball.tf.points()[1].rgba, glm::dvec4(1, 0, 0, 0.5));
     EXPECT_EQ(ball.tf.opacity_unit(), 2.0);
+    EXPECT_TRUE(ball.preintegrated);
     EXPECT_TRUE(ball.shading.enabled);
     EXPECT_EQ(ball.shading.ambient, 0.1);
     EXPECT_EQ(ball.shading.diffuse, 0.8);

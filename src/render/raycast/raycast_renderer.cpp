@@ -22,6 +22,7 @@
 #include "render/common/gpu_volume.hpp"
 #include "render/common/oracle_texture.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
+#include "render/common/preintegration_texture.hpp"
 #include "render/common/ray_bounds.hpp"
 #include "render/common/resident_scene.hpp"
 #include "render/common/stat_counters.hpp"
@@ -59,6 +60,12 @@ public:
         oracle_ = {};
         if (scene.render.oracle != OracleMode::None && scene.volumes.size() == 1)
             oracle_ = make_oracle_texture(scene.volumes[0], volumes_.volumes()[0], scene.render);
+        // Pre-integrated segments for a lone volume that asks for them, a table per length
+        // the oracle may give.
+        preintegration_ = {};
+        if (scene.volumes.size() == 1 && scene.volumes[0].preintegrated)
+            preintegration_ = make_preintegration_texture(scene.volumes[0], scene.render.step,
+                                                          oracle_.texture ? kOracleLmax + 1 : 1);
     }
 
     Frame render(const Camera& camera) override;
@@ -72,6 +79,7 @@ private:
     gl::Texture tf_, tf_step_;
     RayBounds bounds_;
     OracleTexture oracle_;
+    PreintegrationTexture preintegration_;
     FrameTarget color_;
     StatCounters stats_;
     gl::VertexArray empty_vao_;
@@ -95,9 +103,12 @@ Frame RaycastRenderer::render(const Camera& camera) {
     bounds_.draw(camera, programs_);
 
     std::vector<std::string> defines = volumes_.defines();
-    defines.insert(defines.end(), {std::string("PERSPECTIVE ") + (perspective ? "1" : "0"),
-                                   "NUM_CLIPS " + std::to_string(clips_.planes.size()),
-                                   std::string("ORACLE ") + (oracle_.texture ? "1" : "0")});
+    defines.insert(defines.end(),
+                   {std::string("PERSPECTIVE ") + (perspective ? "1" : "0"),
+                    "NUM_CLIPS " + std::to_string(clips_.planes.size()),
+                    std::string("ORACLE ") + (oracle_.texture ? "1" : "0"),
+                    std::string("PREINTEGRATED ") + (preintegration_.texture ? "1" : "0"),
+                    "PREINT_SIZE " + std::to_string(kPreintegrationSize)});
     const GLuint program =
         programs_.get({"common/fullscreen.vert", "raycast/raycast.frag", std::move(defines)});
     programs_.use(program);
@@ -111,6 +122,8 @@ Frame RaycastRenderer::render(const Camera& camera) {
     glBindTextureUnit(VF_UNIT_TF, tf_.id());
     glBindTextureUnit(VF_UNIT_TF_STEP, tf_step_.id());
     glBindTextureUnit(VF_UNIT_BOUNDS, bounds_.texture());
+    if (preintegration_.texture)
+        glBindTextureUnit(VF_UNIT_PREINT, preintegration_.texture.id());
     if (oracle_.texture) {
         glBindTextureUnit(VF_UNIT_ORACLE, oracle_.texture.id());
         glUniform3fv(loc("u_oracle_scale"), 1, &oracle_.scale.x);
@@ -130,6 +143,7 @@ Frame RaycastRenderer::render(const Camera& camera) {
     add_volume_stats(frame, volumes_, resident_);
     frame.stats.bricks_uploaded = uploaded;
     frame.stats.oracle_ms = oracle_.ms;
+    frame.stats.preintegration_ms = preintegration_.ms;
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "raycast");
     return frame;
 }
