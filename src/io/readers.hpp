@@ -1,5 +1,6 @@
 // Every volume reader, one function a format; load_volume() (include/volfuse/io.hpp) picks one
-// by the file name. Each returns a Volume with dims, values (float, i fastest), source_type,
+// by the file name. Each returns a Volume with dims, values (i fastest; in the file's type,
+// mapped where the payload allows, or float when converted: voxel_payload.hpp), source_type,
 // world_from_index in the RAS world of DESIGN.md §1, source = the path, and its value range
 // computed; each throws InputError naming the file and what was wrong. `progress` may be empty
 // and otherwise goes from 0 to 1 while the voxels load.
