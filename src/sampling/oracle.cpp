@@ -2,9 +2,12 @@
 #include "sampling/oracle.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <limits>
+
+#include <volfuse/parallel.hpp>
 
 #include "sampling/distance_transform.hpp"
 
@@ -60,45 +63,51 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
             else
                 return float(opacity(double(x)));
         };
-        std::vector<float> slices[3];
         auto load = [&](int k, std::vector<float>& out) {
             out.resize(slice);
             const T* in = voxels.data() + std::size_t(k) * slice;
             for (std::size_t i = 0; i < slice; ++i)
                 out[i] = alpha_of(in[i]);
         };
-        load(0, slices[1]);
-        slices[0] = slices[1];
         const double t2 = options.threshold * options.threshold;
-        for (int k = 0; k < n.z; ++k) {
-            if (k + 1 < n.z)
-                load(k + 1, slices[2]);
-            else
-                slices[2] = slices[1];
-            const std::vector<float>&below = slices[0], &at = slices[1], &above = slices[2];
-            for (int j = 0; j < n.y; ++j) {
-                const std::size_t row = std::size_t(j) * nx;
-                const std::size_t up = std::size_t(std::min(j + 1, n.y - 1)) * nx;
-                const std::size_t down = std::size_t(std::max(j - 1, 0)) * nx;
-                for (int i = 0; i < n.x; ++i) {
-                    const std::size_t x = std::size_t(i);
-                    const double gx = double(at[row + std::size_t(std::min(i + 1, n.x - 1))]) -
-                                      double(at[row + std::size_t(std::max(i - 1, 0))]);
-                    const double gy = double(at[up + x]) - double(at[down + x]);
-                    const double gz = double(above[row + x]) - double(below[row + x]);
-                    if (0.25 * (gx * gx + gy * gy + gz * gz) > t2) {
-                        const glm::ivec3 c = glm::ivec3(i, j, k) / field.cell;
-                        feature[(std::size_t(c.z) * std::size_t(field.cells.y) + std::size_t(c.y)) *
-                                    std::size_t(field.cells.x) +
-                                std::size_t(c.x)] = 1;
+        // Slabs of one cell layer, taken by the threads in turn: each writes its own cells.
+        std::atomic<int> next{0};
+        run_on_threads(worker_count(0, std::size_t(field.cells.z)), [&](unsigned thread) {
+            std::vector<float> slices[3];
+            for (int layer; (layer = next++) < field.cells.z;) {
+                const int k0 = layer * field.cell, k1 = std::min(k0 + field.cell, n.z);
+                load(std::max(k0 - 1, 0), slices[0]);
+                load(k0, slices[1]);
+                for (int k = k0; k < k1; ++k) {
+                    load(std::min(k + 1, n.z - 1), slices[2]);
+                    const std::vector<float>&below = slices[0], &at = slices[1], &above = slices[2];
+                    for (int j = 0; j < n.y; ++j) {
+                        const std::size_t row = std::size_t(j) * nx;
+                        const std::size_t up = std::size_t(std::min(j + 1, n.y - 1)) * nx;
+                        const std::size_t down = std::size_t(std::max(j - 1, 0)) * nx;
+                        for (int i = 0; i < n.x; ++i) {
+                            const std::size_t x = std::size_t(i);
+                            const double gx =
+                                double(at[row + std::size_t(std::min(i + 1, n.x - 1))]) -
+                                double(at[row + std::size_t(std::max(i - 1, 0))]);
+                            const double gy = double(at[up + x]) - double(at[down + x]);
+                            const double gz = double(above[row + x]) - double(below[row + x]);
+                            if (0.25 * (gx * gx + gy * gy + gz * gz) > t2) {
+                                const glm::ivec3 c = glm::ivec3(i, j, k) / field.cell;
+                                feature[(std::size_t(c.z) * std::size_t(field.cells.y) +
+                                         std::size_t(c.y)) *
+                                            std::size_t(field.cells.x) +
+                                        std::size_t(c.x)] = 1;
+                            }
+                        }
                     }
+                    std::swap(slices[0], slices[1]);
+                    std::swap(slices[1], slices[2]);
                 }
+                if (thread == 0 && progress)
+                    progress(0.8 * double(layer + 1) / double(field.cells.z));
             }
-            std::swap(slices[0], slices[1]);
-            std::swap(slices[1], slices[2]);
-            if (progress && k % 16 == 0)
-                progress(0.8 * double(k + 1) / double(n.z));
-        }
+        });
     });
     field.features = std::uint64_t(std::count(feature.begin(), feature.end(), 1));
 

@@ -41,7 +41,8 @@ struct OracleField {
 };
 
 // The oracle of `volume` (index i spacing from world_from_index) for classified opacity
-// opacity(raw value) in [0, 1]. `progress` may be empty.
+// opacity(raw value) in [0, 1], which is called from every hardware thread (it must be
+// safe to). `progress` (called from the calling thread) may be empty.
 OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_index,
                            const std::function<double(double)>& opacity,
                            const OracleOptions& options, const Progress& progress = {});
