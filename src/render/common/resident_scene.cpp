@@ -133,6 +133,7 @@ ResidentScene::ResidentScene(const Scene& scene, const char* who) : scene_(&scen
         }
     }
     summarize();
+    last_eye_ = scene.camera.eye; // what the priorities above were measured from
     pyramid_ms_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
@@ -176,6 +177,9 @@ void ResidentScene::summarize() {
 }
 
 bool ResidentScene::follow(const glm::dvec3& eye) {
+    if (planned_.empty() || eye == last_eye_)
+        return false; // the plan for this eye stands
+    last_eye_ = eye;
     bool changed = false;
     for (std::size_t i = 0; i < planned_.size(); ++i) {
         VolumeLevels& v = planned_[i];

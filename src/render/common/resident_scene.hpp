@@ -73,6 +73,7 @@ private:
     const Scene* scene_ = nullptr;
     std::vector<VolumeLevels> planned_; // per volume, when the budget asks for a plan
     std::vector<sampling::ResidencyVolume> inputs_;
+    glm::dvec3 last_eye_{0.0}; // the eye the plan was last made for
     std::vector<int> levels_;
     std::vector<std::uint64_t> brick_levels_;
     double pyramid_ms_ = 0.0;

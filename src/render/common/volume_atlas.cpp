@@ -420,7 +420,6 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const ResidentScene& resident, cons
     entries_.resize(2 * std::size_t(entry_count));
     for (std::size_t i = 0; i < n; ++i)
         write_entries(i, resident);
-    std::vector<glm::vec4>& entries = entries_;
 
     // The parameter block.
     std::vector<VolumeParams> params(n);
@@ -433,7 +432,7 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const ResidentScene& resident, cons
         if (!vb.paged) {
             const glm::vec3 scale(atlas_scale_[std::size_t(vb.atlas)]);
             // Voxel q of the one brick at texel q + entry.xyz, in texture coordinates.
-            const glm::dvec3 entry(entries[2 * std::size_t(vb.first_entry)]);
+            const glm::dvec3 entry(entries_[2 * std::size_t(vb.first_entry)]);
             const glm::dmat4 atlas_from_index = glm::scale(glm::dmat4(1.0), glm::dvec3(scale)) *
                                                 glm::translate(glm::dmat4(1.0), entry);
             copy_matrix(glm::mat4(atlas_from_index * index_from_world), p.coord_from_world);
@@ -484,8 +483,8 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const ResidentScene& resident, cons
         params_ = gl::create_buffer();
         glNamedBufferStorage(params_.id(), GLsizeiptr(block.size()), block.data(), 0);
         page_table_ = gl::create_buffer();
-        glNamedBufferStorage(page_table_.id(), GLsizeiptr(entries.size() * sizeof(glm::vec4)),
-                             entries.data(), GL_DYNAMIC_STORAGE_BIT);
+        glNamedBufferStorage(page_table_.id(), GLsizeiptr(entries_.size() * sizeof(glm::vec4)),
+                             entries_.data(), GL_DYNAMIC_STORAGE_BIT);
     }
     defines_ = {"NUM_VOLUMES " + std::to_string(n),
                 "ATLAS_COUNT " + std::to_string(atlases_.size()),
@@ -507,8 +506,7 @@ void VolumeAtlas::upload_slot(std::size_t i, const Slot& slot, GLuint atlas, GLu
     const sampling::BrickLayout& layout =
         levels ? levels->level_layouts[std::size_t(slot.level)] : vb.layout;
     const glm::ivec3 pos = layout.position(slot.brick);
-    upload_brick(v, layout, vb, TexelFormat(formats_.empty() ? 0 : formats_[i]), pos, slot.origin,
-                 atlas);
+    upload_brick(v, layout, vb, TexelFormat(formats_[i]), pos, slot.origin, atlas);
     if (gradients)
         upload_gradient_brick(sv, v, layout, pos, slot.origin, gradients);
 }
