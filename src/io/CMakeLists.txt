@@ -1,5 +1,5 @@
-# Volume readers (NIfTI, NRRD, MetaImage, raw + JSON sidecar, VTK, DICOM) and their shared
-# byte helpers; load_volume() dispatches by file name. Plain C++: no GL (DESIGN.md §3).
+# Volume readers (NIfTI, NRRD, MetaImage, INRIMAGE-4, raw + JSON sidecar, VTK, DICOM) and their
+# shared byte helpers; load_volume() dispatches by file name. Plain C++: no GL (DESIGN.md §3).
 # Lists only files that exist.
 add_library(volfuse_io STATIC
     load_volume.cpp
@@ -12,6 +12,7 @@ add_library(volfuse_io STATIC
     nifti.cpp
     nrrd.cpp
     metaimage.cpp
+    inrimage.cpp
     raw_sidecar.cpp
     vtk_legacy.cpp
     vti.cpp

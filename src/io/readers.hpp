@@ -19,6 +19,8 @@ Volume read_nifti(const std::filesystem::path& path, const Progress& progress);
 Volume read_nrrd(const std::filesystem::path& path, const Progress& progress);
 // MetaImage .mhd / .mha, LOCAL or separate data file, optionally zlib-compressed (metaimage.cpp).
 Volume read_metaimage(const std::filesystem::path& path, const Progress& progress);
+// INRIMAGE-4 .inr, or gzipped whole (.inr.gz), either byte order (inrimage.cpp).
+Volume read_inrimage(const std::filesystem::path& path, const Progress& progress);
 // Raw voxels described by a JSON sidecar FILE.json or FILE.raw.json (raw_sidecar.cpp).
 Volume read_raw_sidecar(const std::filesystem::path& path, const Progress& progress);
 // Legacy VTK STRUCTURED_POINTS (vtk_legacy.cpp).

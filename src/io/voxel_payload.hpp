@@ -1,7 +1,7 @@
 // Reading the voxel block of a file once its header has been parsed: where the bytes lie (an
 // offset into a file, possibly gzip/zlib compressed, possibly the last bytes of the file), how
 // many are needed, and their conversion to float with progress reports. Shared by the NIfTI,
-// NRRD, MetaImage and raw readers so that every size check lives in one place.
+// NRRD, MetaImage, INRIMAGE-4 and raw readers so that every size check lives in one place.
 #pragma once
 
 #include <cstdint>

@@ -141,6 +141,15 @@ Bytes nifti_file(const NiftiSpec& s, std::span<const std::uint8_t> data) {
     return out;
 }
 
+std::string inrimage_header(const std::string& lines, std::size_t size) {
+    std::string header = "#INRIMAGE-4#{\n" + lines;
+    if (header.size() + 4 > size)
+        throw std::logic_error("inrimage_header(): the lines do not fit in " +
+                               std::to_string(size) + " bytes");
+    header.resize(size - 4, '\n');
+    return header + "##}\n";
+}
+
 std::filesystem::path vtk_sample(const std::string& name) {
     return std::filesystem::path(VOLFUSE_IO_SAMPLES) / name;
 }

@@ -1,6 +1,7 @@
 // Helpers for the reader tests: a temporary folder that removes itself, writing bytes and text,
-// gzip/zlib compression, a NIfTI-1/NIfTI-2 header writer for synthetic files, checks that a
-// call throws InputError, and the VTK samples (tests/io/samples) with their known contents.
+// gzip/zlib compression, NIfTI-1/NIfTI-2 and INRIMAGE-4 header writers for synthetic files,
+// checks that a call throws InputError, and the VTK samples (tests/io/samples) with their known
+// contents.
 // Only the tests use these; real files come from data/ (testing.hpp).
 #pragma once
 
@@ -71,6 +72,11 @@ struct NiftiSpec {
 
 // A whole .nii file: header, 4 zero extension bytes (padding up to vox_offset), then `data`.
 Bytes nifti_file(const NiftiSpec& spec, std::span<const std::uint8_t> data);
+
+// An INRIMAGE-4 header of `size` bytes: the magic line, `lines` (each ending in '\n'), newlines
+// and the closing "##}\n" as its last 4 bytes. CGAL pads to 256 bytes (or a multiple when the
+// lines need more); any size the text fits in may be asked for.
+std::string inrimage_header(const std::string& lines, std::size_t size = 256);
 
 // Runs `f`, expects it to throw InputError (a test failure otherwise) and returns the message.
 template <class F> std::string input_error(F&& f) {
