@@ -2,6 +2,7 @@
 //   .nrrd .nhdr            NRRD (raw, gzip; attached or detached data)
 //   .nii .nii.gz           NIfTI-1 and NIfTI-2 (both byte orders, sform/qform)
 //   .mhd .mha              MetaImage
+//   .inr .inr.gz           INRIMAGE-4 (CGAL's and CImg's format; both byte orders)
 //   .vtk .vti              legacy VTK STRUCTURED_POINTS, XML ImageData
 //   .dcm or a directory    DICOM series (sorted along the slice normal)
 //   .raw/.bin + .json      raw voxels described by a JSON sidecar (FILE.json beside FILE)

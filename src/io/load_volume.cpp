@@ -34,6 +34,8 @@ Reader pick_reader(const std::filesystem::path& path) {
         return io::read_nrrd;
     if (ends_with(name, ".mhd") || ends_with(name, ".mha"))
         return io::read_metaimage;
+    if (ends_with(name, ".inr") || ends_with(name, ".inr.gz"))
+        return io::read_inrimage;
     if (ends_with(name, ".vtk"))
         return io::read_vtk_legacy;
     if (ends_with(name, ".vti"))
@@ -44,7 +46,8 @@ Reader pick_reader(const std::filesystem::path& path) {
         return io::read_raw_sidecar;
     throw InputError(path.string(),
                      "unknown volume format: expected .nii, .nii.gz, .nrrd, .nhdr, .mhd, .mha, "
-                     ".vtk, .vti, .dcm, a DICOM directory, or .raw/.bin with a JSON sidecar");
+                     ".inr, .inr.gz, .vtk, .vti, .dcm, a DICOM directory, or .raw/.bin with a "
+                     "JSON sidecar");
 }
 
 } // namespace

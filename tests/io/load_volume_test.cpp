@@ -40,6 +40,22 @@ TEST(LoadVolume, DispatchesByExtension) {
     EXPECT_NE(message.find("absent.nii: no such file"), std::string::npos) << message;
 }
 
+TEST(LoadVolume, DispatchesInrimageByName) {
+    // A 2 x 1 x 1 uint8 INRIMAGE-4 file, plain and gzipped; names in any case.
+    const Bytes file =
+        testing::concat(testing::to_bytes(testing::inrimage_header(
+                            "XDIM=2\nYDIM=1\nZDIM=1\nTYPE=unsigned fixed\nPIXSIZE=8 bits\n")),
+                        Bytes{7, 9});
+    testing::TempDir dir;
+    testing::write_bytes(dir / "a.inr", file);
+    testing::write_bytes(dir / "b.INR.GZ", testing::gzip_bytes(file));
+    for (const char* name : {"a.inr", "b.INR.GZ"}) {
+        const Volume v = load_volume(dir / name);
+        EXPECT_EQ(v.source_type, VoxelType::U8) << name;
+        EXPECT_EQ(v.values.to_floats(), (std::vector<float>{7, 9})) << name;
+    }
+}
+
 TEST(LoadVolume, ReportsProgressFromZeroToOne) {
     const auto nii = data_path("mricron/ch2.nii.gz");
     VOLFUSE_REQUIRE_DATA(nii);
