@@ -1,5 +1,5 @@
-// Damaged-file tests: valid NIfTI, NRRD and MetaImage files with bytes overwritten at random
-// (fixed seed) must either load a volume that keeps the Volume contract or throw InputError;
+// Damaged-file tests: valid NIfTI, NRRD, MetaImage and INRIMAGE-4 files with bytes overwritten at
+// random (fixed seed) must either load a volume that keeps the Volume contract or throw InputError;
 // nothing else (no crash, no other exception, no read past a buffer under the sanitizers).
 #include <gtest/gtest.h>
 #include <random>
@@ -92,6 +92,22 @@ TEST(DamagedFiles, MetaImage) {
     auto outcome = damage_and_read(file, file.size(), dir / "d.mha", 250, read_metaimage);
     EXPECT_EQ(outcome.loaded + outcome.refused, 250);
     EXPECT_GT(outcome.refused, 0);
+}
+
+TEST(DamagedFiles, Inrimage) {
+    testing::TempDir dir;
+    const std::string header = testing::inrimage_header(
+        "XDIM=3\nYDIM=2\nZDIM=2\nVDIM=1\nTYPE=signed fixed\nPIXSIZE=16 bits\nSCALE=2**0\n"
+        "CPU=sun\nVX=0.5\nVY=1\nVZ=2\nTX=10\nTY=20\nTZ=30\n#GEOMETRY=CARTESIAN\n");
+    const Bytes file = testing::concat(testing::to_bytes(header), Bytes(24, 1));
+    // The keys, not the newlines padding the header.
+    auto outcome = damage_and_read(file, header.find("\n\n"), dir / "d.inr", 250, read_inrimage);
+    EXPECT_EQ(outcome.loaded + outcome.refused, 250);
+    EXPECT_GT(outcome.refused, 0);
+    EXPECT_GT(outcome.loaded, 0); // damage to a comment or a digit of a size is harmless
+    const Bytes gz = testing::gzip_bytes(file);
+    outcome = damage_and_read(gz, gz.size(), dir / "d.inr.gz", 100, read_inrimage);
+    EXPECT_EQ(outcome.loaded + outcome.refused, 100);
 }
 
 } // namespace
