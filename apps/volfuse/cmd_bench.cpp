@@ -56,7 +56,7 @@ int run_bench(const BenchOptions& o) {
     std::vector<double> gpu_ms, wall_ms;
     std::vector<std::uint64_t> samples;
     std::uint64_t total_samples = 0, total_rays = 0, programs = 0, switches = 0, cells = 0;
-    std::uint64_t fragments = 0, dropped = 0, max_depth = 0, uploads = 0;
+    std::uint64_t fragments = 0, dropped = 0, max_depth = 0, uploads = 0, syntheses = 0;
     RenderStats last; // the last frame's, for what does not change from frame to frame
     std::vector<std::pair<std::string, std::vector<double>>> stage_ms; // in the frames' order
     for (int i = 0; i < o.frames; ++i) {
@@ -73,6 +73,7 @@ int run_bench(const BenchOptions& o) {
         switches += frame.stats.program_switches;
         cells += frame.stats.cells;
         fragments += frame.stats.fragments;
+        syntheses += frame.stats.syntheses;
         dropped += frame.stats.dropped;
         uploads += frame.stats.bricks_uploaded;
         max_depth = std::max<std::uint64_t>(max_depth, frame.stats.max_depth);
@@ -108,7 +109,10 @@ int run_bench(const BenchOptions& o) {
         std::printf("\n");
     }
     std::printf("samples per frame: %.0f (mean)\n", mean_samples);
-    if (fragments > 0)
+    if (syntheses > 0)
+        std::printf("fragments per frame: %.0f, syntheses per frame: %.0f (means)\n",
+                    mean_fragments, double(syntheses) / double(o.frames));
+    else if (fragments > 0)
         std::printf("fragments per frame: %.0f, dropped by a fixed array: %.0f (means)\n",
                     mean_fragments, mean_dropped);
     if (cells > 0)
@@ -149,6 +153,7 @@ int run_bench(const BenchOptions& o) {
                                {"cells_per_frame", double(cells) / double(o.frames)},
                                {"fragments_per_frame", mean_fragments},
                                {"fragments_dropped_per_frame", mean_dropped},
+                               {"syntheses_per_frame", double(syntheses) / double(o.frames)},
                                {"max_depth_complexity", max_depth},
                                {"bricks", last.bricks},
                                {"atlases", last.atlases},

@@ -45,6 +45,7 @@ int run_render(const RenderOptions& o) {
                                {"program_switches", st.program_switches},
                                {"cells", st.cells},
                                {"fragments", st.fragments},
+                               {"syntheses", st.syntheses},
                                {"max_depth_complexity", st.max_depth},
                                {"fills", st.fills},
                                {"fragments_dropped", st.dropped},
@@ -68,7 +69,9 @@ int run_render(const RenderOptions& o) {
     std::cout << o.output << ": " << scene.width << "x" << scene.height << ", " << renderer->name()
               << ", " << st.wall_ms << " ms wall, " << st.gpu_ms << " ms GPU, " << st.samples
               << " samples";
-    if (st.fragments > 0)
+    if (st.syntheses > 0)
+        std::cout << ", " << st.fragments << " fragments, " << st.syntheses << " syntheses";
+    else if (st.fragments > 0)
         std::cout << ", " << st.fragments << " fragments (deepest pixel " << st.max_depth << ")";
     if (st.cells > 0)
         std::cout << ", " << st.cells << " cells, " << st.programs_compiled

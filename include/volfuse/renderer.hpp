@@ -22,13 +22,16 @@ struct RenderStats {
     std::uint64_t programs_compiled = 0; // shader variants compiled for this frame (GL)
     std::uint64_t program_switches = 0;  // glUseProgram calls that changed the program (GL)
     std::uint64_t cells = 0;             // BSP cells drawn (cell renderers)
-    std::uint64_t fragments = 0;         // A-buffer fragments stored
-    std::uint64_t fills = 0;             // A-buffer fill passes (> 1 when the pool grew)
-    std::uint64_t dropped = 0;           // A-buffer fragments a fixed array left out
-    std::uint32_t max_depth = 0;         // A-buffer: the largest fragment count of a pixel
-    std::uint64_t bricks = 0;            // GL: volume bricks on the GPU
-    std::uint64_t atlases = 0;           // GL: 3D textures holding them
-    std::uint64_t volume_bytes = 0;      // GL: bytes of those textures (values and gradients)
+    // A-buffer fragments stored; adaptive: pixel-level work items (a pixel of a pyramid level
+    // on a slice that it synthesises, samples or composites)
+    std::uint64_t fragments = 0;
+    std::uint64_t syntheses = 0;    // adaptive: pyramid pixels synthesised from coarser ones
+    std::uint64_t fills = 0;        // A-buffer fill passes (> 1 when the pool grew)
+    std::uint64_t dropped = 0;      // A-buffer fragments a fixed array left out
+    std::uint32_t max_depth = 0;    // A-buffer: the largest fragment count of a pixel
+    std::uint64_t bricks = 0;       // GL: volume bricks on the GPU
+    std::uint64_t atlases = 0;      // GL: 3D textures holding them
+    std::uint64_t volume_bytes = 0; // GL: bytes of those textures (values and gradients)
     // GL: per scene volume, the finest pyramid level drawn (0: full resolution; the GPU
     // memory budget, RenderSettings::gpu_memory, may ask for coarser ones).
     std::vector<int> levels;
@@ -37,7 +40,7 @@ struct RenderStats {
     std::vector<std::uint64_t> brick_levels;
     // GL: bricks uploaded before this frame because its camera asked for other levels.
     std::uint64_t bricks_uploaded = 0;
-    double oracle_ms = 0.0;          // time set_scene spent on the sampling oracle (render.oracle)
+    double oracle_ms = 0.0; // time set_scene spent on the sampling oracle (render.oracle)
     // GL: time set_scene spent on pre-integration tables (transfer_function.preintegrated).
     double preintegration_ms = 0.0;
     double pyramid_ms = 0.0;         // GL: time set_scene spent on the budget and its levels

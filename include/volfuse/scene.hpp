@@ -134,7 +134,12 @@ struct RenderSettings {
     // with its opacity-gradient threshold per voxel.
     OracleMode oracle = OracleMode::None;
     double oracle_threshold = 0.01;
+    // The adaptive renderer (seed 000): its longest sampling distance, 2^adaptive_lmax base
+    // steps, and its image pyramid's levels less one (0: plain pre-integrated slicing).
+    int adaptive_lmax = 3;
 };
+
+inline constexpr int kMaxAdaptiveLmax = 4; // the adaptive renderer's 16x16 tiles allow 0..4
 
 // The longest step the oracle gives: 2^kOracleLmax steps of RenderSettings::step.
 inline constexpr int kOracleLmax = 3;

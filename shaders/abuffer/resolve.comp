@@ -19,6 +19,7 @@
 #include "abuffer/abuffer_common.glsl"
 #include "common/pixel_ray.glsl"
 #include "common/volumes.glsl"
+#include "common/clip_planes.glsl"
 
 layout(local_size_x = 64) in;
 
@@ -103,10 +104,6 @@ uniform float u_step;
 // layer i: volume i's (first, -last) occupied t
 layout(binding = VF_UNIT_BOUNDS) uniform sampler2DArray u_bounds;
 uniform bool u_trim_start; // false when the eye is near the occupied region
-#if NUM_CLIPS > 0
-uniform vec4 u_clip[NUM_CLIPS]; // world plane (n, w): kept where dot(n, p) + w >= 0
-uniform int u_clip_volume[NUM_CLIPS];
-#endif
 
 vec3 g_o[NUM_VOLUMES]; // the ray in each volume's volume coordinates
 vec3 g_d[NUM_VOLUMES];
@@ -118,11 +115,9 @@ VolumeSet origin_mask(vec3 origin) {
     for (int i = 0; i < NUM_VOLUMES; ++i)
         if (volume_contains(i, g_o[i]))
             mask = set_with(mask, i);
-#if NUM_CLIPS > 0
-    for (int c = 0; c < NUM_CLIPS; ++c)
-        if (dot(u_clip[c].xyz, origin) + u_clip[c].w < 0.0)
-            mask = set_without(mask, u_clip_volume[c]);
-#endif
+    for (int i = 0; i < NUM_VOLUMES; ++i)
+        if (clipped_away(i, origin))
+            mask = set_without(mask, i);
     return mask;
 }
 #endif

@@ -13,11 +13,11 @@
 #define VF_UNIT_CELL_EXIT 19 // cell raycaster: the exit pass' (t_exit, alpha, cell id, surface)
 #define VF_UNIT_ACCUMULATED 20 // the colour accumulated so far: the cell raycaster's exit pass,
                                // the cell slicer's termination mask
-#define VF_UNIT_ORACLE 21      // usampler3D: the raycaster's lone volume's oracle (base steps)
-#define VF_UNIT_PREINT 22      // sampler2DArray: its pre-integration tables, layer l: 2^l steps
+#define VF_UNIT_ORACLE 21      // usampler3D: a lone volume's oracle (base steps per cell)
+#define VF_UNIT_PREINT 22      // sampler3D: its pre-integration tables, a layer per length
 
 // Image units.
-#define VF_IMAGE_OUTPUT 2 // A-buffer: the resolved colour
+#define VF_IMAGE_OUTPUT 2 // the colour of compute renderers (A-buffer resolve, adaptive)
 
 // Uniform blocks.
 #define VF_UBO_VOLUMES 0 // VolumeParams[NUM_VOLUMES] (common/volumes.glsl)
@@ -26,7 +26,9 @@
 #define VF_STAT_SAMPLES 0u  // volume sample positions evaluated
 #define VF_STAT_RAYS 1u     // rays marched (raycast); cell segments marched (cell-raycast)
 #define VF_STAT_DROPPED 2u  // A-buffer fragments a fixed array left out
-#define VF_STAT_COUNT 3
+#define VF_STAT_FRAGMENTS 3u // adaptive: pixel-level work items
+#define VF_STAT_SYNTHESES 4u // adaptive: pyramid pixels synthesised
+#define VF_STAT_COUNT 5
 
 // Shader storage buffers.
 #define VF_SSBO_STATS 0        // the frame's counters (common/stat_counters.glsl)

@@ -14,8 +14,9 @@
 // the steps the sampling-distance oracle allows (sampling/oracle.hpp), u_oracle, each one
 // sample at its centre standing for its whole length. With PREINTEGRATED 1 (the lone volume's
 // transfer_function.preintegrated) each step is instead the pre-integrated segment between
-// the values at its two ends (u_preint, a table per length 2^l steps, PREINT_SIZE entries a
-// side), one new fetch a step.
+// the values at its two ends (u_preint: PREINT_LAYERS tables, one per length, PREINT_SIZE
+// entries a side), one new fetch a step. The adaptive renderer (adaptive/adaptive.comp) uses
+// the oracle's and the tables' functions for its own walk.
 //
 // Defines (VolumeAtlas::defines()): NUM_VOLUMES (0: terminated_at only), ATLAS_COUNT, and
 // one entry per volume in VOLUME_ATLAS (its atlas), VOLUME_BRICKED, VOLUME_SHADED and
@@ -266,6 +267,14 @@ vec4 brick_step_sample(int i, vec3 q, vec3 u, BrickEntry entry, vec2 tf_map, vec
     return s;
 }
 
+// The premultiplied sample (rgb, alpha) of a length of medium made the sample of m times
+// that length of the same medium: alpha = 1 - (1 - alpha)^m, the colour scaled with it.
+vec4 lengthen_step(vec4 s, float m) {
+    if (m == 1.0 || s.a <= 0.0)
+        return s;
+    return s * ((1.0 - pow(max(1.0 - s.a, 0.0), m)) / s.a);
+}
+
 // Steps volume_march_steps left unsampled: the oracle's longer steps stood for them.
 int g_steps_skipped = 0;
 
@@ -282,23 +291,22 @@ int oracle_steps(vec3 c) {
     return int(texelFetch(u_oracle, cell, 0).r);
 }
 
-// The sample of one base step (premultiplied (alpha_d rgb, alpha_d)) made the sample of m
-// base steps of the same medium: alpha = 1 - (1 - alpha_d)^m, the colour scaled with it.
-vec4 lengthen_step(vec4 s, int m) {
-    if (m == 1 || s.a <= 0.0)
-        return s;
-    return s * ((1.0 - pow(max(1.0 - s.a, 0.0), float(m))) / s.a);
-}
 #endif
 
 #if PREINTEGRATED
-layout(binding = VF_UNIT_PREINT) uniform sampler2DArray u_preint; // volume 0: layer l, 2^l steps
+// Volume 0's tables, a layer per segment length (PREINT_LAYERS of them): the raycaster's
+// layer l is 2^l steps, the adaptive renderer's layer m is m steps.
+layout(binding = VF_UNIT_PREINT) uniform sampler3D u_preint;
 
-// The premultiplied segment from s_front to s_back, 2^level steps long.
-vec4 preintegrated_segment(float s_front, float s_back, int level) {
+// The premultiplied segment from s_front to s_back of table `layer`'s length; between two
+// layers, linearly interpolated between theirs.
+vec4 preintegrated_segment(float s_front, float s_back, float layer) {
     const float scale = float(PREINT_SIZE - 1) / float(PREINT_SIZE);
     const float offset = 0.5 / float(PREINT_SIZE);
-    return textureLod(u_preint, vec3(vec2(s_front, s_back) * scale + offset, float(level)), 0.0);
+    return textureLod(u_preint,
+                      vec3(vec2(s_front, s_back) * scale + offset,
+                           (layer + 0.5) * (1.0 / float(PREINT_LAYERS))),
+                      0.0);
 }
 
 // volume_march_steps by pre-integrated segments: step [k, k + m) from the value at its
@@ -317,7 +325,7 @@ int volume_march_preintegrated(int i, inout vec3 p, vec3 dp, int count, float ke
 #endif
         const int m = 1 << level;
         const float back = volume_s(i, p + (float(m) - 0.5) * dp);
-        vec4 segment = preintegrated_segment(front, back, level);
+        vec4 segment = preintegrated_segment(front, back, float(level));
         if (kVolumeShaded[i])
             segment = shade_premultiplied(u_volumes[i].shading, segment,
                                           volume_gradient(i, p + 0.5 * float(m - 1) * dp),
@@ -365,7 +373,7 @@ int volume_march_steps(int i, inout vec3 p, vec3 dp, int count, float keep, vec3
                 acc += (1.0 - acc.a) *
                        lengthen_step(brick_step_sample(i, p + (float(s) + centre) * dp,
                                                        u + centre * du, entry, tf_map, view_dir),
-                                     m);
+                                     float(m));
                 s += m;
                 u += float(m) * du;
                 g_steps_skipped += m - 1;
@@ -385,7 +393,7 @@ int volume_march_steps(int i, inout vec3 p, vec3 dp, int count, float keep, vec3
         const int m = min(oracle_steps(p), count - k);
         acc += (1.0 - acc.a) *
                lengthen_step(volume_step_sample(i, p + 0.5 * float(m - 1) * dp, tf_map, view_dir),
-                             m);
+                             float(m));
         k += m;
         p += float(m) * dp;
         g_steps_skipped += m - 1;

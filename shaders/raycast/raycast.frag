@@ -19,6 +19,7 @@
 // of all volumes together, 0..).
 #include "common/pixel_ray.glsl"
 #include "common/volumes.glsl"
+#include "common/clip_planes.glsl"
 
 layout(location = 0) out vec4 o_color;
 
@@ -27,11 +28,6 @@ layout(binding = VF_UNIT_BOUNDS) uniform sampler2DArray u_bounds;
 
 uniform float u_step;
 uniform bool u_trim_start; // false when the eye is inside the occupied region's bounds
-
-#if NUM_CLIPS > 0
-uniform vec4 u_clip[NUM_CLIPS];       // world plane (n, w): kept where dot(n, p) + w >= 0
-uniform int u_clip_volume[NUM_CLIPS]; // the volume each one clips
-#endif
 
 #include "common/stat_counters.glsl"
 
@@ -72,22 +68,10 @@ void main() {
     for (int i = 0; i < NUM_VOLUMES; ++i) {
         g_o[i] = volume_coord(i, origin);
         g_d[i] = volume_dir(i, dir);
-        const vec2 interval = volume_ray_interval(i, g_o[i], g_d[i]);
-        g_t_in[i] = interval.x;
-        g_t_out[i] = interval.y;
+        const vec2 t = clip_ray_interval(i, volume_ray_interval(i, g_o[i], g_d[i]), origin, dir);
+        g_t_in[i] = t.x;
+        g_t_out[i] = t.y;
     }
-#if NUM_CLIPS > 0
-    for (int c = 0; c < NUM_CLIPS; ++c) {
-        const int i = u_clip_volume[c];
-        const float d0 = dot(u_clip[c].xyz, origin) + u_clip[c].w, dd = dot(u_clip[c].xyz, dir);
-        if (dd > 0.0)
-            g_t_in[i] = max(g_t_in[i], -d0 / dd);
-        else if (dd < 0.0)
-            g_t_out[i] = min(g_t_out[i], -d0 / dd);
-        else if (d0 < 0.0)
-            g_t_out[i] = -1e30;
-    }
-#endif
     for (int i = 0; i < NUM_VOLUMES; ++i)
         if (g_t_out[i] > g_t_in[i]) {
             t0 = min(t0, g_t_in[i]);

@@ -13,6 +13,8 @@ volfuse_embed_shaders(volfuse_gl ${PROJECT_SOURCE_DIR}/shaders
     raycast/ray_bounds.frag
     common/pixel_ray.glsl
     common/stat_counters.glsl
+    common/clip_planes.glsl
+    adaptive/adaptive.comp
     cells/cell_volumes.glsl
     cells/mesh_surface.glsl
     raycast/cell_face.vert

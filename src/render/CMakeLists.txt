@@ -21,6 +21,10 @@ target_link_libraries(volfuse_render_slice PUBLIC volfuse_render_common)
 add_library(volfuse_render_abuffer STATIC abuffer/abuffer_renderer.cpp)
 target_link_libraries(volfuse_render_abuffer PUBLIC volfuse_render_common)
 
+add_library(volfuse_render_adaptive STATIC adaptive/adaptive_renderer.cpp)
+target_link_libraries(volfuse_render_adaptive PUBLIC volfuse_render_common)
+
 add_library(volfuse_render STATIC renderers.cpp)
 target_link_libraries(volfuse_render PUBLIC volfuse_render_raycast volfuse_reference)
-target_link_libraries(volfuse_render PUBLIC volfuse_render_slice volfuse_render_abuffer)
+target_link_libraries(volfuse_render PUBLIC volfuse_render_slice volfuse_render_abuffer
+    volfuse_render_adaptive)

@@ -3,6 +3,7 @@
 #include <volfuse/renderer.hpp>
 
 #include "abuffer/abuffer_renderer.hpp"
+#include "adaptive/adaptive_renderer.hpp"
 #include "gl/context.hpp"
 #include "raycast/cell_raycast_renderer.hpp"
 #include "raycast/raycast_renderer.hpp"
@@ -12,7 +13,7 @@
 namespace volfuse {
 
 std::vector<std::string> renderer_names() {
-    return {"raycast", "cell-raycast", "cell-slice", "abuffer", "reference"};
+    return {"raycast", "cell-raycast", "cell-slice", "abuffer", "adaptive", "reference"};
 }
 
 std::string gl_device() {
@@ -27,6 +28,8 @@ std::unique_ptr<Renderer> make_renderer(std::string_view name) {
         return render::make_abuffer_renderer();
     if (name == "cell-raycast")
         return render::make_cell_raycast_renderer();
+    if (name == "adaptive")
+        return render::make_adaptive_renderer();
     if (name == "cell-slice")
         return render::make_cell_slice_renderer();
     if (name == "reference") // slow: draws a progress bar when stderr is a terminal

@@ -421,8 +421,14 @@ T one_of(const JsonValue& v, const char* a, T value_a, const char* b, T value_b)
 
 RenderSettings parse_render(const JsonValue& v) {
     const JsonObject o(v, {"renderer", "step", "early_termination", "bsp", "shaders", "abuffer",
-                           "brick_size", "gradients", "gpu_memory", "oracle", "oracle_threshold"});
+                           "brick_size", "gradients", "gpu_memory", "oracle", "oracle_threshold",
+                           "adaptive"});
     RenderSettings r;
+    if (auto p = o.get("adaptive")) {
+        const JsonObject a(*p, {"lmax"});
+        if (auto q = a.get("lmax"))
+            r.adaptive_lmax = int(q->integer_in(0, kMaxAdaptiveLmax));
+    }
     if (auto p = o.get("abuffer")) {
         const JsonObject a(*p, {"arrays", "paging", "initial_pool"});
         if (auto q = a.get("arrays")) {

@@ -11,3 +11,4 @@ volfuse_test(abuffer_gltest LABEL gl SOURCES abuffer_gltest.cpp scenes.cpp
              LIBS volfuse_render volfuse_geometry volfuse_io)
 volfuse_test(brick_gltest LABEL gl SOURCES brick_gltest.cpp scenes.cpp LIBS volfuse_render)
 volfuse_test(oracle_gltest LABEL gl SOURCES oracle_gltest.cpp scenes.cpp LIBS volfuse_render)
+volfuse_test(adaptive_gltest LABEL gl SOURCES adaptive_gltest.cpp scenes.cpp LIBS volfuse_render)

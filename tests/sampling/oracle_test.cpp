@@ -130,5 +130,84 @@ TEST(Oracle, AHigherThresholdFindsFewerFeatures) {
         EXPECT_EQ(s, 8);
 }
 
+// Property: on random volumes, thresholds, spacings and base steps, no point of a cell the
+// oracle lets a step longer than one base step pass lies nearer than that step to a voxel
+// whose opacity gradient passes the threshold (found here directly from the definition:
+// central differences with clamped neighbours, magnitude per voxel). So no sample next to
+// such a voxel is skipped.
+TEST(Oracle, DataNeverSkipsASampleNextToAFeatureOnRandomVolumes) {
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int skipping = 0; // cells stepping past one base step, over all trials
+    for (int trial = 0; trial < 6; ++trial) {
+        const glm::ivec3 dims(12 + int(random() % 14), 12 + int(random() % 14),
+                              12 + int(random() % 14));
+        const glm::dvec3 spacing(0.5 + unit(random), 0.5 + unit(random), 0.5 + unit(random));
+        // A few Gaussian blobs of random size and height.
+        std::vector<glm::dvec4> blobs;
+        for (int b = 0; b < 4; ++b)
+            blobs.push_back({unit(random) * dims.x, unit(random) * dims.y, unit(random) * dims.z,
+                             1.5 + 4.0 * unit(random)});
+        Volume v;
+        v.dims = dims;
+        std::vector<float> values;
+        for (int k = 0; k < dims.z; ++k)
+            for (int j = 0; j < dims.y; ++j)
+                for (int i = 0; i < dims.x; ++i) {
+                    double x = 0.0;
+                    for (const glm::dvec4& b : blobs)
+                        x += std::exp(-glm::dot(glm::dvec3(i, j, k) - glm::dvec3(b),
+                                                glm::dvec3(i, j, k) - glm::dvec3(b)) /
+                                      (2.0 * b.w * b.w));
+                    values.push_back(float(std::min(x, 1.0)));
+                }
+        v.values = values;
+        v.compute_range();
+        OracleOptions o;
+        o.lmax = 3;
+        o.base_step = 0.2 + 0.6 * unit(random);
+        o.threshold = 0.005 + 0.05 * unit(random);
+        const auto opacity = [](double x) { return x * x; };
+        const OracleField f = compute_oracle(v, glm::scale(glm::dmat4(1.0), spacing), opacity, o);
+        // The feature voxels, from the definition.
+        auto at = [&](int i, int j, int k) {
+            i = std::clamp(i, 0, dims.x - 1);
+            j = std::clamp(j, 0, dims.y - 1);
+            k = std::clamp(k, 0, dims.z - 1);
+            return opacity(values[std::size_t((k * dims.y + j) * dims.x + i)]);
+        };
+        std::vector<glm::dvec3> features;
+        for (int k = 0; k < dims.z; ++k)
+            for (int j = 0; j < dims.y; ++j)
+                for (int i = 0; i < dims.x; ++i) {
+                    const glm::dvec3 g(at(i + 1, j, k) - at(i - 1, j, k),
+                                       at(i, j + 1, k) - at(i, j - 1, k),
+                                       at(i, j, k + 1) - at(i, j, k - 1));
+                    if (0.5 * glm::length(g) > o.threshold)
+                        features.push_back(glm::dvec3(i, j, k) * spacing);
+                }
+        ASSERT_FALSE(features.empty()) << "trial " << trial;
+        for (int cz = 0; cz < f.cells.z; ++cz)
+            for (int cy = 0; cy < f.cells.y; ++cy)
+                for (int cx = 0; cx < f.cells.x; ++cx) {
+                    const int steps = f.steps[std::size_t((cz * f.cells.y + cy) * f.cells.x + cx)];
+                    if (steps == 1)
+                        continue;
+                    ++skipping;
+                    // The cell's share of the volume: index positions whose nearest voxel
+                    // lies in it.
+                    const glm::dvec3 c(cx, cy, cz);
+                    const glm::dvec3 lo = (c * double(f.cell) - 0.5) * spacing;
+                    const glm::dvec3 hi = ((c + 1.0) * double(f.cell) - 0.5) * spacing;
+                    for (const glm::dvec3& p : features) {
+                        const glm::dvec3 d = glm::max(glm::max(lo - p, p - hi), glm::dvec3(0.0));
+                        ASSERT_LE(steps * o.base_step, glm::length(d) + 1e-9)
+                            << "trial " << trial << ", cell " << cx << " " << cy << " " << cz;
+                    }
+                }
+    }
+    EXPECT_GT(skipping, 100); // the property is not vacuous
+}
+
 } // namespace
 } // namespace volfuse::sampling

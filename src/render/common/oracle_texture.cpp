@@ -7,12 +7,12 @@
 namespace volfuse::render {
 
 OracleTexture make_oracle_texture(const SceneVolume& sv, const VolumeBricks& bricks,
-                                  const RenderSettings& settings) {
+                                  const RenderSettings& settings, int lmax) {
     const auto start = std::chrono::steady_clock::now();
     sampling::OracleOptions options;
     options.kind = settings.oracle == OracleMode::Minimum ? sampling::OracleKind::Minimum
                                                           : sampling::OracleKind::Data;
-    options.lmax = kOracleLmax;
+    options.lmax = lmax;
     options.base_step = settings.step;
     options.threshold = settings.oracle_threshold;
     const double step = settings.step;

@@ -20,9 +20,10 @@ struct OracleTexture {
     double ms = 0.0; // the time computing the oracle took
 };
 
-// The oracle of `volume` under `settings` (render.oracle, not None; render.step the base
-// step; render.oracle_threshold) for classified opacity 1 - exp(-sigma step), uploaded.
+// The oracle of `volume` under `settings` (render.oracle: minimum, else data; render.step
+// the base step; render.oracle_threshold) for classified opacity 1 - exp(-sigma step), with
+// distances up to 2^lmax base steps, uploaded.
 OracleTexture make_oracle_texture(const SceneVolume& volume, const VolumeBricks& bricks,
-                                  const RenderSettings& settings);
+                                  const RenderSettings& settings, int lmax);
 
 } // namespace volfuse::render

@@ -8,12 +8,13 @@
 
 namespace volfuse::render {
 
-PreintegrationTexture make_preintegration_texture(const SceneVolume& sv, double step, int levels) {
+PreintegrationTexture make_preintegration_texture(const SceneVolume& sv,
+                                                  const std::vector<double>& lengths) {
     const auto start = std::chrono::steady_clock::now();
     PreintegrationTexture t;
-    t.levels = levels;
+    t.layers = int(lengths.size());
     const std::vector<PreintegrationTable> tables =
-        build_preintegration_tables(sv.tf, doubling_lengths(step, levels - 1), kPreintegrationSize);
+        build_preintegration_tables(sv.tf, lengths, kPreintegrationSize);
     const int n = kPreintegrationSize;
     std::vector<float> texels;
     texels.reserve(std::size_t(n) * std::size_t(n) * 4 * tables.size());
@@ -21,13 +22,15 @@ PreintegrationTexture make_preintegration_texture(const SceneVolume& sv, double 
         for (const glm::dvec4& rgba : table.rgba)
             for (int c = 0; c < 4; ++c)
                 texels.push_back(float(rgba[c]));
-    t.texture = gl::create_texture(GL_TEXTURE_2D_ARRAY);
-    glTextureStorage3D(t.texture.id(), 1, GL_RGBA32F, n, n, levels);
-    glTextureSubImage3D(t.texture.id(), 0, 0, 0, 0, n, n, levels, GL_RGBA, GL_FLOAT, texels.data());
+    t.texture = gl::create_texture(GL_TEXTURE_3D);
+    glTextureStorage3D(t.texture.id(), 1, GL_RGBA32F, n, n, t.layers);
+    glTextureSubImage3D(t.texture.id(), 0, 0, 0, 0, n, n, t.layers, GL_RGBA, GL_FLOAT,
+                        texels.data());
     glTextureParameteri(t.texture.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTextureParameteri(t.texture.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(t.texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTextureParameteri(t.texture.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(t.texture.id(), GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
     t.ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return t;

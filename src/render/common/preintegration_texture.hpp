@@ -1,6 +1,9 @@
 // A volume's pre-integration tables (transfer/preintegration.hpp) as a 2D texture array for
-// shaders/common/volumes.glsl's PREINTEGRATED march: layer l the segments of 2^l steps.
+// shaders/common/volumes.glsl's preintegrated_segment: a layer of a 3D texture per segment
+// length, so that a fetch between layers interpolates linearly between their lengths.
 #pragma once
+
+#include <vector>
 
 #include <volfuse/scene.hpp>
 
@@ -11,13 +14,14 @@ namespace volfuse::render {
 inline constexpr int kPreintegrationSize = 256; // table entries per side (PREINT_SIZE)
 
 struct PreintegrationTexture {
-    gl::Texture texture; // RGBA32F, kPreintegrationSize^2 x levels
-    int levels = 0;
+    gl::Texture texture; // RGBA32F, kPreintegrationSize^2 x layers
+    int layers = 0;
     double ms = 0.0; // the time building the tables took
 };
 
-// Tables of `levels` lengths, step * 2^l, for `volume`'s transfer function.
-PreintegrationTexture make_preintegration_texture(const SceneVolume& volume, double step,
-                                                  int levels);
+// Tables of the segment `lengths` (world units; layer k has lengths[k]) for `volume`'s
+// transfer function.
+PreintegrationTexture make_preintegration_texture(const SceneVolume& volume,
+                                                  const std::vector<double>& lengths);
 
 } // namespace volfuse::render

@@ -27,6 +27,7 @@
 #include "render/common/resident_scene.hpp"
 #include "render/common/stat_counters.hpp"
 #include "render/common/volume_atlas.hpp"
+#include "transfer/preintegration.hpp"
 
 namespace volfuse::render {
 namespace {
@@ -59,13 +60,15 @@ public:
         // The oracle drives the march of a lone volume (the steps wholly inside its box).
         oracle_ = {};
         if (scene.render.oracle != OracleMode::None && scene.volumes.size() == 1)
-            oracle_ = make_oracle_texture(scene.volumes[0], volumes_.volumes()[0], scene.render);
+            oracle_ = make_oracle_texture(scene.volumes[0], volumes_.volumes()[0], scene.render,
+                                          kOracleLmax);
         // Pre-integrated segments for a lone volume that asks for them, a table per length
         // the oracle may give.
         preintegration_ = {};
         if (scene.volumes.size() == 1 && scene.volumes[0].preintegrated)
-            preintegration_ = make_preintegration_texture(scene.volumes[0], scene.render.step,
-                                                          oracle_.texture ? kOracleLmax + 1 : 1);
+            preintegration_ = make_preintegration_texture(
+                scene.volumes[0],
+                doubling_lengths(scene.render.step, oracle_.texture ? kOracleLmax : 0));
     }
 
     Frame render(const Camera& camera) override;
@@ -108,7 +111,8 @@ Frame RaycastRenderer::render(const Camera& camera) {
                     "NUM_CLIPS " + std::to_string(clips_.planes.size()),
                     std::string("ORACLE ") + (oracle_.texture ? "1" : "0"),
                     std::string("PREINTEGRATED ") + (preintegration_.texture ? "1" : "0"),
-                    "PREINT_SIZE " + std::to_string(kPreintegrationSize)});
+                    "PREINT_SIZE " + std::to_string(kPreintegrationSize),
+                    "PREINT_LAYERS " + std::to_string(std::max(preintegration_.layers, 1))});
     const GLuint program =
         programs_.get({"common/fullscreen.vert", "raycast/raycast.frag", std::move(defines)});
     programs_.use(program);

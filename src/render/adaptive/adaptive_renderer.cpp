@@ -1,0 +1,210 @@
+// The adaptive renderer (see adaptive_renderer.hpp).
+#include "adaptive_renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <string>
+
+#include <volfuse/error.hpp>
+
+#include "gl/context.hpp"
+#include "gl/objects.hpp"
+#include "gl/program.hpp"
+#include "gl/timer.hpp"
+#include "render/common/bindings.hpp"
+#include "render/common/frame_stats.hpp"
+#include "render/common/frame_target.hpp"
+#include "render/common/gpu_volume.hpp"
+#include "render/common/oracle_texture.hpp"
+#include "render/common/pixel_ray_uniforms.hpp"
+#include "render/common/preintegration_texture.hpp"
+#include "render/common/resident_scene.hpp"
+#include "render/common/stat_counters.hpp"
+#include "render/common/volume_atlas.hpp"
+#include "sampling/adaptive_slices.hpp"
+
+namespace volfuse::render {
+namespace {
+
+constexpr int kTile = 16; // pixels per tile edge: one invocation a pixel (adaptive.comp's TILE)
+
+std::string joined(const std::vector<int>& values) {
+    std::string s;
+    for (int v : values)
+        s += (s.empty() ? "" : ", ") + std::to_string(v);
+    return s;
+}
+
+// The cosine of the angle between the view direction and the ray through a corner of the
+// scene camera's image (1 for orthographic views).
+double corner_cosine(const Scene& scene) {
+    if (scene.camera.projection != Projection::Perspective)
+        return 1.0;
+    const double half = std::tan(glm::radians(scene.camera.fov_y_deg) * 0.5);
+    const double aspect = double(scene.width) / double(scene.height);
+    return 1.0 / std::sqrt(1.0 + half * half * (1.0 + aspect * aspect));
+}
+
+class AdaptiveRenderer final : public Renderer {
+public:
+    std::string_view name() const override { return "adaptive"; }
+
+    void set_scene(const Scene& given) override {
+        resident_ = ResidentScene(given, "adaptive");
+        const Scene& scene = resident_.scene();
+        if (scene.volumes.size() != 1)
+            throw InputError(scene.source,
+                             "volumes: the adaptive renderer draws one volume (seed 000's "
+                             "method), the scene has " +
+                                 std::to_string(scene.volumes.size()) +
+                                 "; use raycast, cell-raycast or abuffer for several");
+        if (!scene.meshes.empty())
+            throw InputError(scene.source, "meshes: the adaptive renderer draws a volume only; use "
+                                           "cell-raycast (convex meshes) or abuffer");
+        scene_ = &scene;
+        lmax_ = scene.render.adaptive_lmax;
+        volumes_ = VolumeAtlas(scene, resident_, "adaptive");
+        clips_ = clip_uniforms(scene.volumes);
+        color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "adaptive");
+        stats_ = StatCounters(VF_STAT_COUNT);
+        configured_.clear();
+        // The oracle the slices follow (none asks for the default, data); lmax 0 needs none.
+        oracle_ = {};
+        if (lmax_ > 0)
+            oracle_ =
+                make_oracle_texture(scene.volumes[0], volumes_.volumes()[0], scene.render, lmax_);
+        // Layer m holds segments of m base steps, from 0 to the longest ray between two slices
+        // 2^lmax steps apart: 1 / cos longer at the corner of the scene camera's view.
+        const double longest = double(1 << lmax_) / corner_cosine(scene);
+        std::vector<double> lengths;
+        for (int m = 0; m <= int(std::ceil(longest - 1e-9)); ++m)
+            lengths.push_back(scene.render.step * m);
+        preintegration_ = make_preintegration_texture(scene.volumes[0], lengths);
+    }
+
+    Frame render(const Camera& camera) override;
+
+private:
+    // The pyramid's layout in shared memory: per level 1..lmax its side with the apron.
+    std::vector<std::string> pyramid_defines() const;
+
+    // First member: the context must exist before any GL object below is made.
+    gl::GlContext& context_ = gl::GlContext::instance();
+    const Scene* scene_ = nullptr; // resident_'s
+    ResidentScene resident_;
+    int lmax_ = 0;
+    VolumeAtlas volumes_;
+    OracleTexture oracle_;
+    PreintegrationTexture preintegration_;
+    FrameTarget color_;
+    StatCounters stats_;
+    ClipUniforms clips_;
+    std::set<GLuint> configured_; // programs holding this scene's clip uniforms
+    gl::ProgramCache programs_;
+    gl::GpuTimer timer_;
+};
+
+std::vector<std::string> AdaptiveRenderer::pyramid_defines() const {
+    std::vector<int> sides{0}, offsets{0};
+    int pixels = 0;
+    for (int l = 1; l <= lmax_; ++l) {
+        const int side = (kTile >> l) + 2;
+        sides.push_back(side);
+        offsets.push_back(pixels);
+        pixels += side * side;
+    }
+    return {"TILE " + std::to_string(kTile), "LMAX " + std::to_string(lmax_),
+            "LEVEL_SIDES " + joined(sides), "LEVEL_OFFSETS " + joined(offsets),
+            "PYRAMID_PIXELS " + std::to_string(std::max(pixels, 1))};
+}
+
+// The view depths [near, far] of the box of `volume` (clamped to the eye plane in front).
+glm::dvec2 box_depths(const SceneVolume& volume, const Camera& camera) {
+    const glm::dvec3 forward = camera_basis(camera).forward;
+    const glm::dmat4 m = volume.world_from_index();
+    const glm::dvec3 dims(volume.volume->dims);
+    glm::dvec2 range(std::numeric_limits<double>::infinity(),
+                     -std::numeric_limits<double>::infinity());
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 index((c & 1) ? dims.x - 0.5 : -0.5, (c & 2) ? dims.y - 0.5 : -0.5,
+                               (c & 4) ? dims.z - 0.5 : -0.5);
+        const double depth = glm::dot(glm::dvec3(m * glm::dvec4(index, 1.0)) - camera.eye, forward);
+        range = {std::min(range.x, depth), std::max(range.y, depth)};
+    }
+    return {std::max(range.x, 0.0), std::max(range.y, 0.0)};
+}
+
+Frame AdaptiveRenderer::render(const Camera& camera) {
+    const auto start = std::chrono::steady_clock::now();
+    const Scene& scene = *scene_;
+    const std::uint64_t uploaded = volumes_.follow_camera(resident_, camera);
+    const bool perspective = camera.projection == Projection::Perspective;
+    programs_.reset_counters();
+    stats_.clear();
+    timer_.begin();
+
+    std::vector<std::string> defines = volumes_.defines();
+    const std::vector<std::string> pyramid = pyramid_defines();
+    defines.insert(defines.end(), pyramid.begin(), pyramid.end());
+    defines.insert(defines.end(), {"COMPUTE_STAGE 1", "PREINTEGRATED 1",
+                                   std::string("PERSPECTIVE ") + (perspective ? "1" : "0"),
+                                   "NUM_CLIPS " + std::to_string(clips_.planes.size()),
+                                   std::string("ORACLE ") + (oracle_.texture ? "1" : "0"),
+                                   "PREINT_SIZE " + std::to_string(kPreintegrationSize),
+                                   "PREINT_LAYERS " + std::to_string(preintegration_.layers)});
+    const GLuint program = programs_.get({"", "adaptive/adaptive.comp", std::move(defines)});
+    programs_.use(program);
+    auto loc = [&](const char* uniform) { return glGetUniformLocation(program, uniform); };
+    if (configured_.insert(program).second)
+        set_clip_uniforms(program, clips_);
+    set_pixel_ray_uniforms(program, camera, scene.width, scene.height);
+    const double step = scene.render.step;
+    const glm::dvec2 depths = box_depths(scene.volumes[0], camera);
+    const auto slices = std::int64_t(std::ceil((depths.y - depths.x) / step)) + 1;
+    const double pixel =
+        (perspective ? 2.0 * std::tan(glm::radians(camera.fov_y_deg) * 0.5) : camera.height) /
+        double(scene.height);
+    glUniform1f(loc("u_step"), float(step));
+    glUniform1f(loc("u_depth0"), float(depths.x));
+    glUniform1i(loc("u_last_slice"), int(sampling::last_slice_index(slices, lmax_)));
+    glUniform1f(loc("u_lateral"), float(pixel / step));
+    glBindTextureUnit(VF_UNIT_PREINT, preintegration_.texture.id());
+    if (oracle_.texture) {
+        glBindTextureUnit(VF_UNIT_ORACLE, oracle_.texture.id());
+        glUniform3fv(loc("u_oracle_scale"), 1, &oracle_.scale.x);
+        glUniform3fv(loc("u_oracle_offset"), 1, &oracle_.offset.x);
+    }
+    volumes_.bind();
+    stats_.bind();
+    glBindImageTexture(VF_IMAGE_OUTPUT, color_.texture(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                       GL_RGBA32F);
+    glDispatchCompute(GLuint((scene.width + kTile - 1) / kTile),
+                      GLuint((scene.height + kTile - 1) / kTile), 1);
+    glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
+                    GL_SHADER_STORAGE_BARRIER_BIT);
+    timer_.end();
+
+    Frame frame;
+    frame.image = color_.read_image(scene.background);
+    const std::vector<std::uint64_t> counters = stats_.read();
+    frame.stats.samples = counters[VF_STAT_SAMPLES];
+    frame.stats.fragments = counters[VF_STAT_FRAGMENTS];
+    frame.stats.syntheses = counters[VF_STAT_SYNTHESES];
+    add_volume_stats(frame, volumes_, resident_);
+    frame.stats.bricks_uploaded = uploaded;
+    frame.stats.oracle_ms = oracle_.ms;
+    frame.stats.preintegration_ms = preintegration_.ms;
+    finish_frame(frame, timer_.elapsed_ms(), programs_, start, "adaptive");
+    return frame;
+}
+
+} // namespace
+
+std::unique_ptr<Renderer> make_adaptive_renderer() {
+    return std::make_unique<AdaptiveRenderer>();
+}
+
+} // namespace volfuse::render

@@ -1,0 +1,48 @@
+// The slice and pyramid rules of adaptive sampling (see adaptive_slices.hpp).
+#include "sampling/adaptive_slices.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cassert>
+#include <cmath>
+
+namespace volfuse::sampling {
+
+int slice_level(std::int64_t i, int lmax) {
+    assert(i >= 0 && lmax >= 0);
+    if (i == 0)
+        return lmax;
+    return std::min(std::countr_zero(std::uint64_t(i)), lmax);
+}
+
+std::int64_t last_slice_index(std::int64_t slices, int lmax) {
+    assert(slices >= 1 && lmax >= 0);
+    const std::int64_t m = std::int64_t(1) << lmax;
+    return (slices - 1 + m - 1) / m * m;
+}
+
+bool slice_takes_part(double stored, int l_slice, int lmax) {
+    return l_slice == lmax || stored < std::ldexp(1.0, l_slice + 1);
+}
+
+std::int64_t next_slice_distance(std::int64_t i, double stored, int lmax) {
+    std::int64_t j = i + 1;
+    while (!slice_takes_part(stored, slice_level(j, lmax), lmax))
+        ++j;
+    return j - i;
+}
+
+SynthesisTaps synthesis_taps(int x, int y) {
+    // Pixel x of level l lies in coarse pixel x >> 1 (floor, also for the apron's -1): its
+    // left child when x is even, whose other neighbour is the coarse pixel to the left.
+    const int cx = x >> 1, cy = y >> 1;
+    const int nx = cx + ((x & 1) ? 1 : -1), ny = cy + ((y & 1) ? 1 : -1);
+    return {{{{cx, cy}, {nx, cy}, {cx, ny}, {nx, ny}}},
+            {9.0 / 16.0, 3.0 / 16.0, 3.0 / 16.0, 1.0 / 16.0}};
+}
+
+double level_pixel_centre(int l, int x) {
+    return std::ldexp(double(x) + 0.5, l);
+}
+
+} // namespace volfuse::sampling
