@@ -139,7 +139,7 @@ struct RenderSettings {
     int adaptive_lmax = 3;
 };
 
-inline constexpr int kMaxAdaptiveLmax = 4; // the adaptive renderer's 16x16 tiles allow 0..4
+inline constexpr int kMaxAdaptiveLmax = 5; // the adaptive renderer's tiles of 2^lmax pixels
 
 // The longest step the oracle gives: 2^kOracleLmax steps of RenderSettings::step.
 inline constexpr int kOracleLmax = 3;

@@ -15,12 +15,12 @@ namespace volfuse::sampling {
 
 namespace {
 
-constexpr int kMaxCellsPerAxis = 128;
+constexpr int kMaxCellsPerAxis = 256;
 
 int cell_edge(const glm::ivec3& dims, int asked) {
     if (asked > 0)
         return asked;
-    int cell = 2;
+    int cell = 1;
     while ((std::max({dims.x, dims.y, dims.z}) + cell - 1) / cell > kMaxCellsPerAxis)
         cell *= 2;
     return cell;
@@ -111,14 +111,17 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
     });
     field.features = std::uint64_t(std::count(feature.begin(), feature.end(), 1));
 
-    // Distances between cell centres in world units; from anywhere in a cell to the nearest
-    // feature voxel at least that less one cell diagonal (both points may lie at corners).
+    // Distances between cell centres in world units. A point anywhere in a cell's share of
+    // the volume lies within half the cell's diagonal of its centre; a feature voxel within
+    // half the diagonal of the span of its cell's voxel centres, cell - 1 voxels, of its
+    // cell's centre: from anywhere in a cell to the nearest feature voxel is at least the
+    // cells' distance less (cell - 1/2) voxel diagonals.
     const glm::dvec3 spacing(glm::length(glm::dvec3(world_from_index[0])),
                              glm::length(glm::dvec3(world_from_index[1])),
                              glm::length(glm::dvec3(world_from_index[2])));
     const glm::dvec3 cell_size = spacing * double(field.cell);
     const std::vector<float> distance = distance_transform(feature, field.cells, cell_size);
-    const double diagonal = glm::length(cell_size);
+    const double diagonal = (double(field.cell) - 0.5) * glm::length(spacing);
     field.steps.resize(count);
     for (std::size_t c = 0; c < count; ++c) {
         const double free = std::max(0.0, double(distance[c]) - diagonal) / options.base_step;

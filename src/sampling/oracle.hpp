@@ -8,8 +8,8 @@
 // the threshold, and the exact Euclidean distance transform of those cells
 // (sampling/distance_transform.hpp). A step no longer than that distance cannot pass over
 // such a voxel. The answer is stored at the cells' reduced resolution, as the power of two
-// of base steps at most the distance from anywhere in the cell (so conservative by the
-// cell's half diagonal), clamped to [1, 2^lmax]. Plain C++; recomputed when the transfer
+// of base steps at most the distance from anywhere in the cell (so conservative by
+// cell - 1/2 voxel diagonals), clamped to [1, 2^lmax]. Plain C++; recomputed when the transfer
 // function changes.
 #pragma once
 
@@ -30,11 +30,11 @@ struct OracleOptions {
     int lmax = 3;            // sampling distances 1 … 2^lmax base steps
     double base_step = 0.5;  // the base step, in world units
     double threshold = 0.01; // data: opacity gradient magnitude per voxel that is a feature
-    int cell = 0;            // voxels per cell edge; 0: 2, doubled until <= 128 cells an axis
+    int cell = 0;            // voxels per cell edge; 0: 1, doubled until <= 256 cells an axis
 };
 
 struct OracleField {
-    int cell = 2;                    // voxels per cell edge
+    int cell = 1;                    // voxels per cell edge
     glm::ivec3 cells{0};             // cells per axis
     std::vector<std::uint8_t> steps; // per cell (x fastest): base steps, a power of two
     std::uint64_t features = 0;      // data: cells holding a feature voxel

@@ -66,7 +66,7 @@ TEST(Oracle, MinimumAlwaysAnswersOne) {
     o.kind = OracleKind::Minimum;
     const OracleField f = compute_oracle(
         sphere(), glm::dmat4(1.0), [](double x) { return x; }, o);
-    EXPECT_EQ(f.cells, glm::ivec3(32)); // cells of 2 voxels
+    EXPECT_EQ(f.cells, glm::ivec3(64)); // cells of 1 voxel: 64 <= 256 an axis
     for (std::uint8_t s : f.steps)
         EXPECT_EQ(s, 1);
 }
@@ -77,6 +77,7 @@ TEST(Oracle, DataNeverStepsPastAFeature) {
     OracleOptions o;
     o.lmax = 3;
     o.base_step = 0.25; // half a voxel
+    o.cell = 2;
     const OracleField f = compute_oracle(
         v, m, [](double x) { return x; }, o);
     ASSERT_EQ(f.cell, 2);
@@ -167,6 +168,7 @@ TEST(Oracle, DataNeverSkipsASampleNextToAFeatureOnRandomVolumes) {
         o.lmax = 3;
         o.base_step = 0.2 + 0.6 * unit(random);
         o.threshold = 0.005 + 0.05 * unit(random);
+        o.cell = 1 + trial % 3; // 1, 2 and 3 voxels a cell
         const auto opacity = [](double x) { return x * x; };
         const OracleField f = compute_oracle(v, glm::scale(glm::dmat4(1.0), spacing), opacity, o);
         // The feature voxels, from the definition.

@@ -29,7 +29,12 @@
 namespace volfuse::render {
 namespace {
 
-constexpr int kTile = 16; // pixels per tile edge: one invocation a pixel (adaptive.comp's TILE)
+// Pixels per tile edge (adaptive.comp's TILE, one invocation a pixel): at least 2^lmax, so
+// that level lmax has a pixel, and at least 8, a SIMD group's width on llvmpipe. Small
+// tiles skip more slices: a tile visits a slice when any of its pixels takes part in it.
+int tile_size(int lmax) {
+    return std::max(8, 1 << lmax);
+}
 
 std::string joined(const std::vector<int>& values) {
     std::string s;
@@ -111,12 +116,12 @@ std::vector<std::string> AdaptiveRenderer::pyramid_defines() const {
     std::vector<int> sides{0}, offsets{0};
     int pixels = 0;
     for (int l = 1; l <= lmax_; ++l) {
-        const int side = (kTile >> l) + 2;
+        const int side = (tile_size(lmax_) >> l) + 2;
         sides.push_back(side);
         offsets.push_back(pixels);
         pixels += side * side;
     }
-    return {"TILE " + std::to_string(kTile), "LMAX " + std::to_string(lmax_),
+    return {"TILE " + std::to_string(tile_size(lmax_)), "LMAX " + std::to_string(lmax_),
             "LEVEL_SIDES " + joined(sides), "LEVEL_OFFSETS " + joined(offsets),
             "PYRAMID_PIXELS " + std::to_string(std::max(pixels, 1))};
 }
@@ -181,8 +186,9 @@ Frame AdaptiveRenderer::render(const Camera& camera) {
     stats_.bind();
     glBindImageTexture(VF_IMAGE_OUTPUT, color_.texture(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                        GL_RGBA32F);
-    glDispatchCompute(GLuint((scene.width + kTile - 1) / kTile),
-                      GLuint((scene.height + kTile - 1) / kTile), 1);
+    const int tile = tile_size(lmax_);
+    glDispatchCompute(GLuint((scene.width + tile - 1) / tile),
+                      GLuint((scene.height + tile - 1) / tile), 1);
     glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
                     GL_SHADER_STORAGE_BARRIER_BIT);
     timer_.end();
