@@ -10,6 +10,7 @@
 #include <volfuse/parallel.hpp>
 
 #include "sampling/distance_transform.hpp"
+#include "sampling/opacity_span.hpp"
 
 namespace volfuse::sampling {
 
@@ -63,6 +64,37 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
             else
                 return float(opacity(double(x)));
         };
+        // The opacity change along an edge between neighbours a and b, over every value the
+        // trilinear field takes between them: from range queries over the table of every
+        // value (types of at most 16 bits) or over kSpanBins bins of the volume's value
+        // range (wider types: the opacity at each bin's centre, so exact to a bin, 1/4096 of
+        // the range, as fine as the transfer function's table over a window of that range).
+        constexpr std::size_t kSpanBins = 4096;
+        constexpr bool tabulated = sizeof(T) <= 2 && std::is_integral_v<T>;
+        const double lo_value = volume.min_value, hi_value = volume.max_value;
+        const double bin_width = (hi_value - lo_value) / double(kSpanBins);
+        std::vector<float> binned;
+        if constexpr (!tabulated) {
+            binned.resize(bin_width > 0.0 ? kSpanBins : 1);
+            for (std::size_t b = 0; b < binned.size(); ++b)
+                binned[b] = float(opacity(lo_value + (double(b) + 0.5) * bin_width));
+        }
+        const OpacitySpan span(tabulated ? table : binned);
+        auto bin_of = [&](double x) {
+            return std::min(std::size_t(std::max(x - lo_value, 0.0) / bin_width), kSpanBins - 1);
+        };
+        auto edge_variation = [&](T a, T b) -> double {
+            if (a == b)
+                return 0.0;
+            if constexpr (tabulated) {
+                return span.variation(std::size_t(int(a) - int(std::numeric_limits<T>::min())),
+                                      std::size_t(int(b) - int(std::numeric_limits<T>::min())));
+            } else {
+                if (!(bin_width > 0.0))
+                    return 0.0;
+                return double(span.variation(bin_of(double(a)), bin_of(double(b))));
+            }
+        };
         auto load = [&](int k, std::vector<float>& out) {
             out.resize(slice);
             const T* in = voxels.data() + std::size_t(k) * slice;
@@ -81,6 +113,22 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
                 for (int k = k0; k < k1; ++k) {
                     load(std::min(k + 1, n.z - 1), slices[2]);
                     const std::vector<float>&below = slices[0], &at = slices[1], &above = slices[2];
+                    const std::size_t slab = std::size_t(k) * slice;
+                    // Whether an edge from voxel (i, j, k) at `v` to a neighbour passes
+                    // through more than the threshold of opacity change.
+                    auto edge_feature = [&](int i, int j, int kk, std::size_t v) {
+                        const T a = voxels[v];
+                        return (i > 0 && edge_variation(a, voxels[v - 1]) > options.threshold) ||
+                               (i + 1 < n.x &&
+                                edge_variation(a, voxels[v + 1]) > options.threshold) ||
+                               (j > 0 && edge_variation(a, voxels[v - nx]) > options.threshold) ||
+                               (j + 1 < n.y &&
+                                edge_variation(a, voxels[v + nx]) > options.threshold) ||
+                               (kk > 0 &&
+                                edge_variation(a, voxels[v - slice]) > options.threshold) ||
+                               (kk + 1 < n.z &&
+                                edge_variation(a, voxels[v + slice]) > options.threshold);
+                    };
                     for (int j = 0; j < n.y; ++j) {
                         const std::size_t row = std::size_t(j) * nx;
                         const std::size_t up = std::size_t(std::min(j + 1, n.y - 1)) * nx;
@@ -92,7 +140,8 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
                                 double(at[row + std::size_t(std::max(i - 1, 0))]);
                             const double gy = double(at[up + x]) - double(at[down + x]);
                             const double gz = double(above[row + x]) - double(below[row + x]);
-                            if (0.25 * (gx * gx + gy * gy + gz * gz) > t2) {
+                            if (0.25 * (gx * gx + gy * gy + gz * gz) > t2 ||
+                                edge_feature(i, j, k, slab + row + x)) {
                                 const glm::ivec3 c = glm::ivec3(i, j, k) / field.cell;
                                 feature[(std::size_t(c.z) * std::size_t(field.cells.y) +
                                          std::size_t(c.y)) *

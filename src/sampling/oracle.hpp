@@ -6,7 +6,11 @@
 // of the opacity greater than some threshold": the classified opacity of every voxel, its
 // central-difference gradient, the cells holding a voxel whose gradient magnitude passes
 // the threshold, and the exact Euclidean distance transform of those cells
-// (sampling/distance_transform.hpp). A step no longer than that distance cannot pass over
+// (sampling/distance_transform.hpp). Beyond the paper, a voxel is a feature too when the
+// opacity changes by more than the threshold over the values between it and a face
+// neighbour (sampling/opacity_span.hpp): the trilinear field passes through them, so a
+// TF band between two transparent materials (a label map's edges) is not stepped over
+// though both voxels are transparent. A step no longer than that distance cannot pass over
 // such a voxel. The answer is stored at the cells' reduced resolution, as the power of two
 // of base steps at most the distance from anywhere in the cell (so conservative by
 // cell - 1/2 voxel diagonals), clamped to [1, 2^lmax]. Plain C++; recomputed when the transfer

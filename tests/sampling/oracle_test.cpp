@@ -1,6 +1,7 @@
 // The exact distance transform against brute force, and the sampling-distance oracle: the
 // minimum oracle's ones, the data oracle's powers of two that never step past a voxel whose
 // opacity gradient passes the threshold, capped at 2^lmax.
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <volfuse/volume.hpp>
 
 #include "sampling/distance_transform.hpp"
+#include "sampling/opacity_span.hpp"
 #include "sampling/oracle.hpp"
 
 namespace volfuse::sampling {
@@ -209,6 +211,47 @@ TEST(Oracle, DataNeverSkipsASampleNextToAFeatureOnRandomVolumes) {
                 }
     }
     EXPECT_GT(skipping, 100); // the property is not vacuous
+}
+
+TEST(OpacitySpan, MatchesBruteForce) {
+    std::mt19937 random(3);
+    std::vector<float> opacity(300);
+    for (float& o : opacity)
+        o = float(random() % 1000) / 1000.0f;
+    const OpacitySpan span(opacity);
+    for (int n = 0; n < 2000; ++n) {
+        const std::size_t a = random() % 300, b = random() % 300;
+        const auto [lo, hi] = std::minmax_element(opacity.begin() + long(std::min(a, b)),
+                                                  opacity.begin() + long(std::max(a, b)) + 1);
+        EXPECT_FLOAT_EQ(span.variation(a, b), *hi - *lo) << a << " " << b;
+    }
+}
+
+// A label map: two transparent labels (0 and 255) meeting on a plane, under a transfer
+// function with an opaque band at the values in between, which the trilinear field passes
+// through there. The voxels' opacities are all 0, so the paper's gradient test finds no
+// feature; the edge test does, for uint8 (exact table ranges) and float (sampled) voxels.
+TEST(Oracle, DataFindsABandBetweenTwoTransparentLabels) {
+    auto band = [](double x) { return std::abs(x - 85.0) < 5.0 ? 0.9 : 0.0; };
+    for (bool floats : {false, true}) {
+        Volume v;
+        v.dims = {32, 32, 32};
+        std::vector<std::uint8_t> labels;
+        for (int k = 0; k < 32; ++k)
+            for (int j = 0; j < 32; ++j)
+                for (int i = 0; i < 32; ++i)
+                    labels.push_back(i < 16 ? 0 : 255);
+        if (floats)
+            v.values = std::vector<float>(labels.begin(), labels.end());
+        else
+            v.values = VoxelData::owned(labels);
+        v.compute_range();
+        const OracleField f = compute_oracle(v, glm::dmat4(1.0), band, {});
+        EXPECT_GT(f.features, 0u) << (floats ? "float" : "uint8");
+        // The cells at the plane step one by one; those far from it take long steps.
+        EXPECT_EQ(f.steps[std::size_t((16 * 32 + 16) * 32 + 16)], 1);
+        EXPECT_EQ(f.steps[std::size_t((16 * 32 + 16) * 32 + 0)], 8);
+    }
 }
 
 } // namespace
