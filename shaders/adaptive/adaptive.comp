@@ -171,28 +171,29 @@ void main() {
                 barrier(); // the previous slice's reads of the pyramid are done
                 for (int l = l_slice; l >= 1; --l) {
                     const int side = kSide[l];
-                    for (int q = int(me); q < side * side; q += TILE * TILE) {
+                    const int q = int(me); // side^2 <= TILE^2: one pixel an invocation
+                    if (q < side * side) {
                         const ivec2 p = ivec2(q % side, q / side) - 1;
                         const int at = kOffset[l] + q;
                         vec2 v = s_pyramid[at];
-                        if (!takes_part(v.y, l_slice))
-                            continue; // keeps its stored values
-                        ++fragments;
-                        bool fetch = true; // on level l_slice: nothing to synthesise from
-                        if (l < l_slice) {
-                            v = synthesize(l, p);
-                            ++syntheses;
-                            fetch = v.y < exp2(float(l + 1)) * lateral(z);
+                        if (takes_part(v.y, l_slice)) { // else it keeps its stored values
+                            ++fragments;
+                            bool fetch = true; // on level l_slice: nothing to synthesise from
+                            if (l < l_slice) {
+                                v = synthesize(l, p);
+                                ++syntheses;
+                                fetch = v.y < exp2(float(l + 1)) * lateral(z);
+                            }
+                            if (fetch) {
+                                vec3 po, pdz, porigin, pdir;
+                                volume_ray(vec2(tile) + exp2(float(l)) * (vec2(p) + 0.5), po, pdz,
+                                           porigin, pdir);
+                                v = sample_at(po + z * pdz);
+                                ++samples;
+                            }
+                            s_pyramid[at] = v;
+                            next_coarse[l] = next_slice(i, max(l, distance_level(v.y)));
                         }
-                        if (fetch) {
-                            vec3 po, pdz, porigin, pdir;
-                            volume_ray(vec2(tile) + exp2(float(l)) * (vec2(p) + 0.5), po, pdz,
-                                       porigin, pdir);
-                            v = sample_at(po + z * pdz);
-                            ++samples;
-                        }
-                        s_pyramid[at] = v;
-                        next_coarse[l] = next_slice(i, max(l, distance_level(v.y)));
                     }
                     barrier();
                 }

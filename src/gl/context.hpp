@@ -11,6 +11,11 @@
 
 namespace volfuse::gl {
 
+// llvmpipe ends a shader invocation after 65535 loop iterations in all, silently, with
+// whatever it has computed (docs/llvmpipe.md): shaders whose loops could pass this budget
+// are split or refused there.
+inline constexpr std::uint64_t kLlvmpipeLoopBudget = 60000;
+
 class GlContext {
 public:
     // Creates the context on first use; throws GlError naming what is missing

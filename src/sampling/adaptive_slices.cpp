@@ -32,6 +32,13 @@ std::int64_t next_slice_distance(std::int64_t i, double stored, int lmax) {
     return j - i;
 }
 
+std::int64_t slice_walk_iterations(std::int64_t last, int lmax) {
+    std::int64_t n = 0;
+    for (std::int64_t i = 0; i <= last; ++i)
+        n += 1 + (lmax > 0 ? std::max(1, slice_level(i, lmax)) : 0);
+    return n;
+}
+
 SynthesisTaps synthesis_taps(int x, int y) {
     // Pixel x of level l lies in coarse pixel x >> 1 (floor, also for the apron's -1): its
     // left child when x is even, whose other neighbour is the coarse pixel to the left.

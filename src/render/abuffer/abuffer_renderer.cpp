@@ -40,11 +40,9 @@ struct FillCount {
     std::uint64_t total = 0;
     std::uint64_t fullest = 0;
 };
-// llvmpipe ends a shader invocation after 65535 loop iterations in all, silently. One page
-// of the paged resolve walks the pixel's list and sifts each fragment through a heap of the
-// page size, then sorts the heap, so the page size is chosen with page_loop_iterations
-// below this.
-constexpr std::uint64_t kLlvmpipeLoopBudget = 60000;
+// One page of the paged resolve walks the pixel's list and sifts each fragment through a heap
+// of the page size, then sorts the heap, so the page size is chosen with page_loop_iterations
+// below gl::kLlvmpipeLoopBudget.
 
 // Loop iterations of one page of `size` over a list of `fragments` in resolve.comp, at most:
 // (1 + heap depth) per fragment, (1 + heap depth) per heap-sort step, one per resolve step.
@@ -326,9 +324,9 @@ void ABufferRenderer::resolve(const Camera& camera) {
         const bool paged = ab.paging && g == groups - 1;
         int size = ab.arrays[std::size_t(g)];
         if (paged && loop_limit) {
-            while (size > 1 && page_loop_iterations(max_depth, size) > kLlvmpipeLoopBudget)
+            while (size > 1 && page_loop_iterations(max_depth, size) > gl::kLlvmpipeLoopBudget)
                 size /= 2;
-            if (page_loop_iterations(max_depth, size) > kLlvmpipeLoopBudget)
+            if (page_loop_iterations(max_depth, size) > gl::kLlvmpipeLoopBudget)
                 throw GlError("abuffer: a pixel has " + std::to_string(max_depth) +
                               " fragments, more than llvmpipe's loop limit lets one resolve "
                               "page walk");

@@ -174,7 +174,20 @@ Frame AdaptiveRenderer::render(const Camera& camera) {
         double(scene.height);
     glUniform1f(loc("u_step"), float(step));
     glUniform1f(loc("u_depth0"), float(depths.x));
-    glUniform1i(loc("u_last_slice"), int(sampling::last_slice_index(slices, lmax_)));
+    const std::int64_t last = sampling::last_slice_index(slices, lmax_);
+    if (context_.llvmpipe() &&
+        sampling::slice_walk_iterations(last, lmax_) > std::int64_t(gl::kLlvmpipeLoopBudget)) {
+        // The smallest step whose walk fits: iterations grow about linearly with slices.
+        const double ratio =
+            double(sampling::slice_walk_iterations(last, lmax_)) / double(gl::kLlvmpipeLoopBudget);
+        throw InputError(scene.source,
+                         "render.step: the adaptive renderer would walk " +
+                             std::to_string(last + 1) + " slices of " + std::to_string(step) +
+                             " through this volume, more than llvmpipe's loop limit allows "
+                             "(docs/llvmpipe.md); take a step of at least " +
+                             std::to_string(step * ratio * 1.01) + " or another renderer");
+    }
+    glUniform1i(loc("u_last_slice"), int(last));
     glUniform1f(loc("u_lateral"), float(pixel / step));
     glBindTextureUnit(VF_UNIT_PREINT, preintegration_.texture.id());
     if (oracle_.texture) {
