@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <iostream>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -72,6 +73,14 @@ Scene load_cli_scene(const std::string& scene_path, bool demo, const std::string
     load_ms = elapsed_ms(start);
     if (!renderer.empty()) {
         scene.render.renderer = renderer;
+    } else if (scene.render.renderer.empty()) {
+        scene.render.renderer = default_renderer(scene);
+        std::cerr << "volfuse: renderer " << scene.render.renderer
+                  << " (the scene names none: the fastest that draws "
+                  << (scene.meshes.empty()    ? "its volumes"
+                      : scene.volumes.empty() ? "its meshes"
+                                              : "its volumes and meshes")
+                  << "; --renderer or render.renderer picks another)\n";
     } else {
         const std::vector<std::string> names = renderer_names();
         if (std::find(names.begin(), names.end(), scene.render.renderer) == names.end())

@@ -72,6 +72,9 @@ std::vector<std::string> renderer_names();
 // The OpenGL device the GL renderers draw on: GL_RENDERER, GL_VERSION and the EGL platform.
 // Makes the process's context if there is none yet; throws GlError when that fails.
 std::string gl_device();
+// The fastest renderer that draws everything in `scene`: raycast for volumes alone,
+// cell-raycast where every mesh is closed and convex and there are volumes, else abuffer.
+std::string default_renderer(const Scene& scene);
 // Makes a renderer by name; throws InputError for an unknown name and GlError when a GL renderer
 // cannot get an OpenGL 4.5 context.
 std::unique_ptr<Renderer> make_renderer(std::string_view name);

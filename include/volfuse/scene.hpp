@@ -114,10 +114,12 @@ enum class GradientMode {
 enum class OracleMode { None, Minimum, Data };
 
 struct RenderSettings {
-    std::string renderer = "raycast"; // a name make_renderer() knows
-    double step = 0.5;                // sampling distance along rays, world units
-    bool early_termination = true;    // stop a ray at accumulated opacity >= 0.99
-    BspScheme bsp = BspScheme::Fast;  // cell renderers only
+    // A name make_renderer() knows; empty: the scene names none, and the CLI takes
+    // default_renderer() (include/volfuse/renderer.hpp).
+    std::string renderer;
+    double step = 0.5;               // sampling distance along rays, world units
+    bool early_termination = true;   // stop a ray at accumulated opacity >= 0.99
+    BspScheme bsp = BspScheme::Fast; // cell renderers only
     ShaderScheme shaders = ShaderScheme::PerCombination; // cell renderers only
     ABufferSettings abuffer;                             // the abuffer renderer only
     // Core voxels per brick edge on the GPU (each brick stores an apron of 3 more voxels

@@ -4,6 +4,7 @@
 
 #include "abuffer/abuffer_renderer.hpp"
 #include "adaptive/adaptive_renderer.hpp"
+#include "fusion/scene_cells.hpp"
 #include "gl/context.hpp"
 #include "raycast/cell_raycast_renderer.hpp"
 #include "raycast/raycast_renderer.hpp"
@@ -19,6 +20,19 @@ std::vector<std::string> renderer_names() {
 std::string gl_device() {
     const gl::GlContext& context = gl::GlContext::instance();
     return context.renderer() + ", " + context.version() + ", EGL " + context.platform();
+}
+
+std::string default_renderer(const Scene& scene) {
+    if (scene.meshes.empty())
+        return "raycast";
+    if (scene.volumes.empty())
+        return "abuffer";
+    for (const SceneMesh& mesh : scene.meshes) {
+        std::string why;
+        if (!fusion::convex_mesh_shape(mesh, why))
+            return "abuffer";
+    }
+    return "cell-raycast";
 }
 
 std::unique_ptr<Renderer> make_renderer(std::string_view name) {

@@ -46,5 +46,32 @@ TEST(CliGl, BenchPrintsMedianMinMax) {
     EXPECT_LE(j.at("gpu_ms").at("median").get<double>(), j.at("gpu_ms").at("max").get<double>());
 }
 
+// With no renderer named, the fastest that draws the scene is taken and said on stderr:
+// raycast for volumes alone, cell-raycast with a convex mesh, abuffer with a mesh that is
+// not convex (an isosurface of blobs) or meshes alone.
+TEST(CliGl, TheDefaultRendererFitsTheScene) {
+    const auto dir = scratch_dir("default-renderer");
+    const std::string volume =
+        R"({"name": "v", "file": "procedural", "procedural": {"kind": "ramp"}})";
+    const std::string sphere = R"({"shape": {"kind": "sphere", "radius": 0.3}, "opacity": 0.5})";
+    const std::pair<std::string, std::string> cases[] = {
+        {R"({"volumes": [)" + volume + "]}", "raycast"},
+        {R"({"volumes": [)" + volume + R"(], "meshes": [)" + sphere + "]}", "cell-raycast"},
+        {R"({"volumes": [{"name": "b", "file": "procedural", "procedural": {"kind": "blobs"}}],
+            "isosurfaces": [{"volume": "b", "value": 0.5}]})",
+         "abuffer"},
+        {R"({"meshes": [)" + sphere + "]}", "abuffer"},
+    };
+    for (const auto& [scene, expected] : cases) {
+        std::ofstream(dir / "scene.json") << scene;
+        const CliResult r = run_cli("render " + (dir / "scene.json").string() +
+                                    " --size 32x32 -o " + (dir / "out.png").string());
+        ASSERT_EQ(r.exit_code, 0) << scene << "\n" << r.output;
+        EXPECT_TRUE(contains(r.output, "volfuse: renderer " + expected + " (the scene names none"))
+            << scene << "\n"
+            << r.output;
+    }
+}
+
 } // namespace
 } // namespace volfuse::testing

@@ -154,7 +154,7 @@ TEST(SceneLoader, DefaultsFrameTheUnionOfTheVolumes) {
     EXPECT_EQ(v.window_hi, 4.0);
     EXPECT_EQ(v.tf.points().size(), volfuse::TransferFunction::preset("grayscale").points().size());
     EXPECT_EQ(v.tf.opacity_unit(), 1.0);
-    EXPECT_EQ(s.render.renderer, "raycast");
+    EXPECT_EQ(s.render.renderer, ""); // none named: the CLI takes default_renderer()
     EXPECT_EQ(s.render.step, 0.5);
     EXPECT_TRUE(s.render.early_termination);
 }
