@@ -10,13 +10,14 @@
 // clamp for a whole volume when c lies inside its box, where the brick's apron of edge
 // voxels gives the same value.
 //
-// With ORACLE 1 (the raycaster's lone volume under render.oracle) volume_march_steps takes
+// With ORACLE 1 (the raycasters' lone volume under render.oracle) volume_march_steps takes
 // the steps the sampling-distance oracle allows (sampling/oracle.hpp), u_oracle, each one
 // sample at its centre standing for its whole length. With PREINTEGRATED 1 (the lone volume's
 // transfer_function.preintegrated) each step is instead the pre-integrated segment between
 // the values at its two ends (u_preint: PREINT_LAYERS tables, one per length, PREINT_SIZE
 // entries a side), one new fetch a step. The adaptive renderer (adaptive/adaptive.comp) uses
-// the oracle's and the tables' functions for its own walk.
+// the oracle's and the tables' functions for its own walk, the cell slicer
+// (slice/cell_slice.frag) preintegrated_shaded for each slab.
 //
 // Defines (VolumeAtlas::defines()): NUM_VOLUMES (0: terminated_at only), ATLAS_COUNT, and
 // one entry per volume in VOLUME_ATLAS (its atlas), VOLUME_BRICKED, VOLUME_SHADED and
@@ -294,8 +295,9 @@ int oracle_steps(vec3 c) {
 #endif
 
 #if PREINTEGRATED
-// Volume 0's tables, a layer per segment length (PREINT_LAYERS of them): the raycaster's
-// layer l is 2^l steps, the adaptive renderer's layer m is m steps.
+// Volume 0's tables, a layer per segment length (PREINT_LAYERS of them): the raycasters'
+// layer l is 2^l steps, the adaptive renderer's layer m is m steps, the cell slicer's one
+// layer one step.
 layout(binding = VF_UNIT_PREINT) uniform sampler3D u_preint;
 
 // The premultiplied segment from s_front to s_back of table `layer`'s length; between two
@@ -307,6 +309,16 @@ vec4 preintegrated_segment(float s_front, float s_back, float layer) {
                       vec3(vec2(s_front, s_back) * scale + offset,
                            (layer + 0.5) * (1.0 / float(PREINT_LAYERS))),
                       0.0);
+}
+
+// preintegrated_segment lit, when volume i is shaded, with the gradient at volume
+// coordinates c (the segment's centre).
+vec4 preintegrated_shaded(int i, float s_front, float s_back, float layer, vec3 c,
+                          vec3 view_dir) {
+    const vec4 segment = preintegrated_segment(s_front, s_back, layer);
+    if (kVolumeShaded[i])
+        return shade_premultiplied(u_volumes[i].shading, segment, volume_gradient(i, c), view_dir);
+    return segment;
 }
 
 // volume_march_steps by pre-integrated segments: step [k, k + m) from the value at its
@@ -325,12 +337,8 @@ int volume_march_preintegrated(int i, inout vec3 p, vec3 dp, int count, float ke
 #endif
         const int m = 1 << level;
         const float back = volume_s(i, p + (float(m) - 0.5) * dp);
-        vec4 segment = preintegrated_segment(front, back, float(level));
-        if (kVolumeShaded[i])
-            segment = shade_premultiplied(u_volumes[i].shading, segment,
-                                          volume_gradient(i, p + 0.5 * float(m - 1) * dp),
-                                          view_dir);
-        acc += (1.0 - acc.a) * segment;
+        acc += (1.0 - acc.a) * preintegrated_shaded(i, front, back, float(level),
+                                                    p + 0.5 * float(m - 1) * dp, view_dir);
         front = back;
         k += m;
         p += float(m) * dp;

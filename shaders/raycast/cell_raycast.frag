@@ -9,9 +9,15 @@
 // cells sharing it add up to the unsplit step (exactly, when they hold the same volumes).
 // A mesh face the ray enters or leaves through adds its surface colour there.
 //
+// A cell of one volume marches its whole steps by volume_march_steps, as the single-pass
+// raycaster does; in a cell of the scene's lone volume with no mesh surface, under ORACLE
+// and PREINTEGRATED (common/volumes.glsl) as there: the oracle's longer steps and the
+// pre-integrated segments.
+//
 // Defines: PERSPECTIVE, EARLY_TERMINATION, CAP (the cell reaches the near plane: drawn as
 // one full-screen triangle, the entry found from the cell's planes), NUM_MESHES and
-// cell_volumes.glsl's.
+// cell_volumes.glsl's (with common/volumes.glsl's ORACLE, PREINTEGRATED, PREINT_SIZE and
+// PREINT_LAYERS).
 #include "cells/cell_volumes.glsl"
 #include "cells/mesh_surface.glsl"
 #include "common/pixel_ray.glsl"
@@ -110,7 +116,8 @@ void main() {
         advance(dq);
     }
 #if CELL_VOLUMES == 1
-    // A lone volume's whole steps: the step table, and per-brick segments when bricked.
+    // A lone volume's whole steps: the step table (or the oracle's steps, or pre-integrated
+    // segments), and per-brick segments when bricked.
     k += volume_march_steps(CELL_VOLUME(0), g_q[0], dq[0], inner1 - k, keep, view_dir, acc);
 #else
     for (; k < inner1 && !saturated(keep, acc); ++k) {
@@ -122,7 +129,7 @@ void main() {
         acc += (1.0 - acc.a) * cell_mix(weight(k, t_in, t_out), u_step, view_dir);
         advance(dq);
     }
-    add_stat(VF_STAT_SAMPLES, uint(k - k0) * uint(CELL_VOLUMES));
+    add_stat(VF_STAT_SAMPLES, uint(k - k0 - g_steps_skipped) * uint(CELL_VOLUMES));
 #endif
     if (!saturated(keep, acc))
         acc += (1.0 - acc.a) * surface_color(exit.w);

@@ -9,8 +9,15 @@
 // must not change the image: a step cut by a cell boundary is taken in both cells with
 // weights adding to 1 at the same sample point, which is exact for the same volume, so
 // the issue's >= 50 dB is asked there, and no pixel may move by more than 2/255.
+//
+// The oracle and pre-integrated segments (render.oracle, transfer_function.preintegrated)
+// drive a lone volume's march as in the single-pass raycaster, with oracle_gltest.cpp's
+// bounds: kReference, which the oracle's longer steps keep where they step only through
+// constant opacity; the minimum oracle and the single-pass raycaster under the same oracle
+// give the same image up to float rounding (kSplit).
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <iostream>
 #include <set>
 
 #include <volfuse/io.hpp>
@@ -182,6 +189,78 @@ TEST(CellRaycast, ThreeSkullsOfColin27) {
     VOLFUSE_REQUIRE_DATA(path);
     const Scene scene = three_skulls_scene(load_volume(path));
     expect_matches_reference("cell-three-skulls", scene);
+}
+
+// --- The oracle and pre-integrated segments -------------------------------------------
+
+// 0: the volume whole; 16: bricks of 16, marched by per-brick segments.
+class CellRaycastOracle : public ::testing::TestWithParam<int> {};
+
+TEST_P(CellRaycastOracle, DataStepsThroughThePlateauAndMatchesTheReference) {
+    Scene scene = plateau_scene(GetParam());
+    const std::string label = "cell-oracle-" + std::to_string(GetParam());
+    const Frame none = render("cell-raycast", scene);
+    scene.render.oracle = OracleMode::Minimum;
+    const Frame minimum = render("cell-raycast", scene);
+    EXPECT_EQ(minimum.stats.samples, none.stats.samples);
+    EXPECT_TRUE(images_match(label + "-minimum", minimum.image, none.image, kSplit));
+    scene.render.oracle = OracleMode::Data;
+    const Frame data = render("cell-raycast", scene);
+    const Frame reference = render("reference", scene);
+    std::cout << "[cell-raycast oracle] bricks " << GetParam() << ": " << data.stats.samples
+              << " samples of " << none.stats.samples << ", oracle " << data.stats.oracle_ms
+              << " ms\n";
+    EXPECT_LT(data.stats.samples, none.stats.samples * 85 / 100); // raycast: 83 %
+    EXPECT_GT(data.stats.oracle_ms, 0.0);
+    EXPECT_TRUE(images_match(label, data.image, reference.image, kReference));
+    EXPECT_TRUE(images_match(label + "-vs-single-pass", data.image, render("raycast", scene).image,
+                             kSplit));
+}
+
+TEST_P(CellRaycastOracle, PreintegratedSegmentsMatchTheReference) {
+    Scene scene = plateau_scene(GetParam());
+    scene.volumes[0].preintegrated = true;
+    const std::string label = "cell-preintegrated-" + std::to_string(GetParam());
+    const Frame reference = render("reference", scene);
+    const Frame segments = render("cell-raycast", scene);
+    EXPECT_GT(segments.stats.preintegration_ms, 0.0);
+    EXPECT_TRUE(images_match(label, segments.image, reference.image, kReference));
+    scene.render.oracle = OracleMode::Data;
+    const Frame both = render("cell-raycast", scene);
+    EXPECT_LT(both.stats.samples, segments.stats.samples * 85 / 100);
+    EXPECT_TRUE(images_match(label + "-oracle", both.image, reference.image, kReference));
+    EXPECT_TRUE(images_match(label + "-oracle-vs-single-pass", both.image,
+                             render("raycast", scene).image, kSplit));
+}
+
+TEST_P(CellRaycastOracle, PreintegrationBeatsPointSamplesAtACoarseStep) {
+    Scene scene = thin_band_scene(GetParam());
+    const Frame reference = render("reference", scene); // exact, whatever the step
+    scene.render.step = 2.0;
+    const Frame points = render("cell-raycast", scene);
+    scene.volumes[0].preintegrated = true;
+    const Frame segments = render("cell-raycast", scene);
+    const double points_db = compare_images(points.image, reference.image).psnr_db;
+    const double segments_db = compare_images(segments.image, reference.image).psnr_db;
+    std::cout << "[cell-raycast preintegration] bricks " << GetParam() << ", step 2: points "
+              << points_db << " dB, segments " << segments_db << " dB against the reference\n";
+    EXPECT_GT(segments_db, points_db + 3.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(, CellRaycastOracle, ::testing::Values(0, 16));
+
+TEST(CellRaycast, MeshCellsKeepPointSamplesUnderTheOracle) {
+    // A lone volume crossed by a mesh: the cells the mesh bounds march every step by point
+    // samples, the others under the oracle and the segments; all match the reference.
+    Scene scene = plateau_scene(0);
+    scene.meshes.push_back(placed_mesh(geometry::make_sphere(6.0, 1),
+                                       glm::translate(glm::dmat4(1.0), glm::dvec3(-6, 4, 2)),
+                                       {0.2, 0.5, 1.0}, 0.5));
+    const Frame every_step = render("cell-raycast", scene);
+    scene.volumes[0].preintegrated = true;
+    scene.render.oracle = OracleMode::Data;
+    expect_matches_reference("cell-oracle-mesh", scene);
+    EXPECT_LT(render("cell-raycast", scene).stats.samples, every_step.stats.samples);
 }
 
 } // namespace

@@ -23,32 +23,6 @@ namespace {
 constexpr ImageTolerance kSame{50.0, 0.0, 2.0 / 255.0};
 constexpr ImageTolerance kReference{40.0, 0.02, 4.0 / 255.0};
 
-// A 48^3 ball of value 0.8 (a constant opacity under centred_volume's transfer function)
-// with a 3-voxel ramp to 0 at its surface, radius 18 voxels.
-std::shared_ptr<Volume> plateau() {
-    auto v = std::make_shared<Volume>();
-    v->dims = {48, 48, 48};
-    std::vector<float> values;
-    for (int k = 0; k < 48; ++k)
-        for (int j = 0; j < 48; ++j)
-            for (int i = 0; i < 48; ++i) {
-                const double r = glm::length(glm::dvec3(i, j, k) - 23.5);
-                values.push_back(float(0.8 * std::clamp((18.0 - r) / 3.0, 0.0, 1.0)));
-            }
-    v->values = std::move(values);
-    v->compute_range();
-    v->source = "procedural:plateau";
-    return v;
-}
-
-Scene plateau_scene(int brick_size) {
-    Scene scene = test_scene({centred_volume(plateau(), {0, 1, 0}, 20.0, {0.3, 0.6, 0.9}, 0.08)});
-    scene.camera.eye *= 0.45;
-    scene.width = scene.height = 96;
-    scene.render.brick_size = brick_size;
-    return scene;
-}
-
 class Oracle : public ::testing::TestWithParam<int> {};
 
 TEST_P(Oracle, MinimumChangesNothing) {
@@ -91,18 +65,9 @@ TEST_P(Oracle, PreintegratedSegmentsMatchTheReference) {
 }
 
 TEST_P(Oracle, PreintegrationBeatsPointSamplesAtACoarseStep) {
-    // Blobs under a transfer function with a thin opaque band: a step of 2 voxels passes
-    // over the band between samples, the segments integrate it.
-    Scene scene = test_scene({centred_volume(blob_volume({40, 40, 40}, {1.0, 1.0, 1.0}, 7),
-                                             {1, 0, 0}, 30.0, {0.9, 0.7, 0.3}, 0.5)});
-    scene.width = scene.height = 96;
-    scene.render.brick_size = GetParam();
-    scene.volumes[0].tf = TransferFunction({{0.0, {0.0, 0.0, 0.0, 0.0}},
-                                            {0.45, {0.9, 0.6, 0.2, 0.0}},
-                                            {0.5, {1.0, 0.8, 0.3, 0.9}},
-                                            {0.55, {0.9, 0.6, 0.2, 0.0}},
-                                            {1.0, {0.0, 0.0, 0.0, 0.0}}},
-                                           1.0);
+    // A step of 2 voxels passes over the thin band between samples, the segments integrate
+    // it.
+    Scene scene = thin_band_scene(GetParam());
     const Frame reference = render("reference", scene); // exact, whatever the step
     scene.render.step = 2.0;
     const Frame points = render("raycast", scene);

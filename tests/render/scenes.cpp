@@ -1,6 +1,7 @@
 // Procedural test scenes (see scenes.hpp).
 #include "scenes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <random>
@@ -73,6 +74,40 @@ Scene test_scene(std::vector<SceneVolume> volumes, Projection projection) {
     scene.render.step = 0.5;
     scene.render.early_termination = false;
     scene.source = "test";
+    return scene;
+}
+
+Scene plateau_scene(int brick_size) {
+    auto v = std::make_shared<Volume>();
+    v->dims = {48, 48, 48};
+    std::vector<float> values;
+    for (int k = 0; k < 48; ++k)
+        for (int j = 0; j < 48; ++j)
+            for (int i = 0; i < 48; ++i) {
+                const double r = glm::length(glm::dvec3(i, j, k) - 23.5);
+                values.push_back(float(0.8 * std::clamp((18.0 - r) / 3.0, 0.0, 1.0)));
+            }
+    v->values = std::move(values);
+    v->compute_range();
+    v->source = "procedural:plateau";
+    Scene scene = test_scene({centred_volume(v, {0, 1, 0}, 20.0, {0.3, 0.6, 0.9}, 0.08)});
+    scene.camera.eye *= 0.45;
+    scene.width = scene.height = 96;
+    scene.render.brick_size = brick_size;
+    return scene;
+}
+
+Scene thin_band_scene(int brick_size) {
+    Scene scene = test_scene({centred_volume(blob_volume({40, 40, 40}, {1.0, 1.0, 1.0}, 7),
+                                             {1, 0, 0}, 30.0, {0.9, 0.7, 0.3}, 0.5)});
+    scene.width = scene.height = 96;
+    scene.render.brick_size = brick_size;
+    scene.volumes[0].tf = TransferFunction({{0.0, {0.0, 0.0, 0.0, 0.0}},
+                                            {0.45, {0.9, 0.6, 0.2, 0.0}},
+                                            {0.5, {1.0, 0.8, 0.3, 0.9}},
+                                            {0.55, {0.9, 0.6, 0.2, 0.0}},
+                                            {1.0, {0.0, 0.0, 0.0, 0.0}}},
+                                           1.0);
     return scene;
 }
 

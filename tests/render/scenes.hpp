@@ -20,6 +20,16 @@ SceneVolume centred_volume(std::shared_ptr<const Volume> volume, glm::dvec3 axis
 // A 128x128 scene looking at the origin from +z-ish, exact (no early termination), step 0.5.
 Scene test_scene(std::vector<SceneVolume> volumes, Projection projection = Projection::Perspective);
 
+// For the oracle, at 96x96 with bricks of `brick_size` (0: whole): a 48^3 ball of value 0.8
+// (a constant opacity under centred_volume's transfer function) with a 3-voxel ramp to 0 at
+// its surface, radius 18 voxels, seen from near.
+Scene plateau_scene(int brick_size);
+
+// For pre-integration, at 96x96 with bricks of `brick_size` (0: whole): 40^3 blobs under a
+// transfer function with a thin opaque band (s in [0.45, 0.55], peak at 0.5), which a
+// coarse step passes over between point samples.
+Scene thin_band_scene(int brick_size);
+
 // One frame of `scene` through its camera with a renderer made by name.
 Frame render(const std::string& renderer, const Scene& scene);
 

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "render/common/bindings.hpp"
+
 namespace volfuse::render {
 
 OracleTexture make_oracle_texture(const SceneVolume& sv, const VolumeBricks& bricks,
@@ -36,6 +38,20 @@ OracleTexture make_oracle_texture(const SceneVolume& sv, const VolumeBricks& bri
     t.ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return t;
+}
+
+std::string oracle_define(const OracleTexture& oracle, bool uses) {
+    return std::string("ORACLE ") + (uses && oracle.texture ? "1" : "0");
+}
+
+void bind_oracle(GLuint program, const OracleTexture& oracle) {
+    if (!oracle.texture)
+        return;
+    glBindTextureUnit(VF_UNIT_ORACLE, oracle.texture.id());
+    glProgramUniform3fv(program, glGetUniformLocation(program, "u_oracle_scale"), 1,
+                        &oracle.scale.x);
+    glProgramUniform3fv(program, glGetUniformLocation(program, "u_oracle_offset"), 1,
+                        &oracle.offset.x);
 }
 
 } // namespace volfuse::render

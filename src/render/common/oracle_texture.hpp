@@ -4,6 +4,7 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <string>
 
 #include <volfuse/scene.hpp>
 
@@ -25,5 +26,12 @@ struct OracleTexture {
 // distances up to 2^lmax base steps, uploaded.
 OracleTexture make_oracle_texture(const SceneVolume& volume, const VolumeBricks& bricks,
                                   const RenderSettings& settings, int lmax);
+
+// "ORACLE 1" when `oracle` has a texture and the march `uses` it, else "ORACLE 0"
+// (volumes.glsl's switch).
+std::string oracle_define(const OracleTexture& oracle, bool uses = true);
+// Binds the texture to VF_UNIT_ORACLE and sets `program`'s u_oracle_scale and
+// u_oracle_offset; nothing when `oracle` has no texture.
+void bind_oracle(GLuint program, const OracleTexture& oracle);
 
 } // namespace volfuse::render

@@ -1,9 +1,11 @@
 // Pre-integration tables as a texture (see preintegration_texture.hpp).
 #include "render/common/preintegration_texture.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <vector>
 
+#include "render/common/bindings.hpp"
 #include "transfer/preintegration.hpp"
 
 namespace volfuse::render {
@@ -34,6 +36,17 @@ PreintegrationTexture make_preintegration_texture(const SceneVolume& sv,
     t.ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return t;
+}
+
+std::vector<std::string> preintegration_defines(const PreintegrationTexture& tables, bool uses) {
+    return {std::string("PREINTEGRATED ") + (uses && tables.texture ? "1" : "0"),
+            "PREINT_SIZE " + std::to_string(kPreintegrationSize),
+            "PREINT_LAYERS " + std::to_string(std::max(tables.layers, 1))};
+}
+
+void bind_preintegration(const PreintegrationTexture& tables) {
+    if (tables.texture)
+        glBindTextureUnit(VF_UNIT_PREINT, tables.texture.id());
 }
 
 } // namespace volfuse::render

@@ -3,6 +3,7 @@
 // length, so that a fetch between layers interpolates linearly between their lengths.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <volfuse/scene.hpp>
@@ -23,5 +24,12 @@ struct PreintegrationTexture {
 // transfer function.
 PreintegrationTexture make_preintegration_texture(const SceneVolume& volume,
                                                   const std::vector<double>& lengths);
+
+// volumes.glsl's PREINTEGRATED (1 when `tables` has a texture and the march `uses` it, else
+// 0), PREINT_SIZE and PREINT_LAYERS for `tables`.
+std::vector<std::string> preintegration_defines(const PreintegrationTexture& tables,
+                                                bool uses = true);
+// Binds the texture to VF_UNIT_PREINT; nothing when `tables` has none.
+void bind_preintegration(const PreintegrationTexture& tables);
 
 } // namespace volfuse::render

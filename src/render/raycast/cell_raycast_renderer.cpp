@@ -1,6 +1,7 @@
 // Cell-based raycaster (see cell_raycast_renderer.hpp).
 #include "render/raycast/cell_raycast_renderer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
@@ -19,10 +20,13 @@
 #include "render/common/cell_programs.hpp"
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
+#include "render/common/oracle_texture.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
+#include "render/common/preintegration_texture.hpp"
 #include "render/common/ray_bounds.hpp"
 #include "render/common/stat_counters.hpp"
 #include "render/common/view_projection.hpp"
+#include "transfer/preintegration.hpp"
 
 namespace volfuse::render {
 namespace {
@@ -42,6 +46,9 @@ struct CellDraw {
     GLsizei count = 0;
     std::vector<glm::vec4> planes; // for the near-plane cap
     std::vector<glm::dvec3> corners;
+    // The cell's march is the scene's lone volume alone (no mesh surface, no mesh solid), by
+    // volume_march_steps under the oracle and the pre-integration tables.
+    bool lone_volume = false;
 };
 
 class CellRaycastRenderer final : public Renderer {
@@ -60,6 +67,8 @@ private:
     gl::VertexArray vao_, empty_vao_;
     FrameTarget color_, exit_;
     RayBounds bounds_;
+    OracleTexture oracle_;                 // none unless render.oracle and a lone volume
+    PreintegrationTexture preintegration_; // none unless the lone volume asks for it
     gl::ProgramCache programs_;
     gl::GpuTimer timer_;
     Box3 cell_bounds_{glm::dvec3(-0.5), glm::dvec3(0.5)}; // world bounds of the cells
@@ -91,6 +100,10 @@ void CellRaycastRenderer::set_scene(const Scene& given) {
             }
         }
         draw.count = GLsizei(vertices.size()) - draw.first;
+        draw.lone_volume = scene.volumes.size() == 1 && cell.volumes.size() == 1 &&
+                           cell.meshes.empty() &&
+                           std::all_of(cell.face_mesh.begin(), cell.face_mesh.end(),
+                                       [](int mesh) { return mesh < 0; });
         draws_.push_back(std::move(draw));
     }
     if (!sc.cells.empty())
@@ -115,6 +128,18 @@ void CellRaycastRenderer::set_scene(const Scene& given) {
     color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "cell-raycast");
     exit_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "cell-raycast");
     bounds_ = RayBounds(scene, "cell-raycast");
+    // As the raycaster: the oracle drives a lone volume's whole steps, and pre-integrated
+    // segments take them when its transfer function asks, a table per length the oracle
+    // may give.
+    oracle_ = {};
+    if (scene.render.oracle != OracleMode::None && scene.volumes.size() == 1)
+        oracle_ = make_oracle_texture(scene.volumes[0], cells_->volumes().volumes()[0],
+                                      scene.render, kOracleLmax);
+    preintegration_ = {};
+    if (scene.volumes.size() == 1 && scene.volumes[0].preintegrated)
+        preintegration_ = make_preintegration_texture(
+            scene.volumes[0],
+            doubling_lengths(scene.render.step, oracle_.texture ? kOracleLmax : 0));
 }
 
 Frame CellRaycastRenderer::render(const Camera& camera) {
@@ -157,6 +182,7 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     glBindTextureUnit(VF_UNIT_ACCUMULATED, color_.texture());
     glBindTextureUnit(VF_UNIT_CELL_EXIT, exit_.texture());
     glBindTextureUnit(VF_UNIT_BOUNDS, bounds_.texture());
+    bind_preintegration(preintegration_);
 
     const GLuint exit_program =
         programs_.get({"raycast/cell_face.vert", "raycast/cell_exit.frag", {persp, meshes}});
@@ -185,15 +211,22 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
         glDrawArrays(GL_TRIANGLES, draw.first, draw.count);
 
         // March pass: front faces (or the cap), blended under what lies in front.
-        const GLuint program = programs_.get(
-            {cap ? "common/fullscreen.vert" : "raycast/cell_face.vert", "raycast/cell_raycast.frag",
-             cs.cell_defines(cell, {persp, std::string("CAP ") + (cap ? "1" : "0")})});
+        std::vector<std::string> extra = {persp, std::string("CAP ") + (cap ? "1" : "0"),
+                                          oracle_define(oracle_, draw.lone_volume)};
+        const std::vector<std::string> preint =
+            preintegration_defines(preintegration_, draw.lone_volume);
+        extra.insert(extra.end(), preint.begin(), preint.end());
+        const GLuint program =
+            programs_.get({cap ? "common/fullscreen.vert" : "raycast/cell_face.vert",
+                           "raycast/cell_raycast.frag", cs.cell_defines(cell, extra)});
         programs_.use(program);
         const bool first_use = cs.prepare_program(program);
         if (first_use) {
             set_camera(program);
             glProgramUniform1i(program, glGetUniformLocation(program, "u_trim_start"),
                                trim_start ? 1 : 0);
+            if (draw.lone_volume)
+                bind_oracle(program, oracle_);
         }
         cs.set_cell_uniforms(program, cell);
         glProgramUniform1f(program, glGetUniformLocation(program, "u_cell_id"), cell_id);
@@ -230,6 +263,8 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     frame.stats.cells = queue.size();
     add_volume_stats(frame, cs.volumes(), cs.resident());
     frame.stats.bricks_uploaded = uploaded;
+    frame.stats.oracle_ms = oracle_.ms;
+    frame.stats.preintegration_ms = preintegration_.ms;
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "cell-raycast");
     return frame;
 }

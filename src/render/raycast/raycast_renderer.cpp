@@ -1,7 +1,6 @@
 // Single-pass raycaster (see raycast_renderer.hpp).
 #include "raycast_renderer.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -108,11 +107,9 @@ Frame RaycastRenderer::render(const Camera& camera) {
     std::vector<std::string> defines = volumes_.defines();
     defines.insert(defines.end(),
                    {std::string("PERSPECTIVE ") + (perspective ? "1" : "0"),
-                    "NUM_CLIPS " + std::to_string(clips_.planes.size()),
-                    std::string("ORACLE ") + (oracle_.texture ? "1" : "0"),
-                    std::string("PREINTEGRATED ") + (preintegration_.texture ? "1" : "0"),
-                    "PREINT_SIZE " + std::to_string(kPreintegrationSize),
-                    "PREINT_LAYERS " + std::to_string(std::max(preintegration_.layers, 1))});
+                    "NUM_CLIPS " + std::to_string(clips_.planes.size()), oracle_define(oracle_)});
+    const std::vector<std::string> preint = preintegration_defines(preintegration_);
+    defines.insert(defines.end(), preint.begin(), preint.end());
     const GLuint program =
         programs_.get({"common/fullscreen.vert", "raycast/raycast.frag", std::move(defines)});
     programs_.use(program);
@@ -126,13 +123,8 @@ Frame RaycastRenderer::render(const Camera& camera) {
     glBindTextureUnit(VF_UNIT_TF, tf_.id());
     glBindTextureUnit(VF_UNIT_TF_STEP, tf_step_.id());
     glBindTextureUnit(VF_UNIT_BOUNDS, bounds_.texture());
-    if (preintegration_.texture)
-        glBindTextureUnit(VF_UNIT_PREINT, preintegration_.texture.id());
-    if (oracle_.texture) {
-        glBindTextureUnit(VF_UNIT_ORACLE, oracle_.texture.id());
-        glUniform3fv(loc("u_oracle_scale"), 1, &oracle_.scale.x);
-        glUniform3fv(loc("u_oracle_offset"), 1, &oracle_.offset.x);
-    }
+    bind_preintegration(preintegration_);
+    bind_oracle(program, oracle_);
     volumes_.bind();
     stats_.bind();
     glBindVertexArray(empty_vao_.id());
