@@ -8,7 +8,19 @@
 // from the cell's planes, so the cells sharing a slab add up to the unsplit slab (as the
 // cell raycaster's cut steps do) and the sum converges to the reference's integral.
 //
-// Defines: PERSPECTIVE, MAX_CELL_PLANES, and cell_volumes.glsl's (CELL_VOLUMES >= 1).
+// With PREINTEGRATED 1 (a scene's lone volume under transfer_function.preintegrated) the
+// slab is instead the pre-integrated segment between the values where the ray crosses its
+// front face k d and its back face (k + 1) d (two fetches: a fragment has no neighbour in
+// front to carry a value from), lit with the gradient at the centre plane. These are the
+// raycaster's pre-integrated steps (orthographic, slab k is its step k): segments between
+// the slab centres, one slab apart, would leave a ray's last half slab in a cell out. The
+// one table is of the scene step d; the ray's length in the cell, d / cos(ray, forward) or
+// less, is taken by lengthen_step, which keeps the optical depth exact (it is linear in the
+// length for given end values) and gives a cut slab's two cells the whole slab's segment
+// between them, as the point samples' weights do.
+//
+// Defines: PERSPECTIVE, MAX_CELL_PLANES, cell_volumes.glsl's (CELL_VOLUMES >= 1) and
+// common/volumes.glsl's PREINTEGRATED, PREINT_SIZE, PREINT_LAYERS (1).
 #include "cells/cell_volumes.glsl"
 #include "common/pixel_ray.glsl"
 
@@ -50,6 +62,16 @@ void main() {
     o_color = vec4(0.0);
     if (len <= 0.0)
         return; // the ray misses the cell within this slab
+#if PREINTEGRATED && CELL_VOLUMES == 1
+    const int v = CELL_VOLUME(0);
+    const vec3 front = volume_coord(v, origin + t0 * dir);
+    const vec3 back = volume_coord(v, origin + t1 * dir);
+    o_color = lengthen_step(preintegrated_shaded(v, volume_s(v, front), volume_s(v, back), 0.0,
+                                                 0.5 * (front + back), -dir),
+                            len / u_step);
+    add_stat(VF_STAT_SAMPLES, 2u);
+#else
     o_color = cell_sample(origin + ((k + 0.5) * ray_step) * dir, 1.0, len, -dir);
     add_stat(VF_STAT_SAMPLES, uint(CELL_VOLUMES));
+#endif
 }

@@ -20,9 +20,17 @@
 // over 2/255; perspective differs by the discretisation above: the reference tolerance.
 // Splitting a volume into cells must not change the image (cut slabs are taken in both
 // cells at the same point with weights adding to 1): >= 50 dB, no pixel over 2/255.
+// Pre-integrated slabs (transfer_function.preintegrated) assume the value linear between
+// the slab's faces, where the reference interpolates trilinearly: an error of the same
+// order as the midpoint rule's on these blobs (measured on llvmpipe: 88 dB), so kReference
+// too. At a coarse step (2 voxels) over a thin opaque band they must beat point samples by
+// 3 dB, as the raycaster's do (oracle_gltest.cpp; measured: 25.5 dB against 46.7). A cut
+// slab's cells share the whole slab's segment by the power of their lengths, which adds up
+// exactly as the point samples' weights do: kSame.
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <iostream>
 
 #include <volfuse/io.hpp>
 #include <volfuse/renderer.hpp>
@@ -278,6 +286,64 @@ TEST(CellSlice, CompilesEachVariantOnce) {
     const Frame counted = per_count->render(scene.camera);
     EXPECT_LE(counted.stats.programs_compiled, 2u);
     EXPECT_TRUE(images_match("slice-schemes", counted.image, first.image, kSame));
+}
+
+// --- Pre-integrated slabs ---------------------------------------------------------------
+
+// 0: the volume whole; 16: bricks of 16.
+class CellSlicePreintegrated : public ::testing::TestWithParam<int> {};
+
+TEST_P(CellSlicePreintegrated, MatchesTheReference) {
+    auto v = blob_volume({48, 48, 48}, {1.0, 1.0, 1.0}, 1);
+    for (Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+        Scene scene =
+            small_scene({centred_volume(v, {0, 1, 0}, 20.0, {1.0, 0.6, 0.3}, 0.3)}, projection);
+        scene.render.brick_size = GetParam();
+        const Frame points = render("cell-slice", scene);
+        scene.volumes[0].preintegrated = true;
+        const std::string label = std::string("slice-preintegrated-") +
+                                  (projection == Projection::Perspective ? "persp-" : "ortho-") +
+                                  std::to_string(GetParam());
+        const Frame segments = render("cell-slice", scene);
+        EXPECT_GT(segments.stats.preintegration_ms, 0.0);
+        EXPECT_EQ(segments.stats.samples, 2 * points.stats.samples); // two fetches a slab
+        EXPECT_TRUE(
+            images_match(label, segments.image, render("reference", scene).image, kReference));
+    }
+}
+
+TEST_P(CellSlicePreintegrated, BeatsPointSamplesAtACoarseStep) {
+    Scene scene = thin_band_scene(GetParam());
+    const Frame reference = render("reference", scene); // exact, whatever the step
+    scene.render.step = 2.0;
+    const Frame points = render("cell-slice", scene);
+    scene.volumes[0].preintegrated = true;
+    const Frame segments = render("cell-slice", scene);
+    const double points_db = compare_images(points.image, reference.image).psnr_db;
+    const double segments_db = compare_images(segments.image, reference.image).psnr_db;
+    std::cout << "[cell-slice preintegration] bricks " << GetParam() << ", step 2: points "
+              << points_db << " dB, segments " << segments_db << " dB against the reference\n";
+    EXPECT_GT(segments_db, points_db + 3.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(, CellSlicePreintegrated, ::testing::Values(0, 16));
+
+TEST(CellSlice, PreintegratedCutSlabsAddUp) {
+    // A transparent box crossing the lone volume cuts its slabs between cells without
+    // adding colour: the image of the uncut volume.
+    auto v = blob_volume({48, 40, 44}, {1.2, 1.0, 1.1}, 11);
+    Scene scene = small_scene({centred_volume(v, {1, 1, 0}, 25.0, {0.3, 0.9, 0.6}, 0.5)});
+    scene.volumes[0].preintegrated = true;
+    const Frame uncut = render("cell-slice", scene);
+    SceneMesh m;
+    m.name = "box";
+    m.mesh = std::make_shared<const TriangleMesh>(geometry::make_box({14, 50, 14}));
+    m.transform = glm::rotate(glm::dmat4(1.0), 0.5, glm::dvec3(1, 0.3, 1));
+    m.opacity = 0.0;
+    scene.meshes.push_back(m);
+    const Frame cut = render("cell-slice", scene);
+    EXPECT_GT(cut.stats.cells, uncut.stats.cells);
+    EXPECT_TRUE(images_match("slice-preintegrated-cut", cut.image, uncut.image, kSame));
 }
 
 } // namespace

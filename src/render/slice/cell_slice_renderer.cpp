@@ -19,6 +19,7 @@
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
+#include "render/common/preintegration_texture.hpp"
 #include "render/common/stat_counters.hpp"
 #include "render/slice/slab_polygon.hpp"
 
@@ -93,6 +94,7 @@ private:
     FrameTarget color_;
     gl::Texture stencil_;
     gl::Framebuffer slice_fbo_, mask_fbo_; // colour + stencil; stencil only
+    PreintegrationTexture preintegration_; // none unless the lone volume asks for it
     gl::ProgramCache programs_;
     gl::GpuTimer timer_;
 
@@ -147,6 +149,10 @@ void CellSliceRenderer::set_scene(const Scene& given) {
     for (GLuint fbo : {slice_fbo_.id(), mask_fbo_.id()})
         if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
             throw GlError("cell-slice: render target with stencil is incomplete");
+    // Pre-integrated slabs for a lone volume that asks for them: one table, of one slab.
+    preintegration_ = {};
+    if (scene.volumes.size() == 1 && scene.volumes[0].preintegrated)
+        preintegration_ = make_preintegration_texture(scene.volumes[0], {scene.render.step});
 }
 
 std::vector<glm::dvec3> CellSliceRenderer::footprint(const fusion::ConvexPolyhedron& hull,
@@ -276,6 +282,11 @@ Frame CellSliceRenderer::render(const Camera& camera) {
         glProgramUniform1f(program, loc("u_step"), float(step_));
     };
     const std::string persp = std::string("PERSPECTIVE ") + (perspective ? "1" : "0");
+    // The slabs' switches: cell_defines adds each cell's volumes.
+    std::vector<std::string> slab_defines = {persp,
+                                             "MAX_CELL_PLANES " + std::to_string(kMaxCellPlanes)};
+    const std::vector<std::string> preint = preintegration_defines(preintegration_);
+    slab_defines.insert(slab_defines.end(), preint.begin(), preint.end());
     // The program of `fragment` with `defines`, its camera set on its first use this frame.
     auto program = [&](const char* fragment, std::vector<std::string> defines) {
         const GLuint p = programs_.get({"slice/slice.vert", fragment, std::move(defines)});
@@ -306,6 +317,7 @@ Frame CellSliceRenderer::render(const Camera& camera) {
     stats_.bind();
     cs.bind_textures();
     glBindTextureUnit(VF_UNIT_ACCUMULATED, color_.texture());
+    bind_preintegration(preintegration_);
     glBindVertexArray(vao_.id());
     if (early_termination_)
         glEnable(GL_STENCIL_TEST);
@@ -337,10 +349,7 @@ Frame CellSliceRenderer::render(const Camera& camera) {
             mask(f.masks[0]);
         blend(mesh_program, f.front);
         if (!f.slabs.empty()) {
-            const GLuint p =
-                program("slice/cell_slice.frag",
-                        cs.cell_defines(
-                            cell, {persp, "MAX_CELL_PLANES " + std::to_string(kMaxCellPlanes)}));
+            const GLuint p = program("slice/cell_slice.frag", cs.cell_defines(cell, slab_defines));
             cs.set_cell_uniforms(p, cell);
             glProgramUniform1i(p, glGetUniformLocation(p, "u_cell_planes"), GLint(g.planes.size()));
             glProgramUniform4fv(p, glGetUniformLocation(p, "u_cell_plane"),
@@ -363,6 +372,7 @@ Frame CellSliceRenderer::render(const Camera& camera) {
     frame.stats.cells = draws.size();
     add_volume_stats(frame, cs.volumes(), cs.resident());
     frame.stats.bricks_uploaded = uploaded;
+    frame.stats.preintegration_ms = preintegration_.ms;
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "cell-slice");
     return frame;
 }

@@ -10,9 +10,13 @@
 // and the slabs after it skip those pixels (early stencil test): termination is decided at
 // the cell's start and every 16 slabs, not at every sample. Renderer name "cell-slice".
 //
-// Statistics: samples (volume samples taken, an atomic counter), cells (queue entries that
-// drew something), programs_compiled, program_switches, gpu_ms; rays stays 0 (no rays are
-// marched).
+// A scene's lone volume under transfer_function.preintegrated: each slab is the
+// pre-integrated segment between the values at its two faces, from one table of the scene
+// step (slice/cell_slice.frag); other scenes take a point sample per slab.
+//
+// Statistics: samples (volume fetches, an atomic counter: two a slab when pre-integrated),
+// cells (queue entries that drew something), programs_compiled, program_switches, gpu_ms,
+// preintegration_ms (building the table); rays stays 0 (no rays are marched).
 #pragma once
 
 #include <memory>
