@@ -154,12 +154,11 @@ Frame AdaptiveRenderer::render(const Camera& camera) {
     std::vector<std::string> defines = volumes_.defines();
     const std::vector<std::string> pyramid = pyramid_defines();
     defines.insert(defines.end(), pyramid.begin(), pyramid.end());
-    defines.insert(defines.end(), {"COMPUTE_STAGE 1", "PREINTEGRATED 1",
-                                   std::string("PERSPECTIVE ") + (perspective ? "1" : "0"),
-                                   "NUM_CLIPS " + std::to_string(clips_.planes.size()),
-                                   std::string("ORACLE ") + (oracle_.texture ? "1" : "0"),
-                                   "PREINT_SIZE " + std::to_string(kPreintegrationSize),
-                                   "PREINT_LAYERS " + std::to_string(preintegration_.layers)});
+    const std::vector<std::string> tables = preintegration_defines(preintegration_);
+    defines.insert(defines.end(), tables.begin(), tables.end());
+    defines.insert(defines.end(),
+                   {"COMPUTE_STAGE 1", std::string("PERSPECTIVE ") + (perspective ? "1" : "0"),
+                    "NUM_CLIPS " + std::to_string(clips_.planes.size()), oracle_define(oracle_)});
     const GLuint program = programs_.get({"", "adaptive/adaptive.comp", std::move(defines)});
     programs_.use(program);
     auto loc = [&](const char* uniform) { return glGetUniformLocation(program, uniform); };
@@ -189,12 +188,8 @@ Frame AdaptiveRenderer::render(const Camera& camera) {
     }
     glUniform1i(loc("u_last_slice"), int(last));
     glUniform1f(loc("u_lateral"), float(pixel / step));
-    glBindTextureUnit(VF_UNIT_PREINT, preintegration_.texture.id());
-    if (oracle_.texture) {
-        glBindTextureUnit(VF_UNIT_ORACLE, oracle_.texture.id());
-        glUniform3fv(loc("u_oracle_scale"), 1, &oracle_.scale.x);
-        glUniform3fv(loc("u_oracle_offset"), 1, &oracle_.offset.x);
-    }
+    bind_preintegration(preintegration_);
+    bind_oracle(program, oracle_);
     volumes_.bind();
     stats_.bind();
     glBindImageTexture(VF_IMAGE_OUTPUT, color_.texture(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
