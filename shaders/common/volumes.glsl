@@ -218,10 +218,11 @@ vec4 volume_classify(int i, vec3 c, vec3 view_dir) {
 vec2 volume_step_map(int i) {
     return u_volumes[i].value_map.xy * kTfScale + vec2(0.0, kTfOffset);
 }
-vec4 volume_step_sample(int i, vec3 c, vec2 tf_map, vec3 view_dir) {
+// `layer`: the step table's layer, volume i's own (float(i)) for one step.
+vec4 volume_step_sample(int i, vec3 c, vec2 tf_map, vec3 view_dir, float layer) {
     const float u =
         clamp(volume_texel_inside(i, c) * tf_map.x + tf_map.y, kTfOffset, 1.0 - kTfOffset);
-    vec4 s = textureLod(u_tf_step, vec2(u, float(i)), 0.0);
+    vec4 s = textureLod(u_tf_step, vec2(u, layer), 0.0);
     if (kVolumeShaded[i])
         s = shade_premultiplied(u_volumes[i].shading, s, volume_gradient(i, c), view_dir);
     return s;
@@ -248,12 +249,13 @@ int brick_segment(int i, vec3 q, vec3 dq, out BrickEntry entry) {
 
 // The sample for one whole step at index position q of bricked volume i, at atlas
 // coordinates u in brick `entry` (brick_segment's): as volume_step_sample.
-vec4 brick_step_sample(int i, vec3 q, vec3 u, BrickEntry entry, vec2 tf_map, vec3 view_dir) {
+vec4 brick_step_sample(int i, vec3 q, vec3 u, BrickEntry entry, vec2 tf_map, vec3 view_dir,
+                       float layer) {
     const float atlas = entry.place.w;
     vec4 texel = vec4(0.0);
     VF_FETCH_IN(u_atlas, atlas, u, texel);
     const float coord = clamp(texel.r * tf_map.x + tf_map.y, kTfOffset, 1.0 - kTfOffset);
-    vec4 s = textureLod(u_tf_step, vec2(coord, float(i)), 0.0);
+    vec4 s = textureLod(u_tf_step, vec2(coord, layer), 0.0);
     if (kVolumeShaded[i]) {
         vec3 g;
         if (kVolumeGradients[i]) {
@@ -283,6 +285,13 @@ int g_steps_skipped = 0;
 layout(binding = VF_UNIT_ORACLE) uniform usampler3D u_oracle; // volume 0: base steps per cell
 uniform vec3 u_oracle_scale;  // volume coordinates -> cell coordinates: c * scale + offset
 uniform vec3 u_oracle_offset;
+
+// The step table's layer for m base steps of volume 0, the oracle's lone volume: its own for
+// one step, then (render/common/gpu_volume.hpp) one a length of 2 … 2^lmax steps after the
+// scene's volumes, opacity-corrected for it (no exponential a sample).
+float oracle_step_layer(int m) {
+    return m == 1 ? 0.0 : float(NUM_VOLUMES + m - 2);
+}
 
 // The base steps the oracle allows from volume coordinates c of volume 0.
 int oracle_steps(vec3 c) {
@@ -378,10 +387,9 @@ int volume_march_steps(int i, inout vec3 p, vec3 dp, int count, float keep, vec3
             while (s < steps && !terminated_at(1.0 - keep * (1.0 - acc.a))) {
                 const int m = min(oracle_steps(p + float(s) * dp), steps - s);
                 const float centre = 0.5 * float(m - 1);
-                acc += (1.0 - acc.a) *
-                       lengthen_step(brick_step_sample(i, p + (float(s) + centre) * dp,
-                                                       u + centre * du, entry, tf_map, view_dir),
-                                     float(m));
+                acc += (1.0 - acc.a) * brick_step_sample(i, p + (float(s) + centre) * dp,
+                                                         u + centre * du, entry, tf_map,
+                                                         view_dir, oracle_step_layer(m));
                 s += m;
                 u += float(m) * du;
                 g_steps_skipped += m - 1;
@@ -389,7 +397,7 @@ int volume_march_steps(int i, inout vec3 p, vec3 dp, int count, float keep, vec3
 #else
             for (; s < steps && !terminated_at(1.0 - keep * (1.0 - acc.a)); ++s, u += du)
                 acc += (1.0 - acc.a) *
-                       brick_step_sample(i, p + float(s) * dp, u, entry, tf_map, view_dir);
+                       brick_step_sample(i, p + float(s) * dp, u, entry, tf_map, view_dir, float(i));
 #endif
             k += s;
             p += float(s) * dp;
@@ -399,16 +407,15 @@ int volume_march_steps(int i, inout vec3 p, vec3 dp, int count, float keep, vec3
 #if ORACLE
     while (k < count && !terminated_at(1.0 - keep * (1.0 - acc.a))) {
         const int m = min(oracle_steps(p), count - k);
-        acc += (1.0 - acc.a) *
-               lengthen_step(volume_step_sample(i, p + 0.5 * float(m - 1) * dp, tf_map, view_dir),
-                             float(m));
+        acc += (1.0 - acc.a) * volume_step_sample(i, p + 0.5 * float(m - 1) * dp, tf_map,
+                                                  view_dir, oracle_step_layer(m));
         k += m;
         p += float(m) * dp;
         g_steps_skipped += m - 1;
     }
 #else
     for (; k < count && !terminated_at(1.0 - keep * (1.0 - acc.a)); ++k, p += dp)
-        acc += (1.0 - acc.a) * volume_step_sample(i, p, tf_map, view_dir);
+        acc += (1.0 - acc.a) * volume_step_sample(i, p, tf_map, view_dir, float(i));
 #endif
     return k;
 }

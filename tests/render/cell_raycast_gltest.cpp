@@ -210,7 +210,7 @@ TEST_P(CellRaycastOracle, DataStepsThroughThePlateauAndMatchesTheReference) {
     std::cout << "[cell-raycast oracle] bricks " << GetParam() << ": " << data.stats.samples
               << " samples of " << none.stats.samples << ", oracle " << data.stats.oracle_ms
               << " ms\n";
-    EXPECT_LT(data.stats.samples, none.stats.samples * 85 / 100); // raycast: 51 %
+    EXPECT_LT(data.stats.samples, none.stats.samples * 85 / 100); // raycast: 55 %
     EXPECT_GT(data.stats.oracle_ms, 0.0);
     EXPECT_TRUE(images_match(label, data.image, reference.image, kReference));
     EXPECT_TRUE(images_match(label + "-vs-single-pass", data.image, render("raycast", scene).image,

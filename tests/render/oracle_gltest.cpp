@@ -43,7 +43,7 @@ TEST_P(Oracle, DataStepsThroughThePlateauAndMatchesTheReference) {
     const Frame reference = render("reference", scene);
     std::cout << "[oracle] bricks " << GetParam() << ": " << data.stats.samples << " samples of "
               << none.stats.samples << ", oracle " << data.stats.oracle_ms << " ms\n";
-    EXPECT_LT(data.stats.samples, none.stats.samples * 85 / 100); // measured: 51 %
+    EXPECT_LT(data.stats.samples, none.stats.samples * 85 / 100); // measured: 55 %
     EXPECT_GT(data.stats.oracle_ms, 0.0);
     const std::string label = "oracle-data-" + std::to_string(GetParam());
     EXPECT_TRUE(images_match(label + "-none", none.image, reference.image, kReference));

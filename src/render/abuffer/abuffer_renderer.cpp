@@ -120,7 +120,7 @@ void ABufferRenderer::set_scene(const Scene& given) {
     volumes_ = VolumeAtlas(scene, resident_, "abuffer");
     if (!scene.volumes.empty()) {
         tf_ = upload_transfer_functions(scene.volumes);
-        tf_step_ = upload_step_transfer_functions(scene.volumes, scene.render.step);
+        tf_step_ = upload_step_transfer_functions(scene);
         ray_bounds_ = RayBounds(scene, "abuffer");
     }
 

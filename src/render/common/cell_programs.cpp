@@ -40,7 +40,7 @@ CellScene::CellScene(const Scene& scene, const char* who)
       volumes_(resident_.scene(), resident_, who) {
     if (!scene.volumes.empty()) {
         tf_ = upload_transfer_functions(scene.volumes);
-        tf_step_ = upload_step_transfer_functions(scene.volumes, scene.render.step);
+        tf_step_ = upload_step_transfer_functions(scene);
     }
 }
 

@@ -30,14 +30,21 @@ gl::Texture upload_transfer_functions(const std::vector<SceneVolume>& volumes) {
     return upload_table_layers(texels, volumes.size());
 }
 
-gl::Texture upload_step_transfer_functions(const std::vector<SceneVolume>& volumes, double step) {
+gl::Texture upload_step_transfer_functions(const Scene& scene) {
     std::vector<glm::vec4> texels;
-    for (const SceneVolume& sv : volumes)
+    auto add = [&](const SceneVolume& sv, double length) {
         for (const glm::dvec4& e : sv.tf.table()) {
-            const double alpha = 1.0 - std::exp(-e.a * step);
+            const double alpha = 1.0 - std::exp(-e.a * length);
             texels.emplace_back(glm::dvec4(glm::dvec3(e) * alpha, alpha));
         }
-    return upload_table_layers(texels, volumes.size());
+    };
+    for (const SceneVolume& sv : scene.volumes)
+        add(sv, scene.render.step);
+    std::size_t layers = scene.volumes.size();
+    if (scene.volumes.size() == 1 && scene.render.oracle != OracleMode::None)
+        for (int m = 2; m <= 1 << kOracleLmax; ++m, ++layers)
+            add(scene.volumes[0], scene.render.step * m);
+    return upload_table_layers(texels, layers);
 }
 
 ClipUniforms clip_uniforms(const std::vector<SceneVolume>& volumes) {

@@ -29,7 +29,9 @@ void set_clip_uniforms(GLuint program, const ClipUniforms& clips);
 gl::Texture upload_transfer_functions(const std::vector<SceneVolume>& volumes);
 
 // The same tables opacity-corrected for one step of `step` world units: premultiplied
-// (alpha_d r, alpha_d g, alpha_d b, alpha_d) with alpha_d = 1 - exp(-sigma step).
-gl::Texture upload_step_transfer_functions(const std::vector<SceneVolume>& volumes, double step);
+// (alpha_d r, alpha_d g, alpha_d b, alpha_d) with alpha_d = 1 - exp(-sigma step). For a lone
+// volume under render.oracle, after its layer those of m steps
+// for m = 2 … 2^kOracleLmax (volumes.glsl's oracle_step_layer).
+gl::Texture upload_step_transfer_functions(const Scene& scene);
 
 } // namespace volfuse::render

@@ -49,7 +49,7 @@ public:
         scene_ = &scene;
         volumes_ = VolumeAtlas(scene, resident_, "raycast");
         tf_ = upload_transfer_functions(scene.volumes);
-        tf_step_ = upload_step_transfer_functions(scene.volumes, scene.render.step);
+        tf_step_ = upload_step_transfer_functions(scene);
         bounds_ = RayBounds(scene, "raycast");
         color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "raycast");
         stats_ = StatCounters(VF_STAT_COUNT);
