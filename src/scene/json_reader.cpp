@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -115,6 +117,7 @@ double JsonValue::number() const {
 
 namespace {
 
+// A bound of a range in a message ("0", "180", "0.5").
 std::string format_number(double v) {
     std::ostringstream s;
     s << v;
@@ -122,6 +125,10 @@ std::string format_number(double v) {
 }
 
 } // namespace
+
+std::string JsonValue::written() const {
+    return json_->dump();
+}
 
 double JsonValue::number_in(double lo, double hi, bool open_lo, bool open_hi) const {
     const double v = number();
@@ -134,24 +141,33 @@ double JsonValue::number_in(double lo, double hi, bool open_lo, bool open_hi) co
         else
             range = "in " + std::string(open_lo ? "(" : "[") + format_number(lo) + ", " +
                     format_number(hi) + (open_hi ? ")" : "]");
-        fail("expected a number " + range + ", got " + format_number(v));
+        fail("expected a number " + range + ", got " + written());
     }
     return v;
 }
 
 long long JsonValue::integer() const {
+    constexpr long long kMax = std::numeric_limits<long long>::max();
+    if (json_->is_number_unsigned() && json_->get<std::uint64_t>() > std::uint64_t(kMax))
+        fail("expected an integer of at most " + std::to_string(kMax) + ", got " + written());
     if (json_->is_number_integer())
         return json_->get<long long>();
     if (json_->is_number())
-        fail("expected an integer, got " + format_number(json_->get<double>()));
+        fail("expected an integer, got " + written()); // 16.0 stays "16.0", 1e3 is "1000.0"
     fail_expected("an integer");
 }
 
 long long JsonValue::integer_in(long long lo, long long hi) const {
+    const auto out_of_range = [&] {
+        fail("expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+             "], got " + written());
+    };
+    // Checked before integer() so that a value past long long still gets the range.
+    if (json_->is_number_unsigned() && (hi < 0 || json_->get<std::uint64_t>() > std::uint64_t(hi)))
+        out_of_range();
     const long long v = integer();
     if (v < lo || v > hi)
-        fail("expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-             "], got " + std::to_string(v));
+        out_of_range();
     return v;
 }
 

@@ -34,7 +34,12 @@ public:
     [[noreturn]] void fail(const std::string& what) const;
     // "expected WHAT, got TYPE" (TYPE is the JSON type name).
     [[noreturn]] void fail_expected(const std::string& what) const;
+    // The value as JSON text, for "got ..." in messages: numbers as the file wrote them up to
+    // notation (a float keeps its decimal point, 16.0 prints "16.0"; every double is printed
+    // with the digits that read back to it), strings quoted.
+    std::string written() const;
 
+    // Numbers: failures say "got " written().
     double number() const;
     // A number in [lo, hi]; `open_lo`/`open_hi` make that end exclusive.
     double number_in(double lo, double hi, bool open_lo = false, bool open_hi = false) const;

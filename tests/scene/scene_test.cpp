@@ -171,6 +171,35 @@ TEST(SceneLoader, UnknownKeysAreErrorsNamingTheirPath) {
               std::string::npos);
 }
 
+// Number messages print the value as the file wrote it: a float keeps its decimal point and
+// every digit that reads back to it, an integer past long long is not wrapped.
+TEST(SceneLoader, NumberMessagesPrintTheValueAsWritten) {
+    const struct {
+        std::string json, message;
+    } cases[] = {
+        {one_volume("", R"(, "image": {"size": [16.0, 16]})"),
+         "t.json: image.size[0]: expected an integer, got 16.0"},
+        {one_volume("", R"(, "image": {"size": [16, 1e3]})"),
+         "t.json: image.size[1]: expected an integer, got 1000.0"},
+        {one_volume("", R"(, "image": {"size": [18446744073709551615, 16]})"),
+         "t.json: image.size[0]: expected an integer in [1, 16384], got 18446744073709551615"},
+        {one_volume("", R"(, "image": {"size": [-9223372036854775808, 16]})"),
+         "t.json: image.size[0]: expected an integer in [1, 16384], got -9223372036854775808"},
+        {one_volume("", R"(, "camera": {"fov": 180.0})"),
+         "t.json: camera.fov: expected a number in (0, 180), got 180.0"},
+        {one_volume("", R"(, "camera": {"fov": 180.00000000000003})"),
+         "t.json: camera.fov: expected a number in (0, 180), got 180.00000000000003"},
+        {one_volume("", R"(, "render": {"step": -0.0})"),
+         "t.json: render.step: expected a number > 0, got -0.0"},
+        {one_volume("", R"(, "render": {"brick_size": 9223372036854775808})"),
+         "t.json: render.brick_size: expected an integer in [0, 65536], got 9223372036854775808"},
+        {one_volume("", R"(, "render": {"abuffer": {"paging": 1.5}})"),
+         "t.json: render.abuffer.paging: expected true or false, got number"},
+    };
+    for (const auto& c : cases)
+        EXPECT_EQ(error_of(c.json), c.message) << "json: " << c.json;
+}
+
 TEST(SceneLoader, WrongTypesAndRangesNameTheirPath) {
     const struct {
         std::string json, message;
