@@ -663,20 +663,31 @@ def world_box(image, data_to_world):
 
 
 def union_box(boxes):
-    """The union of (lo, hi) world boxes, volfuse's default camera frame."""
+    """The union of (lo, hi) world boxes, what volfuse's default camera frames."""
     lo = [min(b[0][a] for b in boxes) for a in range(3)]
     hi = [max(b[1][a] for b in boxes) for a in range(3)]
     return lo, hi
 
 
 def setup_camera(scene_path, scene, camera, box):
-    """Sets the VTK camera to the scene's (volfuse defaults where keys are absent)."""
+    """Sets the VTK camera to the scene's (volfuse defaults where keys are absent).
+
+    The defaults are docs/scene-format.md's: ResetCamera's framing, the sphere about the
+    target through the box's farthest corner fitting the tighter field of view, the eye
+    on -y of the target (src/scene/build_scene.cpp, make_camera).
+    """
     cam = scene.get("camera", {})
     lo, hi = box
     centre = [(lo[a] + hi[a]) / 2 for a in range(3)]
-    diag = math.dist(lo, hi)
     target = cam.get("target", centre)
-    eye = cam.get("eye", [target[0], target[1] - 2.5 * diag, target[2]])
+    corners = [[(lo, hi)[(i >> a) & 1][a] for a in range(3)] for i in range(8)]
+    radius = max(math.dist(c, target) for c in corners) or 0.5
+    width, height = scene.get("image", {}).get("size", [512, 512])
+    aspect = width / height
+    half_y = math.radians(float(cam.get("fov", 30))) / 2
+    half_x = math.atan(math.tan(half_y) * aspect)
+    distance = radius / math.sin(min(half_x, half_y))
+    eye = cam.get("eye", [target[0], target[1] - distance, target[2]])
     camera.SetFocalPoint(*target)
     camera.SetPosition(*eye)
     camera.SetViewUp(*cam.get("up", [0, 0, 1]))
@@ -688,7 +699,7 @@ def setup_camera(scene_path, scene, camera, box):
         camera.SetViewAngle(float(cam.get("fov", 30)))
     elif projection == "orthographic":
         camera.ParallelProjectionOn()
-        camera.SetParallelScale(float(cam.get("height", diag)) / 2)
+        camera.SetParallelScale(float(cam.get("height", 2 * radius / min(aspect, 1.0))) / 2)
     else:
         fail(scene_path, "camera.projection", f'expected "perspective" or "orthographic", got "{projection}"')
 

@@ -68,9 +68,20 @@ Scene load_cli_scene(const std::string& scene_path, bool demo, const std::string
     if (demo == !scene_path.empty())
         throw UsageError(demo ? "give either SCENE or --demo, not both"
                               : "give a SCENE file or --demo");
+    SceneOverrides overrides; // --size before the defaults: the default camera fits its aspect
+    if (!size.empty()) {
+        const std::optional<ImageSize> s = parse_size(size); // checked by size_validator()
+        overrides.width = s->width;
+        overrides.height = s->height;
+    }
     const auto start = std::chrono::steady_clock::now();
-    Scene scene = demo ? demo_scene() : load_scene(scene_path, terminal_progress("loading"));
+    Scene scene =
+        demo ? demo_scene() : load_scene(scene_path, terminal_progress("loading"), overrides);
     load_ms = elapsed_ms(start);
+    if (demo && !size.empty()) { // the demo's camera is given: only the image changes
+        scene.width = overrides.width;
+        scene.height = overrides.height;
+    }
     if (!renderer.empty()) {
         scene.render.renderer = renderer;
     } else if (scene.render.renderer.empty()) {
@@ -87,11 +98,6 @@ Scene load_cli_scene(const std::string& scene_path, bool demo, const std::string
             throw InputError(scene.source, "render.renderer: unknown renderer '" +
                                                scene.render.renderer +
                                                "' (known: " + joined_renderer_names() + ")");
-    }
-    if (!size.empty()) {
-        const std::optional<ImageSize> s = parse_size(size); // checked by size_validator()
-        scene.width = s->width;
-        scene.height = s->height;
     }
     return scene;
 }

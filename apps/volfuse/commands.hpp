@@ -51,8 +51,9 @@ CLI::Validator size_validator();
 CLI::Validator renderer_validator();
 
 // The scene from SCENE or, with `demo`, demo_scene(); exactly one must be given (UsageError).
-// Applies --renderer and --size overrides (empty / nullopt keep the scene's), and checks the
-// scene's renderer name. `load_ms` gets the wall time of loading.
+// Applies --renderer and --size overrides (empty keeps the scene's; --size is the image size
+// the scene's default camera is framed for), and checks the scene's renderer name. `load_ms`
+// gets the wall time of loading.
 Scene load_cli_scene(const std::string& scene_path, bool demo, const std::string& renderer,
                      const std::string& size, double& load_ms);
 

@@ -14,9 +14,18 @@
 
 namespace volfuse {
 
-Scene load_scene(const std::filesystem::path& path, const Progress& progress = {});
+// Values put in place of the scene file's before the defaults that depend on them are made
+// (the default camera fits the image's aspect, docs/scene-format.md "Defaults").
+struct SceneOverrides {
+    int width = 0; // image.size when both are > 0 (each at most 16384), else the file's
+    int height = 0;
+};
+
+Scene load_scene(const std::filesystem::path& path, const Progress& progress = {},
+                 const SceneOverrides& overrides = {});
 Scene parse_scene(const std::string& json_text, const std::filesystem::path& base_dir,
-                  const std::string& source_name, const Progress& progress = {});
+                  const std::string& source_name, const Progress& progress = {},
+                  const SceneOverrides& overrides = {});
 
 // The embedded default scene, built procedurally (no files): at least two overlapping,
 // differently oriented volumes of different resolution.

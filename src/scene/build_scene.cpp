@@ -1,8 +1,9 @@
 // SceneDesc -> Scene: loads the volumes (each distinct file or procedural spec once), bakes the
 // transfer functions and applies the defaults that depend on the data: the value window (the
-// data range) and the camera (framing the union of the volumes' world boxes), as
-// docs/scene-format.md states them.
+// data range) and the camera (framing the bounds of the volumes' world boxes and the meshes),
+// as docs/scene-format.md states them.
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <memory>
@@ -158,15 +159,37 @@ Box3 union_box(const std::vector<SceneVolume>& volumes, const std::vector<SceneM
     return box;
 }
 
-Camera make_camera(const CameraDesc& c, const Box3& box, const std::string& source) {
-    const double diagonal = glm::length(box.hi - box.lo);
+// The default camera frames the scene as VTK's vtkRenderer::ResetCamera() does: the sphere
+// about the target through the farthest corner of `box` (the box's bounding sphere when the
+// target is its centre; radius 0.5 for an empty box, as VTK takes) fits the view. The eye
+// looks along +y from D = r / sin(a / 2) away, a the smaller of the vertical field of view and
+// the horizontal one of a width x height image; the orthographic height is 2r, or more when
+// the width is the tighter side so that the width is 2r.
+Camera make_camera(const CameraDesc& c, const Box3& box, int width, int height,
+                   const std::string& source) {
     Camera camera;
     camera.projection = c.projection;
     camera.target = c.target.value_or(0.5 * (box.lo + box.hi));
-    camera.eye = c.eye.value_or(camera.target + glm::dvec3(0.0, -2.5 * diagonal, 0.0));
     camera.up = c.up;
     camera.fov_y_deg = c.fov_y_deg;
-    camera.height = c.height.value_or(diagonal);
+    double radius = 0.0;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec3 p(corner & 1 ? box.hi.x : box.lo.x, corner & 2 ? box.hi.y : box.lo.y,
+                           corner & 4 ? box.hi.z : box.lo.z);
+        radius = std::max(radius, glm::length(p - camera.target));
+    }
+    if (radius == 0.0)
+        radius = 0.5;
+    const double aspect = double(width) / double(height);
+    if (c.eye) {
+        camera.eye = *c.eye;
+    } else {
+        const double half_y = 0.5 * glm::radians(c.fov_y_deg);
+        const double half_x = std::atan(std::tan(half_y) * aspect);
+        const double distance = radius / std::sin(std::min(half_y, half_x));
+        camera.eye = camera.target + glm::dvec3(0.0, -distance, 0.0);
+    }
+    camera.height = c.height.value_or(aspect >= 1.0 ? 2.0 * radius : 2.0 * radius / aspect);
     if (camera.eye == camera.target)
         throw InputError(source, c.path + ": eye and target are the same point");
     const glm::dvec3 forward = glm::normalize(camera.target - camera.eye);
@@ -395,7 +418,8 @@ Scene build_scene(const SceneDesc& desc, const fs::path& base_dir, const Progres
         scene.meshes.push_back(make_isosurface(d, scene, desc.source));
     if (progress)
         progress(1.0);
-    scene.camera = make_camera(desc.camera, union_box(scene.volumes, scene.meshes), desc.source);
+    scene.camera = make_camera(desc.camera, union_box(scene.volumes, scene.meshes), desc.width,
+                               desc.height, desc.source);
     return scene;
 }
 

@@ -25,11 +25,11 @@ namespace volfuse::scene {
 struct CameraDesc {
     std::string path = "camera";
     Projection projection = Projection::Perspective;
-    std::optional<glm::dvec3> eye;    // default: from the volumes' union box (build_scene)
+    std::optional<glm::dvec3> eye;    // default: framing the scene's world box (build_scene)
     std::optional<glm::dvec3> target; // default: the centre of that box
     glm::dvec3 up{0.0, 0.0, 1.0};     // non-zero
     double fov_y_deg = 30.0;          // in (0, 180)
-    std::optional<double> height;     // > 0; default: the box diagonal
+    std::optional<double> height;     // > 0; default: framing that box (build_scene)
 };
 
 struct TransferDesc {

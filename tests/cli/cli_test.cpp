@@ -138,6 +138,29 @@ TEST(Cli, RenderDemoWithTheReferenceWritesPngAndStats) {
         EXPECT_TRUE(stats.contains(key)) << key;
 }
 
+// --size is the image the scene's default camera is framed for: the same picture as the scene
+// file giving that size (a tall image, where the horizontal angle is the tighter one).
+TEST(Cli, SizeIsTheImageTheDefaultCameraFrames) {
+    const fs::path dir = scratch_dir("size-framing");
+    const std::string volume = R"("volumes": [{"file": "procedural",
+        "procedural": {"kind": "sphere", "size": [8, 8, 8]}}])";
+    std::ofstream(dir / "square.json") << "{" + volume + "}";
+    std::ofstream(dir / "tall.json") << "{" + volume + R"(, "image": {"size": [12, 40]}})";
+    const volfuse::testing::CliResult given =
+        run_cli("render " + (dir / "square.json").string() +
+                " --renderer reference --size 12x40 -o " + (dir / "given.png").string());
+    ASSERT_EQ(given.exit_code, 0) << given.output;
+    const volfuse::testing::CliResult written =
+        run_cli("render " + (dir / "tall.json").string() + " --renderer reference -o " +
+                (dir / "written.png").string());
+    ASSERT_EQ(written.exit_code, 0) << written.output;
+    const volfuse::Image a = volfuse::read_png(dir / "given.png");
+    const volfuse::Image b = volfuse::read_png(dir / "written.png");
+    ASSERT_EQ(a.width, 12);
+    ASSERT_EQ(a.height, 40);
+    EXPECT_EQ(a.pixels, b.pixels); // one renderer, one camera: the same deterministic image
+}
+
 TEST(Cli, FailedStatsLeaveNoImage) {
     const fs::path dir = scratch_dir("render-fail");
     const volfuse::testing::CliResult r =

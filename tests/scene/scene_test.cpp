@@ -2,11 +2,13 @@
 // defaults apply, every kind of error names the file and JSON path, files resolve relative to
 // the scene and load once, the procedural kinds have their documented values, and the demo
 // scene shows two overlapping, differently oriented volumes.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include <volfuse/camera.hpp>
 #include <volfuse/error.hpp>
 #include <volfuse/scene_loader.hpp>
 
@@ -138,7 +140,7 @@ TEST(SceneLoader, DefaultsFrameTheUnionOfTheVolumes) {
     const Scene s = parse(R"({"volumes": [{"file": "procedural",
         "procedural": {"kind": "constant", "size": [10, 20, 30], "value": 4},
         "transform": {"translate": [100, 0, 0]}}]})");
-    const double diagonal = std::sqrt(10.0 * 10 + 20 * 20 + 30 * 30);
+    const double radius = 0.5 * std::sqrt(10.0 * 10 + 20 * 20 + 30 * 30); // the bounding sphere
     EXPECT_EQ(s.width, 512);
     EXPECT_EQ(s.height, 512);
     EXPECT_EQ(s.background, glm::dvec4(0, 0, 0, 1));
@@ -146,8 +148,10 @@ TEST(SceneLoader, DefaultsFrameTheUnionOfTheVolumes) {
     EXPECT_EQ(s.camera.fov_y_deg, 30.0);
     EXPECT_EQ(s.camera.up, glm::dvec3(0, 0, 1));
     EXPECT_NEAR(glm::length(s.camera.target - glm::dvec3(100, 0, 0)), 0.0, 1e-9);
-    EXPECT_NEAR(glm::length(s.camera.eye - glm::dvec3(100, -2.5 * diagonal, 0)), 0.0, 1e-9);
-    EXPECT_NEAR(s.camera.height, diagonal, 1e-9);
+    // VTK's ResetCamera on a square image: the sphere fits the 30-degree view from -y.
+    const double distance = radius / std::sin(glm::radians(15.0));
+    EXPECT_NEAR(glm::length(s.camera.eye - glm::dvec3(100, -distance, 0)), 0.0, 1e-9);
+    EXPECT_NEAR(s.camera.height, 2.0 * radius, 1e-9);
     const volfuse::SceneVolume& v = s.volumes[0];
     EXPECT_EQ(v.name, "constant");
     EXPECT_EQ(v.window_lo, 3.0); // a single value v gets the window [v - 1, v]
@@ -169,6 +173,80 @@ TEST(SceneLoader, UnknownKeysAreErrorsNamingTheirPath) {
     EXPECT_NE(error_of(one_volume(R"(, "transform": {"rotate": {"axis": [0, 0, 1], "angel": 3}})"))
                   .find("volumes[0].transform.rotate.angel: unknown key"),
               std::string::npos);
+}
+
+// The default camera frames the box bounding the volumes and the meshes: the sphere about the
+// target through the box's farthest corner fits the tighter of the vertical and horizontal
+// fields of view (perspective) or the tighter side (orthographic), for every image shape; the
+// image size given to parse_scene() in place of the file's is the one framed for.
+TEST(SceneLoader, TheDefaultCameraFitsTheBoundingSphereToTheView) {
+    // A 4x6x8 volume at the origin and a sphere of radius 1 at (10, 0, 0): the box is
+    // [-2, 11] x [-3, 3] x [-4, 4], its centre (4.5, 0, 0).
+    const std::string parts = R"("volumes": [{"file": "procedural",
+        "procedural": {"kind": "constant", "size": [4, 6, 8], "value": 1}}],
+        "meshes": [{"shape": {"kind": "sphere", "radius": 1},
+                    "transform": {"translate": [10, 0, 0]}}])";
+    const glm::dvec3 lo(-2, -3, -4), hi(11, 3, 4);
+    const struct {
+        int width, height;
+        std::string camera; // JSON members of "camera"
+        glm::dvec3 target;
+    } cases[] = {
+        {512, 512, "", 0.5 * (lo + hi)},
+        {1024, 256, "", 0.5 * (lo + hi)}, // the vertical angle is the tighter
+        {256, 1024, "", 0.5 * (lo + hi)}, // the horizontal angle is
+        {300, 200, R"("fov": 60)", 0.5 * (lo + hi)},
+        {200, 300, R"("projection": "orthographic")", 0.5 * (lo + hi)},
+        {300, 200, R"("projection": "orthographic")", 0.5 * (lo + hi)},
+        {512, 512, R"("target": [0, 0, 0])", glm::dvec3(0.0)}, // the sphere about the target
+    };
+    for (const auto& c : cases) {
+        const std::string size =
+            "[" + std::to_string(c.width) + ", " + std::to_string(c.height) + "]";
+        const Scene s = parse("{" + parts + R"(, "image": {"size": )" + size + R"(}, "camera": {)" +
+                              c.camera + "}}");
+        SCOPED_TRACE(size + " " + c.camera);
+        double radius = 0.0; // to the farthest corner from the target
+        for (int i = 0; i < 8; ++i)
+            radius =
+                std::max(radius, glm::length(glm::dvec3(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y,
+                                                        i & 4 ? hi.z : lo.z) -
+                                             c.target));
+        const double aspect = double(c.width) / double(c.height);
+        const double half_y = glm::radians(s.camera.fov_y_deg) / 2.0;
+        const double half_x = std::atan(std::tan(half_y) * aspect);
+        // 1e-9 and 1e-12: the rounding of doubles in lengths of about 40 and a unit vector.
+        EXPECT_NEAR(glm::length(s.camera.target - c.target), 0.0, 1e-9);
+        const glm::dvec3 view = s.camera.target - s.camera.eye;
+        EXPECT_NEAR(glm::length(glm::normalize(view) - glm::dvec3(0, 1, 0)), 0.0, 1e-12);
+        EXPECT_NEAR(glm::length(view), radius / std::sin(std::min(half_x, half_y)), 1e-9);
+        EXPECT_NEAR(s.camera.height, 2.0 * radius / std::min(aspect, 1.0), 1e-9);
+
+        // So every corner of the box lands in the image (the sphere holds the box).
+        const glm::dmat4 clip = volfuse::projection_matrix(s.camera, c.width, c.height, 0.1, 1e3) *
+                                volfuse::view_matrix(s.camera);
+        for (int i = 0; i < 8; ++i) {
+            const glm::dvec4 p = clip * glm::dvec4(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y,
+                                                   i & 4 ? hi.z : lo.z, 1.0);
+            EXPECT_LE(std::abs(p.x / p.w), 1.0) << "corner " << i;
+            EXPECT_LE(std::abs(p.y / p.w), 1.0) << "corner " << i;
+        }
+    }
+
+    // --size is given to parse_scene() in place of image.size: the camera is framed for it.
+    const volfuse::SceneOverrides tall{256, 1024};
+    const Scene overridden = volfuse::parse_scene("{" + parts + "}", {}, "t.json", {}, tall);
+    const Scene written = parse("{" + parts + R"(, "image": {"size": [256, 1024]}})");
+    EXPECT_EQ(overridden.width, 256);
+    EXPECT_EQ(overridden.height, 1024);
+    EXPECT_EQ(overridden.camera.eye, written.camera.eye);
+    EXPECT_EQ(overridden.camera.height, written.camera.height);
+
+    // A given eye stays where it is; only the orthographic height is framed.
+    const Scene eye = parse("{" + parts + R"(, "camera": {"eye": [4.5, -100, 0],
+        "projection": "orthographic"}})");
+    EXPECT_EQ(eye.camera.eye, glm::dvec3(4.5, -100, 0));
+    EXPECT_NEAR(eye.camera.height, glm::length(hi - lo), 1e-9);
 }
 
 // Number messages print the value as the file wrote it: a float keeps its decimal point and
