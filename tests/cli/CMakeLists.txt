@@ -5,6 +5,7 @@ target_compile_definitions(volfuse_run_cli PRIVATE VOLFUSE_CLI="$<TARGET_FILE:vo
 
 volfuse_test(cli_test LABEL cpu SOURCES cli_test.cpp
              LIBS volfuse_run_cli volfuse_core nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_test PRIVATE VOLFUSE_VERSION="${PROJECT_VERSION}")
 volfuse_test(cli_gltest LABEL gl SOURCES cli_gltest.cpp
              LIBS volfuse_run_cli volfuse_core nlohmann_json::nlohmann_json)
 add_dependencies(volfuse_run_cli volfuse)
@@ -13,3 +14,11 @@ volfuse_test(bsp_cli_test LABEL cpu SOURCES bsp_cli_test.cpp
 target_compile_definitions(bsp_cli_test PRIVATE VOLFUSE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 volfuse_test(dch_cli_gltest LABEL gl SOURCES dch_cli_gltest.cpp
              LIBS volfuse_run_cli volfuse_core nlohmann_json::nlohmann_json)
+
+# --version's git revision falls back to "unknown" away from a checkout's top or without git.
+find_package(Git QUIET)
+add_test(NAME git_revision_test
+    COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/cmake/git_revision.cmake
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/git_revision_test
+            -DGIT_EXECUTABLE=${GIT_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/git_revision_test.cmake)
+set_tests_properties(git_revision_test PROPERTIES LABELS cpu)

@@ -1,5 +1,6 @@
 // The volfuse binary with the GL raycaster: `render --demo` matches the CPU reference
-// (through `diff`), `bench` reports timings, and the stats carry GPU time and samples.
+// (through `diff`), `bench` reports timings, the stats carry GPU time and samples, and
+// --version names the GL device.
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -30,6 +31,17 @@ TEST(CliGl, DemoRaycastMatchesTheReference) {
     // GPU time is part of the wall time of a synchronous frame.
     EXPECT_LE(stats.at("gpu_ms").get<double>(), stats.at("wall_ms").get<double>() * 1.05);
     EXPECT_GT(stats.at("samples").get<double>(), 0.0);
+}
+
+// Where a context can be made, --version's last line is the device the renderers draw on.
+TEST(CliGl, VersionNamesTheOpenGlDevice) {
+    const CliResult r = run_cli("--version");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::size_t gl = r.output.find("\nOpenGL: ");
+    ASSERT_NE(gl, std::string::npos) << r.output;
+    const std::string line = r.output.substr(gl + 9, r.output.find('\n', gl + 1) - gl - 9);
+    EXPECT_EQ(line.rfind("no context", 0), std::string::npos) << r.output;
+    EXPECT_TRUE(contains(line, ", EGL ")) << r.output; // "RENDERER, VERSION, EGL PLATFORM"
 }
 
 TEST(CliGl, BenchPrintsMedianMinMax) {

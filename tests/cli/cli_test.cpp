@@ -1,6 +1,6 @@
 // The volfuse binary end to end: exit codes (0 ok, 1 bad input, 2 usage), messages prefixed
-// "volfuse: ", `info` on a real volume, `diff` known answers, `render --demo` with the CPU
-// reference, and that a failing render leaves no output behind.
+// "volfuse: ", --version, `info` on a real volume, `diff` known answers, `render --demo` with
+// the CPU reference, and that a failing render leaves no output behind.
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -28,6 +28,26 @@ TEST(Cli, HelpExitsZeroOnEveryCommand) {
         EXPECT_TRUE(contains(r.output, "Usage")) << command << ": " << r.output;
     }
     EXPECT_TRUE(contains(run_cli("render --help").output, "--demo"));
+}
+
+// --version: CMake's project version, the git revision the binary was built from (or
+// "unknown" outside a git checkout) and the OpenGL line, exit 0 even without a context.
+TEST(Cli, VersionPrintsVersionRevisionAndOpenGl) {
+    const volfuse::testing::CliResult r = run_cli("--version");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(r.output.rfind(std::string("volfuse ") + VOLFUSE_VERSION + "\ngit revision: ", 0), 0u)
+        << r.output;
+    const std::size_t revision = r.output.find("git revision: ") + 14;
+    const std::string rev = r.output.substr(revision, r.output.find('\n', revision) - revision);
+    EXPECT_FALSE(rev.empty()) << r.output;
+    EXPECT_EQ(rev.find_first_of(" \t"), std::string::npos) << r.output;
+    EXPECT_TRUE(contains(r.output, "\nOpenGL: ")) << r.output;
+
+    // No EGL vendor library (glvnd finds none): no context, said on the OpenGL line, exit 0.
+    const volfuse::testing::CliResult no_gl =
+        run_cli("--version", "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json");
+    EXPECT_EQ(no_gl.exit_code, 0) << no_gl.output;
+    EXPECT_TRUE(contains(no_gl.output, "\nOpenGL: no context (EGL: ")) << no_gl.output;
 }
 
 TEST(Cli, UsageErrorsExitTwo) {

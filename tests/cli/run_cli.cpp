@@ -9,8 +9,9 @@
 
 namespace volfuse::testing {
 
-CliResult run_cli(const std::string& args) {
-    const std::string command = std::string(VOLFUSE_CLI) + " " + args + " 2>&1";
+CliResult run_cli(const std::string& args, const std::string& env) {
+    const std::string command =
+        (env.empty() ? "" : env + " ") + std::string(VOLFUSE_CLI) + " " + args + " 2>&1";
     CliResult r;
     std::FILE* pipe = ::popen(command.c_str(), "r");
     if (!pipe)

@@ -11,8 +11,9 @@ struct CliResult {
     std::string output; // stdout and stderr together
 };
 
-// Runs `volfuse ARGS` through the shell (arguments are not quoted: tests pass plain paths).
-CliResult run_cli(const std::string& args);
+// Runs `volfuse ARGS` through the shell (arguments are not quoted: tests pass plain paths);
+// `env`, when not empty, goes before the command ("NAME=value ...").
+CliResult run_cli(const std::string& args, const std::string& env = "");
 
 // An empty folder output_dir()/cli_test-NAME, made anew.
 std::filesystem::path scratch_dir(const std::string& name);
