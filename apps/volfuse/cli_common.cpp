@@ -63,6 +63,10 @@ CLI::Validator renderer_validator() {
         "{" + joined_renderer_names() + "}");
 }
 
+std::string example(const std::string& command_line) {
+    return "Example:\n  " + command_line + "\n";
+}
+
 Scene load_cli_scene(const std::string& scene_path, bool demo, const std::string& renderer,
                      const std::string& size, double& load_ms) {
     if (demo == !scene_path.empty())

@@ -202,6 +202,8 @@ Command add_bench_command(CLI::App& app) {
     sub->add_option("--json", o->json, "Write the results as JSON")->type_name("JSON");
     sub->add_option("--save-first", o->save_first, "Write the first timed frame as a PNG")
         ->type_name("PNG");
+    sub->footer(example("volfuse bench bench/scenes/colin27.json --renderer raycast --frames 20 "
+                        "--json bench.json"));
     return {sub, [o] { return run_bench(*o); }};
 }
 

@@ -158,6 +158,7 @@ Command add_bsp_command(CLI::App& app) {
         ->type_name("JSON");
     sub->add_option("--size", o->size, "Cell image size (default: the scene's)")
         ->check(size_validator());
+    sub->footer(example("volfuse bsp scenes/three-skulls.json -o cells.png --json bsp.json"));
     return {sub, [o] { return run_bsp(*o); }};
 }
 

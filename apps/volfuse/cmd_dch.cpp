@@ -28,6 +28,7 @@ struct DchOptions {
     std::string scene;
     bool demo = false;
     std::string prefix;
+    std::string output; // -o, refused: it names one file in every command, dch writes three
     std::string size;
     std::string json;
 };
@@ -148,6 +149,13 @@ void print_summary(const Scene& scene, const Frame& frame, const DepthSummary& s
 }
 
 int run_dch(const DchOptions& o) {
+    if (!o.output.empty())
+        throw UsageError("dch: -o names one output file in every command, and dch writes three; "
+                         "give their prefix with --prefix " +
+                         o.output);
+    if (o.prefix.empty())
+        throw UsageError("dch: --prefix is required (dch writes PREFIX-depth.png, "
+                         "PREFIX-histogram.png and PREFIX-histogram.csv)");
     const PreparedScene prepared = prepare_scene(o.scene, o.demo, "abuffer", o.size);
     const Scene& scene = prepared.scene;
     const Frame frame = prepared.renderer->render(scene.camera);
@@ -191,14 +199,17 @@ Command add_dch_command(CLI::App& app) {
     sub->add_option("scene", o->scene, "Scene file (JSON, docs/scene-format.md)")
         ->type_name("SCENE");
     sub->add_flag("--demo", o->demo, "Use the built-in demo scene (no SCENE)");
-    sub->add_option("-o,--output", o->prefix,
-                    "Write PREFIX-depth.png, PREFIX-histogram.png and PREFIX-histogram.csv")
-        ->required()
+    sub->add_option("--prefix", o->prefix,
+                    "Write PREFIX-depth.png, PREFIX-histogram.png and PREFIX-histogram.csv "
+                    "(required)")
         ->type_name("PREFIX");
+    sub->add_option("-o,--output", o->output)->group(""); // hidden: run_dch() says why not
     sub->add_option("--size", o->size, "Image size (default: the scene's)")
         ->check(size_validator());
     sub->add_option("--json", o->json, "Write the statistics and the histogram as JSON")
         ->type_name("JSON");
+    sub->footer(example("volfuse dch bench/scenes/colin27-spheres.json --prefix colin "
+                        "--json dch.json"));
     return {sub, [o] { return run_dch(*o); }};
 }
 

@@ -61,6 +61,7 @@ Command add_diff_command(CLI::App& app) {
         ->check(CLI::PositiveNumber)
         ->type_name("N")
         ->capture_default_str();
+    sub->footer(example("volfuse diff out.png ref.png --diff-image diff.png --scale 10"));
     return {sub, [o] { return run_diff(*o); }};
 }
 

@@ -53,6 +53,7 @@ Command add_info_command(CLI::App& app) {
     sub->add_option("file", o->file, "Volume file (or DICOM directory)")
         ->required()
         ->type_name("FILE");
+    sub->footer(example("volfuse info data/mricron/ch2.nii.gz"));
     return {sub, [o] { return run_info(*o); }};
 }
 

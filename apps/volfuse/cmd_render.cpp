@@ -106,6 +106,8 @@ Command add_render_command(CLI::App& app) {
         ->check(size_validator());
     sub->add_option("--stats", o->stats, "Write frame statistics as JSON")->type_name("JSON");
     sub->add_flag("--demo", o->demo, "Render the built-in demo scene (no SCENE)");
+    sub->footer(example("volfuse render scenes/two-heads.json -o out.png --renderer raycast "
+                        "--size 512x512 --stats stats.json"));
     return {sub, [o] { return run_render(*o); }};
 }
 

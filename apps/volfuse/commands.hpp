@@ -49,6 +49,8 @@ std::optional<ImageSize> parse_size(const std::string& text);
 CLI::Validator size_validator();
 // A CLI11 check that accepts the names of renderer_names().
 CLI::Validator renderer_validator();
+// The footer of a command's --help: "Example:" and `command_line` indented below it.
+std::string example(const std::string& command_line);
 
 // The scene from SCENE or, with `demo`, demo_scene(); exactly one must be given (UsageError).
 // Applies --renderer and --size overrides (empty keeps the scene's; --size is the image size

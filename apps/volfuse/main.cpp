@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
     const std::vector<Command> commands = {add_render_command(app), add_info_command(app),
                                            add_diff_command(app),   add_bench_command(app),
                                            add_bsp_command(app),    add_dch_command(app)};
+    app.footer(example("volfuse render --demo -o demo.png") +
+               "\nRun 'volfuse COMMAND --help' for a command's options and example.\n");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

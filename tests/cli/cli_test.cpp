@@ -1,6 +1,7 @@
 // The volfuse binary end to end: exit codes (0 ok, 1 bad input, 2 usage), messages prefixed
-// "volfuse: ", --version, `info` on a real volume, `diff` known answers, `render --demo` with
-// the CPU reference, and that a failing render leaves no output behind.
+// "volfuse: ", every command's --help with an example, `-o` one output file everywhere,
+// --version, `info` on a real volume, `diff` known answers, `render --demo` with the CPU
+// reference, and that a failing render leaves no output behind.
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -18,16 +19,40 @@ using volfuse::testing::contains;
 using volfuse::testing::run_cli;
 using volfuse::testing::scratch_dir;
 
-TEST(Cli, HelpExitsZeroOnEveryCommand) {
+TEST(Cli, HelpExitsZeroAndShowsAnExampleOnEveryCommand) {
     const volfuse::testing::CliResult top = run_cli("--help");
     EXPECT_EQ(top.exit_code, 0) << top.output;
-    for (const char* command : {"render", "info", "diff", "bench"}) {
+    EXPECT_TRUE(contains(top.output, "--version")) << top.output;
+    for (const std::string command : {"render", "info", "diff", "bench", "bsp", "dch"}) {
         EXPECT_TRUE(contains(top.output, command)) << top.output;
-        const volfuse::testing::CliResult r = run_cli(std::string(command) + " --help");
+        const volfuse::testing::CliResult r = run_cli(command + " --help");
         EXPECT_EQ(r.exit_code, 0) << command << ": " << r.output;
         EXPECT_TRUE(contains(r.output, "Usage")) << command << ": " << r.output;
+        EXPECT_TRUE(contains(r.output, "Example:\n  volfuse " + command + " "))
+            << command << ": " << r.output;
     }
     EXPECT_TRUE(contains(run_cli("render --help").output, "--demo"));
+    // dch writes three files: their prefix is --prefix, and -o (one file elsewhere) is not shown.
+    const std::string dch = run_cli("dch --help").output;
+    EXPECT_TRUE(contains(dch, "--prefix PREFIX")) << dch;
+    EXPECT_FALSE(contains(dch, "-o,") || contains(dch, "--output")) << dch;
+}
+
+// `-o` names one output file in every command that has it: render and bsp write their PNG
+// there; dch, which writes three files, takes --prefix and says so when given -o.
+TEST(Cli, DashOIsOneFileInEveryCommand) {
+    for (const char* command : {"render", "bsp"}) {
+        const std::string help = run_cli(std::string(command) + " --help").output;
+        EXPECT_TRUE(contains(help, "-o,--output PNG")) << command << ": " << help;
+    }
+    const volfuse::testing::CliResult dch = run_cli("dch --demo -o colin");
+    EXPECT_EQ(dch.exit_code, 2) << dch.output;
+    EXPECT_TRUE(contains(dch.output, "volfuse: dch: -o names one output file in every command"))
+        << dch.output;
+    EXPECT_TRUE(contains(dch.output, "--prefix colin")) << dch.output;
+    const volfuse::testing::CliResult none = run_cli("dch --demo");
+    EXPECT_EQ(none.exit_code, 2) << none.output;
+    EXPECT_TRUE(contains(none.output, "--prefix is required")) << none.output;
 }
 
 // --version: CMake's project version, the git revision the binary was built from (or

@@ -78,7 +78,7 @@ TEST(DchCli, NestedSpheresHistogramFiguresAndJson) {
     const fs::path dir = scratch_dir("dch-spheres");
     const fs::path scene = write_scene(dir);
     const std::string prefix = (dir / "spheres").string();
-    const CliResult r = run_cli("dch " + scene.string() + " -o " + prefix + " --json " +
+    const CliResult r = run_cli("dch " + scene.string() + " --prefix " + prefix + " --json " +
                                 (dir / "dch.json").string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
 
@@ -132,7 +132,7 @@ TEST(DchCli, BenchCountsTheFragmentsAFixedArrayDrops) {
     const fs::path scene = dir / "fixed2.json";
     std::ofstream(scene) << text;
     const std::string prefix = (dir / "fixed2").string();
-    ASSERT_EQ(run_cli("dch " + scene.string() + " -o " + prefix).exit_code, 0);
+    ASSERT_EQ(run_cli("dch " + scene.string() + " --prefix " + prefix).exit_code, 0);
     const std::vector<double> csv = read_csv(prefix + "-histogram.csv");
     double expected = 0.0;
     for (std::size_t depth = 3; depth < csv.size(); ++depth)
@@ -165,7 +165,8 @@ TEST(DchCli, BenchCountsTheFragmentsAFixedArrayDrops) {
 TEST(DchCli, SizeOverridesTheScene) {
     const fs::path dir = scratch_dir("dch-size");
     const std::string prefix = (dir / "small").string();
-    const CliResult r = run_cli("dch " + write_scene(dir).string() + " --size 50x40 -o " + prefix);
+    const CliResult r =
+        run_cli("dch " + write_scene(dir).string() + " --size 50x40 --prefix " + prefix);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::vector<double> csv = read_csv(prefix + "-histogram.csv");
     double total = 0.0;
@@ -179,16 +180,19 @@ TEST(DchCli, SizeOverridesTheScene) {
 TEST(DchCli, ExitCodesAndNothingLeftBehind) {
     const fs::path dir = scratch_dir("dch-errors");
     const fs::path scene = write_scene(dir);
-    EXPECT_EQ(run_cli("dch " + scene.string()).exit_code, 2); // -o is required
-    EXPECT_EQ(run_cli("dch " + scene.string() + " -o x --size 0x5").exit_code, 2);
-    EXPECT_EQ(run_cli("dch -o " + (dir / "a").string()).exit_code, 2); // no SCENE
+    EXPECT_EQ(run_cli("dch " + scene.string()).exit_code, 2); // --prefix is required
+    EXPECT_EQ(run_cli("dch " + scene.string() + " --prefix x --size 0x5").exit_code, 2);
+    EXPECT_EQ(run_cli("dch --prefix " + (dir / "a").string()).exit_code, 2); // no SCENE
+    const CliResult o = run_cli("dch " + scene.string() + " -o " + (dir / "d").string());
+    EXPECT_EQ(o.exit_code, 2) << o.output; // -o is one file; dch writes three
+    EXPECT_TRUE(contains(o.output, "--prefix " + (dir / "d").string())) << o.output;
     const CliResult missing =
-        run_cli("dch " + (dir / "none.json").string() + " -o " + (dir / "b").string());
+        run_cli("dch " + (dir / "none.json").string() + " --prefix " + (dir / "b").string());
     EXPECT_EQ(missing.exit_code, 1) << missing.output;
     EXPECT_TRUE(contains(missing.output, "none.json")) << missing.output;
 
     const CliResult no_dir =
-        run_cli("dch " + scene.string() + " -o " + (dir / "absent" / "c").string());
+        run_cli("dch " + scene.string() + " --prefix " + (dir / "absent" / "c").string());
     EXPECT_EQ(no_dir.exit_code, 1) << no_dir.output;
     EXPECT_TRUE(contains(no_dir.output, "volfuse: ")) << no_dir.output;
     // Only the scene is there: no output and no temporaries.
