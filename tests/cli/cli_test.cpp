@@ -1,5 +1,6 @@
 // The volfuse binary end to end: exit codes (0 ok, 1 bad input, 2 usage), messages prefixed
-// "volfuse: ", `info` on a real volume, `diff` known answers, `render --demo` with the CPU
+// "volfuse: ", every command's --help with an example, `-o` one output file everywhere,
+// --version, `info` on a real volume, `diff` known answers, `render --demo` with the CPU
 // reference, and that a failing render leaves no output behind.
 #include <array>
 #include <cstdio>
@@ -18,16 +19,60 @@ using volfuse::testing::contains;
 using volfuse::testing::run_cli;
 using volfuse::testing::scratch_dir;
 
-TEST(Cli, HelpExitsZeroOnEveryCommand) {
+TEST(Cli, HelpExitsZeroAndShowsAnExampleOnEveryCommand) {
     const volfuse::testing::CliResult top = run_cli("--help");
     EXPECT_EQ(top.exit_code, 0) << top.output;
-    for (const char* command : {"render", "info", "diff", "bench"}) {
+    EXPECT_TRUE(contains(top.output, "--version")) << top.output;
+    for (const std::string command : {"render", "info", "diff", "bench", "bsp", "dch"}) {
         EXPECT_TRUE(contains(top.output, command)) << top.output;
-        const volfuse::testing::CliResult r = run_cli(std::string(command) + " --help");
+        const volfuse::testing::CliResult r = run_cli(command + " --help");
         EXPECT_EQ(r.exit_code, 0) << command << ": " << r.output;
         EXPECT_TRUE(contains(r.output, "Usage")) << command << ": " << r.output;
+        EXPECT_TRUE(contains(r.output, "Example:\n  volfuse " + command + " "))
+            << command << ": " << r.output;
     }
     EXPECT_TRUE(contains(run_cli("render --help").output, "--demo"));
+    // dch writes three files: their prefix is --prefix, and -o (one file elsewhere) is not shown.
+    const std::string dch = run_cli("dch --help").output;
+    EXPECT_TRUE(contains(dch, "--prefix PREFIX")) << dch;
+    EXPECT_FALSE(contains(dch, "-o,") || contains(dch, "--output")) << dch;
+}
+
+// `-o` names one output file in every command that has it: render and bsp write their PNG
+// there; dch, which writes three files, takes --prefix and says so when given -o.
+TEST(Cli, DashOIsOneFileInEveryCommand) {
+    for (const char* command : {"render", "bsp"}) {
+        const std::string help = run_cli(std::string(command) + " --help").output;
+        EXPECT_TRUE(contains(help, "-o,--output PNG")) << command << ": " << help;
+    }
+    const volfuse::testing::CliResult dch = run_cli("dch --demo -o colin");
+    EXPECT_EQ(dch.exit_code, 2) << dch.output;
+    EXPECT_TRUE(contains(dch.output, "volfuse: dch: -o names one output file in every command"))
+        << dch.output;
+    EXPECT_TRUE(contains(dch.output, "--prefix colin")) << dch.output;
+    const volfuse::testing::CliResult none = run_cli("dch --demo");
+    EXPECT_EQ(none.exit_code, 2) << none.output;
+    EXPECT_TRUE(contains(none.output, "--prefix is required")) << none.output;
+}
+
+// --version: CMake's project version, the git revision the binary was built from (or
+// "unknown" outside a git checkout) and the OpenGL line, exit 0 even without a context.
+TEST(Cli, VersionPrintsVersionRevisionAndOpenGl) {
+    const volfuse::testing::CliResult r = run_cli("--version");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(r.output.rfind(std::string("volfuse ") + VOLFUSE_VERSION + "\ngit revision: ", 0), 0u)
+        << r.output;
+    const std::size_t revision = r.output.find("git revision: ") + 14;
+    const std::string rev = r.output.substr(revision, r.output.find('\n', revision) - revision);
+    EXPECT_FALSE(rev.empty()) << r.output;
+    EXPECT_EQ(rev.find_first_of(" \t"), std::string::npos) << r.output;
+    EXPECT_TRUE(contains(r.output, "\nOpenGL: ")) << r.output;
+
+    // No EGL vendor library (glvnd finds none): no context, said on the OpenGL line, exit 0.
+    const volfuse::testing::CliResult no_gl =
+        run_cli("--version", "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json");
+    EXPECT_EQ(no_gl.exit_code, 0) << no_gl.output;
+    EXPECT_TRUE(contains(no_gl.output, "\nOpenGL: no context (EGL: ")) << no_gl.output;
 }
 
 TEST(Cli, UsageErrorsExitTwo) {
@@ -136,6 +181,29 @@ TEST(Cli, RenderDemoWithTheReferenceWritesPngAndStats) {
     EXPECT_GT(stats.at("samples").get<double>(), 0.0);
     for (const char* key : {"gpu_ms", "wall_ms", "rays", "programs_compiled", "load_ms"})
         EXPECT_TRUE(stats.contains(key)) << key;
+}
+
+// --size is the image the scene's default camera is framed for: the same picture as the scene
+// file giving that size (a tall image, where the horizontal angle is the tighter one).
+TEST(Cli, SizeIsTheImageTheDefaultCameraFrames) {
+    const fs::path dir = scratch_dir("size-framing");
+    const std::string volume = R"("volumes": [{"file": "procedural",
+        "procedural": {"kind": "sphere", "size": [8, 8, 8]}}])";
+    std::ofstream(dir / "square.json") << "{" + volume + "}";
+    std::ofstream(dir / "tall.json") << "{" + volume + R"(, "image": {"size": [12, 40]}})";
+    const volfuse::testing::CliResult given =
+        run_cli("render " + (dir / "square.json").string() +
+                " --renderer reference --size 12x40 -o " + (dir / "given.png").string());
+    ASSERT_EQ(given.exit_code, 0) << given.output;
+    const volfuse::testing::CliResult written =
+        run_cli("render " + (dir / "tall.json").string() + " --renderer reference -o " +
+                (dir / "written.png").string());
+    ASSERT_EQ(written.exit_code, 0) << written.output;
+    const volfuse::Image a = volfuse::read_png(dir / "given.png");
+    const volfuse::Image b = volfuse::read_png(dir / "written.png");
+    ASSERT_EQ(a.width, 12);
+    ASSERT_EQ(a.height, 40);
+    EXPECT_EQ(a.pixels, b.pixels); // one renderer, one camera: the same deterministic image
 }
 
 TEST(Cli, FailedStatsLeaveNoImage) {
