@@ -14,6 +14,10 @@ option(VOLFUSE_WERROR "Treat compiler warnings as errors" OFF)
 option(VOLFUSE_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(VOLFUSE_BUILD_TESTS "Build the test suite" ON)
 option(VOLFUSE_BUILD_BENCH "Build the Google Benchmark micro benchmarks" ON)
+# libFuzzer targets of fuzz/, one per reader (clang only, in a build directory of its own:
+# scripts/fuzz configures build-fuzz with clang++-14). Everything in such a build is compiled
+# with coverage and the address and undefined-behaviour sanitizers; the g++ build is untouched.
+option(VOLFUSE_FUZZ "Build the libFuzzer targets (clang, fuzz/)" OFF)
 
 add_compile_options(-Wall -Wextra -Wshadow)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -26,6 +30,16 @@ if(VOLFUSE_WERROR)
 endif()
 if(VOLFUSE_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+if(VOLFUSE_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "VOLFUSE_FUZZ needs clang for libFuzzer: configure a build directory "
+                            "of its own with -DCMAKE_CXX_COMPILER=clang++-14 (scripts/fuzz does)")
+    endif()
+    # Undefined behaviour aborts (a finding), it is not only printed.
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -51,4 +65,7 @@ endif()
 if(VOLFUSE_BUILD_BENCH)
     find_package(benchmark REQUIRED)
     add_subdirectory(bench)
+endif()
+if(VOLFUSE_FUZZ)
+    add_subdirectory(fuzz)
 endif()

@@ -1,0 +1,12 @@
+// Fuzz target: the reader of MRtrix streamlines, Float32/Float64, either byte order, through
+// load_lines() on the input written as input.tck.
+#include <volfuse/lines.hpp>
+
+#include "fuzz_input.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const auto bytes = volfuse::fuzz::input(data, size);
+    const auto path = volfuse::fuzz::write_input("input.tck", bytes);
+    volfuse::fuzz::expect_input_error([&] { volfuse::load_lines(path); });
+    return 0;
+}
