@@ -316,8 +316,9 @@ Volume read_nifti(const std::filesystem::path& path, const Progress& progress) {
         InflateStream stream(head, where);
         header.resize(stream.read(header));
     } else {
-        header.resize(std::min(head.size(), kNiftiHeaderBytes));
-        std::memcpy(header.data(), head.data(), header.size());
+        // Not memcpy: an empty file has no data() to copy from.
+        header.assign(head.begin(),
+                      head.begin() + std::ptrdiff_t(std::min(head.size(), kNiftiHeaderBytes)));
     }
     const NiftiHeader h = parse_nifti_header(header, where);
 

@@ -286,6 +286,14 @@ TEST(NiftiErrors, TruncatedFilesNameWhatIsMissing) {
     input_error([&] { read_nifti(dir / "half.nii.gz", {}); });
 }
 
+// Found by fuzz_nifti: an empty file reached memcpy(dst, nullptr, 0) (undefined behaviour).
+TEST(NiftiErrors, EmptyFile) {
+    testing::TempDir dir;
+    testing::write_bytes(dir / "empty.nii", Bytes{});
+    const std::string message = input_error([&] { read_nifti(dir / "empty.nii", {}); });
+    EXPECT_NE(message.find("empty.nii"), std::string::npos) << message;
+}
+
 TEST(NiftiErrors, HugeDimensionsAreRefusedWithoutAllocating) {
     testing::TempDir dir;
     const auto start = std::chrono::steady_clock::now();
