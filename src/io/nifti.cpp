@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cfloat>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 
@@ -21,6 +22,13 @@ namespace {
 
 constexpr std::size_t kHeader1 = 348;
 constexpr std::size_t kHeader2 = 540;
+constexpr double kMaxVoxOffset = 9007199254740992.0; // 2^53 bytes
+
+// `value` as the shortest text that reads back as it (4.2e+37, not 38 digits).
+std::string number_text(double value) {
+    char text[32];
+    return std::string(text, std::to_chars(text, text + sizeof text, value).ptr);
+}
 
 // The header fields volfuse uses, widened to the NIfTI-2 types.
 struct RawFields {
@@ -268,6 +276,11 @@ NiftiHeader parse_nifti_header(std::span<const std::uint8_t> bytes, const std::s
         f.vox_offset != std::floor(f.vox_offset))
         throw InputError(where, "vox_offset = " + std::to_string(f.vox_offset) +
                                     ": expected a whole number of bytes");
+    // Past 2^53 doubles skip whole numbers (and past 2^64 the offset does not fit in 64 bits);
+    // no file is that long.
+    if (f.vox_offset > kMaxVoxOffset)
+        throw InputError(where, "vox_offset = " + number_text(f.vox_offset) +
+                                    ": expected a byte offset of at most 2^53");
     if (f.vox_offset == 0.0) {
         h.vox_offset = std::uint64_t(minimum);
     } else if (f.vox_offset < minimum) {

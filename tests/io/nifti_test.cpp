@@ -4,6 +4,7 @@
 // (img.affine, header.get_qform(), np.asanyarray(img.dataobj)[i, j, k]) and are hard-coded here.
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <gtest/gtest.h>
 
 #include <volfuse/error.hpp>
@@ -344,6 +345,19 @@ TEST(NiftiErrors, GarbageAndUnsupportedHeaders) {
     spec.pixdim = {1, 1, 1, 1, 0, 0, 0, 0};
     spec.vox_offset = 100;
     EXPECT_NE(parse(testing::nifti_file(spec, {})).find("inside the header"), std::string::npos);
+}
+
+// Found by fuzz_nifti: a vox_offset past 2^64 was cast to a 64-bit offset (undefined
+// behaviour); every offset past 2^53 is refused.
+TEST(NiftiErrors, VoxOffsetBeyondAnyFile) {
+    NiftiSpec spec;
+    spec.order = io::native_endian();
+    Bytes b = testing::nifti_file(spec, Bytes(8, 0));
+    const float huge = 4.25846e37f;
+    std::memcpy(b.data() + 108, &huge, sizeof huge); // vox_offset, in the machine's order
+    const std::string message = input_error([&] { parse_nifti_header(b, "far.nii"); });
+    EXPECT_NE(message.find("far.nii: vox_offset = 4.25846"), std::string::npos) << message;
+    EXPECT_NE(message.find("at most 2^53"), std::string::npos) << message;
 }
 
 TEST(NiftiErrors, NotGzipButCorrupt) {
