@@ -55,6 +55,10 @@ RawSidecar parse_raw_sidecar(std::string_view json_text, const std::string& wher
         doc = json::parse(json_text);
     } catch (const json::parse_error& e) {
         throw InputError(where, std::string("invalid JSON: ") + e.what());
+    } catch (const json::out_of_range& e) {
+        // A number past the doubles' range (1e999): error 406, without a position.
+        throw InputError(where, std::string("invalid JSON: ") + e.what() +
+                                    " (expected numbers within +-1.8e308)");
     }
     if (!doc.is_object())
         throw InputError(where, "expected a JSON object");

@@ -96,6 +96,20 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
         if (colon != std::string::npos)
             what = what.substr(colon + 2);
         throw InputError(file + ":" + line_column(text, e.byte), "invalid JSON: " + what);
+    } catch (const nlohmann::json::out_of_range& e) {
+        // A number past the doubles' range (1e999): error 406, "number overflow parsing
+        // '1e999'", which has no position; the frames name the value being read.
+        const std::string what = e.what();
+        const std::size_t open = what.find('\''), close = what.rfind('\'');
+        std::string number =
+            open < close ? what.substr(open + 1, close - open - 1) : std::string("a number");
+        if (number.size() > 40)
+            number = number.substr(0, 40) + "...";
+        enter_element();
+        frames.push_back({});
+        const std::string path = frames_path(frames);
+        throw InputError(file, (path.empty() ? std::string("top level") : path) +
+                                   ": expected a number within +-1.8e308, got " + number);
     }
 }
 

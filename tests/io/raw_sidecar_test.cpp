@@ -79,6 +79,11 @@ TEST(RawSidecar, ErrorsNameTheKey) {
               std::string::npos);
     EXPECT_NE(error(R"({"dims": [2, 2, 2],)").find("invalid JSON"), std::string::npos);
     EXPECT_NE(error(R"([1, 2])").find("expected a JSON object"), std::string::npos);
+    // Found by fuzz_raw_sidecar: a number past the doubles' range escaped as nlohmann's
+    // out_of_range (error 406) instead of an InputError.
+    message = error(R"({"dims": [2, 2, 2], "type": "uint8", "offset": 7777E77777})");
+    EXPECT_EQ(message.rfind("s.json: invalid JSON: ", 0), 0u) << message;
+    EXPECT_NE(message.find("7777E77777"), std::string::npos) << message;
 }
 
 TEST(RawSidecar, MissingSidecarAndShortData) {

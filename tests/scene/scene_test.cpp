@@ -263,6 +263,17 @@ TEST(SceneLoader, JsonSyntaxErrorsNameLineAndColumn) {
     EXPECT_EQ(message.rfind("t.json:3:18: invalid JSON: ", 0), 0u) << message;
 }
 
+// Found by fuzz_scene: a number past the doubles' range escaped as nlohmann's out_of_range
+// (error 406) instead of an InputError.
+TEST(SceneLoader, NumbersPastTheDoublesRangeNameTheirPath) {
+    EXPECT_EQ(error_of(one_volume("", R"(, "camera": {"fov": 1e999})")),
+              "t.json: camera.fov: expected a number within +-1.8e308, got 1e999");
+    EXPECT_EQ(error_of(R"({"volumes": [{"file": "a", "window": [0, -7E7777]}]})"),
+              "t.json: volumes[0].window[1]: expected a number within +-1.8e308, got -7E7777");
+    EXPECT_EQ(error_of("1e400"),
+              "t.json: top level: expected a number within +-1.8e308, got 1e400");
+}
+
 TEST(SceneLoader, DuplicateKeysAreErrorsNamingTheirPath) {
     EXPECT_EQ(error_of(one_volume("", R"(, "camera": {"fov": 20, "fov": 30})")),
               "t.json: camera.fov: duplicate key");
