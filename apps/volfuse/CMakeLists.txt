@@ -15,6 +15,7 @@ add_executable(volfuse
     main.cpp
     cli_common.cpp
     cmd_render.cpp
+    progressive_run.cpp
     cmd_info.cpp
     cmd_diff.cpp
     cmd_bench.cpp
@@ -25,6 +26,6 @@ add_executable(volfuse
     ${version_strings})
 add_dependencies(volfuse volfuse_version_strings)
 target_include_directories(volfuse PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(volfuse PRIVATE volfuse_scene volfuse_render volfuse_fusion CLI11::CLI11
+target_link_libraries(volfuse PRIVATE volfuse_scene volfuse_render volfuse_progressive volfuse_fusion CLI11::CLI11
     nlohmann_json::nlohmann_json)
 set_target_properties(volfuse PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -63,8 +63,15 @@ CLI::Validator renderer_validator() {
         "{" + joined_renderer_names() + "}");
 }
 
-std::string example(const std::string& command_line) {
-    return "Example:\n  " + command_line + "\n";
+std::string example(const std::string& command_lines) {
+    std::string text = "Example:\n";
+    std::size_t start = 0;
+    while (start < command_lines.size()) {
+        const std::size_t end = std::min(command_lines.find('\n', start), command_lines.size());
+        text += "  " + command_lines.substr(start, end - start) + "\n";
+        start = end + 1;
+    }
+    return text;
 }
 
 Scene load_cli_scene(const std::string& scene_path, bool demo, const std::string& renderer,

@@ -21,10 +21,21 @@ struct RenderOptions {
     std::string renderer;
     std::string size;
     std::string stats;
+    std::string progressive;
+    double budget_ms = 30.0;
     bool demo = false;
 };
 
 int run_render(const RenderOptions& o) {
+    if (!o.progressive.empty()) {
+        if (!o.stats.empty())
+            throw UsageError("--stats: not with --progressive (its table has the statistics)");
+        double load_ms = 0.0;
+        const Scene scene = load_cli_scene(o.scene, o.demo, o.renderer, o.size, load_ms);
+        return run_progressive(scene, scene.render.renderer, o.progressive, o.budget_ms, o.output);
+    }
+    if (o.output.empty())
+        throw UsageError("-o,--output: required (or --progressive DIR)");
     const PreparedScene prepared = prepare_scene(o.scene, o.demo, o.renderer, o.size);
     const Scene& scene = prepared.scene;
     Renderer* const renderer = prepared.renderer.get();
@@ -99,15 +110,25 @@ Command add_render_command(CLI::App& app) {
     CLI::App* sub = app.add_subcommand("render", "Render one frame of a scene to a PNG");
     sub->add_option("scene", o->scene, "Scene file (JSON, docs/scene-format.md)")
         ->type_name("SCENE");
-    sub->add_option("-o,--output", o->output, "Output PNG")->required()->type_name("PNG");
+    sub->add_option("-o,--output", o->output, "Output PNG (with --progressive: the last rung)")
+        ->type_name("PNG");
     sub->add_option("--renderer", o->renderer, "Renderer (default: the scene's)")
         ->check(renderer_validator());
     sub->add_option("--size", o->size, "Image size (default: the scene's)")
         ->check(size_validator());
     sub->add_option("--stats", o->stats, "Write frame statistics as JSON")->type_name("JSON");
+    sub->add_option("--progressive", o->progressive,
+                    "Draw every rung of the quality ladder (seed 001) into DIR: rung-K.png and "
+                    "progressive.csv, with times and PSNR against the last rung")
+        ->type_name("DIR");
+    sub->add_option("--budget", o->budget_ms,
+                    "Frame budget of --progressive in ms: its first rung after a view change")
+        ->check(CLI::PositiveNumber)
+        ->default_val(30.0);
     sub->add_flag("--demo", o->demo, "Render the built-in demo scene (no SCENE)");
     sub->footer(example("volfuse render scenes/two-heads.json -o out.png --renderer raycast "
-                        "--size 512x512 --stats stats.json"));
+                        "--size 512x512 --stats stats.json\n"
+                        "volfuse render scenes/two-heads.json --progressive rungs/ --budget 30"));
     return {sub, [o] { return run_render(*o); }};
 }
 

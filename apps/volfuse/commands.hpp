@@ -49,8 +49,9 @@ std::optional<ImageSize> parse_size(const std::string& text);
 CLI::Validator size_validator();
 // A CLI11 check that accepts the names of renderer_names().
 CLI::Validator renderer_validator();
-// The footer of a command's --help: "Example:" and `command_line` indented below it.
-std::string example(const std::string& command_line);
+// The footer of a command's --help: "Example:" and `command_lines` (one or more, split at
+// newlines) indented below it.
+std::string example(const std::string& command_lines);
 
 // The scene from SCENE or, with `demo`, demo_scene(); exactly one must be given (UsageError).
 // Applies --renderer and --size overrides (empty keeps the scene's; --size is the image size
@@ -71,6 +72,11 @@ struct PreparedScene {
 };
 PreparedScene prepare_scene(const std::string& scene_path, bool demo, const std::string& renderer,
                             const std::string& size);
+
+// render --progressive: the ladder's rungs into `dir` (progressive_run.cpp); `final_png`, when
+// not empty, gets the last rung.
+int run_progressive(const Scene& scene, const std::string& renderer, const std::string& dir,
+                    double budget_ms, const std::string& final_png);
 
 // The GL device `renderer` draws on (gl_device()), or "" for the CPU reference.
 std::string gl_device_of(const Renderer& renderer);

@@ -56,13 +56,27 @@ struct Frame {
     std::vector<std::uint32_t> depth_complexity;
 };
 
+// A scene's data made ready for the GL renderers: its volumes on the GPU (bricks, levels,
+// page tables) and, once a cell renderer asks, its BSP cells. Renderers of one scene share
+// them instead of each uploading and building its own (render/common/scene_resources.hpp).
+class SceneResources;
+
 class Renderer {
 public:
     virtual ~Renderer() = default;
     virtual std::string_view name() const = 0;
     // Takes the scene's data (uploads textures, builds acceleration structures). The scene
     // must stay alive while the renderer uses it. May be called again with another scene.
-    virtual void set_scene(const Scene& scene) = 0;
+    void set_scene(const Scene& scene) { set_scene(scene, nullptr); }
+    // The same, drawing from `shared` (another renderer's resources()) instead of making its
+    // own: `scene` may differ from the scene they were made for only in the renderer,
+    // render.step, the image size, the camera, the background and the settings of one
+    // renderer (oracle, adaptive, abuffer, shaders, pre-integration); anything else is a
+    // caller's bug (std::logic_error). CPU renderers ignore it.
+    virtual void set_scene(const Scene& scene, std::shared_ptr<SceneResources> shared) = 0;
+    // What this renderer draws from, for others to share; null for CPU renderers and before
+    // set_scene.
+    virtual std::shared_ptr<SceneResources> resources() const { return nullptr; }
     // Renders the scene set last through `camera` at the scene's image size.
     virtual Frame render(const Camera& camera) = 0;
 };

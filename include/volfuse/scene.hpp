@@ -24,6 +24,8 @@ struct Shading {
     double diffuse = 0.7;
     double specular = 0.3;
     double shininess = 32.0;
+
+    bool operator==(const Shading&) const = default;
 };
 
 // A half-space that clips a volume: the points p with dot(p - point, normal) >= 0 are
@@ -31,6 +33,8 @@ struct Shading {
 struct ClipPlane {
     glm::dvec3 point{0.0};
     glm::dvec3 normal{0.0, 0.0, 1.0}; // unit length
+
+    bool operator==(const ClipPlane&) const = default;
 
     // Signed distance of p, world units: >= 0 on the kept side.
     double distance(const glm::dvec3& p) const { return glm::dot(p - point, normal); }

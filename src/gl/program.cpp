@@ -79,9 +79,12 @@ GLuint ProgramCache::get(const ProgramKey& key) {
 }
 
 void ProgramCache::use(GLuint program) {
-    if (program != current_) {
+    // The context's program, not the last this cache used: other renderers (another pane,
+    // another rung) use the same context in between.
+    GLint current = 0;
+    glGetIntegerv(GL_CURRENT_PROGRAM, &current);
+    if (GLuint(current) != program) {
         glUseProgram(program);
-        current_ = program;
         ++switches_;
     }
 }

@@ -29,7 +29,7 @@ public:
     // Returns the linked program, compiling it on first use. Throws GlError with the shader
     // name and line on a compile or link error.
     GLuint get(const ProgramKey& key);
-    // glUseProgram, counting switches.
+    // glUseProgram unless `program` is the context's current one, counting switches.
     void use(GLuint program);
 
     unsigned compiled() const { return compiled_; }
@@ -40,7 +40,6 @@ private:
     std::map<ProgramKey, GLuint> programs_;
     unsigned compiled_ = 0;
     unsigned switches_ = 0;
-    GLuint current_ = 0;
 };
 
 } // namespace volfuse::gl

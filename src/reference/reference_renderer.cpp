@@ -36,7 +36,7 @@ ReferenceRenderer::ReferenceRenderer(ReferenceOptions options) : options_(std::m
 
 ReferenceRenderer::~ReferenceRenderer() = default;
 
-void ReferenceRenderer::set_scene(const Scene& scene) {
+void ReferenceRenderer::set_scene(const Scene& scene, std::shared_ptr<SceneResources>) {
     std::vector<reference::PreparedVolume> volumes;
     for (std::size_t i = 0; i < scene.volumes.size(); ++i) {
         const SceneVolume& v = scene.volumes[i];

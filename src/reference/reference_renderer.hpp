@@ -50,8 +50,9 @@ public:
 
     std::string_view name() const override { return "reference"; }
     // Throws InputError naming the scene and volume when a volume's world_from_index is
-    // singular or not finite.
-    void set_scene(const Scene& scene) override;
+    // singular or not finite. It has nothing to share: `shared` is ignored.
+    using Renderer::set_scene;
+    void set_scene(const Scene& scene, std::shared_ptr<SceneResources> shared) override;
     // Renders scene.width x scene.height; stats: rays = pixels, samples = sub-steps summed
     // over the volumes active in them, wall_ms. Throws std::logic_error without a scene.
     Frame render(const Camera& camera) override;

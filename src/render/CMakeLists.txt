@@ -4,7 +4,7 @@ add_library(volfuse_render_common STATIC common/occupancy.cpp common/gpu_volume.
     common/frame_target.cpp common/frame_stats.cpp common/pixel_ray_uniforms.cpp common/cell_programs.cpp
     common/ray_bounds.cpp common/stat_counters.cpp common/volume_atlas.cpp
     common/resident_scene.cpp common/view_projection.cpp common/oracle_texture.cpp
-    common/preintegration_texture.cpp)
+    common/preintegration_texture.cpp common/scene_resources.cpp)
 # The project root too: render/common/bindings.hpp includes shaders/common/bindings.h.
 target_include_directories(volfuse_render_common PUBLIC ${PROJECT_SOURCE_DIR}/src
     ${PROJECT_SOURCE_DIR})

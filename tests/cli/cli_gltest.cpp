@@ -85,5 +85,32 @@ TEST(CliGl, TheDefaultRendererFitsTheScene) {
     }
 }
 
+// --progressive writes every rung, a table with a row per rung, and the last rung as the
+// frame a plain render gives; without it -o is required.
+TEST(CliGl, ProgressiveWritesEveryRungAndTheTable) {
+    const auto dir = scratch_dir("progressive");
+    const CliResult r = run_cli("render --demo --size 64x64 --progressive " +
+                                (dir / "rungs").string() + " -o " + (dir / "last.png").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "| rung |")) << r.output;
+    std::ifstream csv(dir / "rungs" / "progressive.csv");
+    std::string line;
+    int rows = -1; // the header
+    while (std::getline(csv, line))
+        ++rows;
+    EXPECT_GE(rows, 3);
+    for (int k = 0; k < rows; ++k)
+        EXPECT_TRUE(std::filesystem::exists(dir / "rungs" / ("rung-" + std::to_string(k) + ".png")))
+            << k;
+    const CliResult plain =
+        run_cli("render --demo --size 64x64 -o " + (dir / "plain.png").string());
+    ASSERT_EQ(plain.exit_code, 0) << plain.output;
+    EXPECT_TRUE(images_match("cli-progressive-last", read_png(dir / "last.png"),
+                             read_png(dir / "plain.png"), {200.0, 0.0, 0.0}));
+    const CliResult neither = run_cli("render --demo --size 64x64");
+    EXPECT_EQ(neither.exit_code, 2) << neither.output;
+    EXPECT_TRUE(contains(neither.output, "--progressive")) << neither.output;
+}
+
 } // namespace
 } // namespace volfuse::testing

@@ -22,7 +22,7 @@
 #include "render/common/gpu_volume.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/ray_bounds.hpp"
-#include "render/common/resident_scene.hpp"
+#include "render/common/scene_resources.hpp"
 #include "render/common/stat_counters.hpp"
 #include "render/common/view_projection.hpp"
 #include "render/common/volume_atlas.hpp"
@@ -70,7 +70,8 @@ std::string define(const char* name, long long value) {
 class ABufferRenderer final : public Renderer {
 public:
     std::string_view name() const override { return "abuffer"; }
-    void set_scene(const Scene& scene) override;
+    void set_scene(const Scene& scene, std::shared_ptr<SceneResources> shared) override;
+    std::shared_ptr<SceneResources> resources() const override { return resources_; }
     Frame render(const Camera& camera) override;
 
 private:
@@ -81,9 +82,8 @@ private:
 
     // First member: the context must exist before any GL object below is made.
     gl::GlContext& context_ = gl::GlContext::instance();
-    const Scene* scene_ = nullptr; // resident_'s
-    ResidentScene resident_;
-    VolumeAtlas volumes_;
+    const Scene* scene_ = nullptr;
+    std::shared_ptr<SceneResources> resources_;
     gl::Texture tf_, tf_step_;
     gl::PositionBuffer geometry_; // mesh triangles, then the volume boxes' faces
     std::vector<DrawRange> mesh_draws_, volume_draws_;
@@ -104,9 +104,7 @@ private:
     std::vector<std::string> group_defines_; // classify.comp's NUM_GROUPS and GROUP_SIZES
 };
 
-void ABufferRenderer::set_scene(const Scene& given) {
-    resident_ = ResidentScene(given, "abuffer");
-    const Scene& scene = resident_.scene();
+void ABufferRenderer::set_scene(const Scene& scene, std::shared_ptr<SceneResources> shared) {
     if (scene.volumes.empty() && scene.meshes.empty())
         throw InputError(scene.source, "the scene has no volumes and no meshes");
     const ABufferSettings& ab = scene.render.abuffer;
@@ -114,10 +112,10 @@ void ABufferRenderer::set_scene(const Scene& given) {
         ab.arrays.front() < 1 || ab.arrays.back() > kMaxABufferArray)
         throw InputError(scene.source, "render.abuffer.arrays: expected increasing sizes in 1.." +
                                            std::to_string(kMaxABufferArray));
+    resources_ = take_resources(scene, std::move(shared), "abuffer");
     scene_ = &scene;
     width_ = scene.width;
     height_ = scene.height;
-    volumes_ = VolumeAtlas(scene, resident_, "abuffer");
     if (!scene.volumes.empty()) {
         tf_ = upload_transfer_functions(scene.volumes);
         tf_step_ = upload_step_transfer_functions(scene);
@@ -316,7 +314,7 @@ void ABufferRenderer::resolve(const Camera& camera) {
         glBindTextureUnit(VF_UNIT_TF, tf_.id());
         glBindTextureUnit(VF_UNIT_TF_STEP, tf_step_.id());
         glBindTextureUnit(VF_UNIT_BOUNDS, ray_bounds_.texture());
-        volumes_.bind();
+        resources_->atlas().bind();
     }
     const GLintptr args_offset = GLintptr((4 + 4 * groups + 15) / 16 * 16);
     const bool loop_limit = context_.llvmpipe();
@@ -331,7 +329,7 @@ void ABufferRenderer::resolve(const Camera& camera) {
                               " fragments, more than llvmpipe's loop limit lets one resolve "
                               "page walk");
         }
-        std::vector<std::string> defines = volumes_.defines();
+        std::vector<std::string> defines = resources_->atlas().defines();
         defines.insert(defines.end(), {"COMPUTE_STAGE 1", define("ARRAY_SIZE", size),
                                        define("PAGED", paged ? 1 : 0),
                                        define("NUM_CLIPS", long(clips_.planes.size())),
@@ -363,7 +361,7 @@ void ABufferRenderer::resolve(const Camera& camera) {
 Frame ABufferRenderer::render(const Camera& camera) {
     const auto start = std::chrono::steady_clock::now();
     const Scene& scene = *scene_;
-    const std::uint64_t uploaded = volumes_.follow_camera(resident_, camera);
+    const std::uint64_t uploaded = resources_->follow_camera(camera);
     programs_.reset_counters();
     const glm::mat4 view_proj =
         view_projection(camera, width_, height_, depth_range(camera, bounds_));
@@ -405,7 +403,7 @@ Frame ABufferRenderer::render(const Camera& camera) {
     frame.stats.samples = counters[VF_STAT_SAMPLES];
     frame.stats.dropped = counters[VF_STAT_DROPPED];
     frame.stats.fragments = produced.total;
-    add_volume_stats(frame, volumes_, resident_);
+    add_volume_stats(frame, *resources_);
     frame.stats.bricks_uploaded = uploaded;
     frame.stats.stages = stage_timer_.read();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -21,7 +21,7 @@
 #include "render/common/oracle_texture.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/preintegration_texture.hpp"
-#include "render/common/resident_scene.hpp"
+#include "render/common/scene_resources.hpp"
 #include "render/common/stat_counters.hpp"
 #include "render/common/volume_atlas.hpp"
 #include "sampling/adaptive_slices.hpp"
@@ -57,9 +57,7 @@ class AdaptiveRenderer final : public Renderer {
 public:
     std::string_view name() const override { return "adaptive"; }
 
-    void set_scene(const Scene& given) override {
-        resident_ = ResidentScene(given, "adaptive");
-        const Scene& scene = resident_.scene();
+    void set_scene(const Scene& scene, std::shared_ptr<SceneResources> shared) override {
         if (scene.volumes.size() != 1)
             throw InputError(scene.source,
                              "volumes: the adaptive renderer draws one volume (seed 000's "
@@ -69,9 +67,9 @@ public:
         if (!scene.meshes.empty())
             throw InputError(scene.source, "meshes: the adaptive renderer draws a volume only; use "
                                            "cell-raycast (convex meshes) or abuffer");
+        resources_ = take_resources(scene, std::move(shared), "adaptive");
         scene_ = &scene;
         lmax_ = scene.render.adaptive_lmax;
-        volumes_ = VolumeAtlas(scene, resident_, "adaptive");
         clips_ = clip_uniforms(scene.volumes);
         color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "adaptive");
         stats_ = StatCounters(VF_STAT_COUNT);
@@ -79,8 +77,8 @@ public:
         // The oracle the slices follow (none asks for the default, data); lmax 0 needs none.
         oracle_ = {};
         if (lmax_ > 0)
-            oracle_ =
-                make_oracle_texture(scene.volumes[0], volumes_.volumes()[0], scene.render, lmax_);
+            oracle_ = make_oracle_texture(scene.volumes[0], resources_->atlas().volumes()[0],
+                                          scene.render, lmax_);
         // Layer m holds segments of m base steps, from 0 to the longest ray between two slices
         // 2^lmax steps apart: 1 / cos longer at the corner of the scene camera's view.
         const double longest = double(1 << lmax_) / corner_cosine(scene);
@@ -90,6 +88,7 @@ public:
         preintegration_ = make_preintegration_texture(scene.volumes[0], lengths);
     }
 
+    std::shared_ptr<SceneResources> resources() const override { return resources_; }
     Frame render(const Camera& camera) override;
 
 private:
@@ -98,10 +97,9 @@ private:
 
     // First member: the context must exist before any GL object below is made.
     gl::GlContext& context_ = gl::GlContext::instance();
-    const Scene* scene_ = nullptr; // resident_'s
-    ResidentScene resident_;
+    const Scene* scene_ = nullptr;
+    std::shared_ptr<SceneResources> resources_;
     int lmax_ = 0;
-    VolumeAtlas volumes_;
     OracleTexture oracle_;
     PreintegrationTexture preintegration_;
     FrameTarget color_;
@@ -145,13 +143,13 @@ glm::dvec2 box_depths(const SceneVolume& volume, const Camera& camera) {
 Frame AdaptiveRenderer::render(const Camera& camera) {
     const auto start = std::chrono::steady_clock::now();
     const Scene& scene = *scene_;
-    const std::uint64_t uploaded = volumes_.follow_camera(resident_, camera);
+    const std::uint64_t uploaded = resources_->follow_camera(camera);
     const bool perspective = camera.projection == Projection::Perspective;
     programs_.reset_counters();
     stats_.clear();
     timer_.begin();
 
-    std::vector<std::string> defines = volumes_.defines();
+    std::vector<std::string> defines = resources_->atlas().defines();
     const std::vector<std::string> pyramid = pyramid_defines();
     defines.insert(defines.end(), pyramid.begin(), pyramid.end());
     const std::vector<std::string> tables = preintegration_defines(preintegration_);
@@ -190,7 +188,7 @@ Frame AdaptiveRenderer::render(const Camera& camera) {
     glUniform1f(loc("u_lateral"), float(pixel / step));
     bind_preintegration(preintegration_);
     bind_oracle(program, oracle_);
-    volumes_.bind();
+    resources_->atlas().bind();
     stats_.bind();
     glBindImageTexture(VF_IMAGE_OUTPUT, color_.texture(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                        GL_RGBA32F);
@@ -207,7 +205,7 @@ Frame AdaptiveRenderer::render(const Camera& camera) {
     frame.stats.samples = counters[VF_STAT_SAMPLES];
     frame.stats.fragments = counters[VF_STAT_FRAGMENTS];
     frame.stats.syntheses = counters[VF_STAT_SYNTHESES];
-    add_volume_stats(frame, volumes_, resident_);
+    add_volume_stats(frame, *resources_);
     frame.stats.bricks_uploaded = uploaded;
     frame.stats.oracle_ms = oracle_.ms;
     frame.stats.preintegration_ms = preintegration_.ms;

@@ -19,13 +19,6 @@ struct indexed {
     char text[64];
 };
 
-fusion::BspOptions bsp_options(const Scene& scene) {
-    fusion::BspOptions o;
-    o.scheme = scene.render.bsp == BspScheme::Fast ? fusion::PlaneScheme::fast
-                                                   : fusion::PlaneScheme::minimum_complexity;
-    return o;
-}
-
 const Scene& checked(const Scene& scene) {
     if (scene.volumes.empty() && scene.meshes.empty())
         throw InputError(scene.source, "the scene has no volumes and no meshes");
@@ -34,10 +27,9 @@ const Scene& checked(const Scene& scene) {
 
 } // namespace
 
-CellScene::CellScene(const Scene& scene, const char* who)
-    : resident_(checked(scene), who),
-      cells_(fusion::build_scene_cells(resident_.scene(), bsp_options(scene))),
-      volumes_(resident_.scene(), resident_, who) {
+CellScene::CellScene(const Scene& scene, std::shared_ptr<SceneResources> shared, const char* who)
+    : scene_(&checked(scene)), resources_(take_resources(scene, std::move(shared), who)),
+      cells_(&resources_->cells()) {
     if (!scene.volumes.empty()) {
         tf_ = upload_transfer_functions(scene.volumes);
         tf_step_ = upload_step_transfer_functions(scene);
@@ -47,7 +39,7 @@ CellScene::CellScene(const Scene& scene, const char* who)
 std::vector<std::string> CellScene::cell_defines(const fusion::Cell& cell,
                                                  const std::vector<std::string>& extra) const {
     const Scene& scene = this->scene();
-    std::vector<std::string> d = volumes_.defines();
+    std::vector<std::string> d = volumes().defines();
     d.push_back("NUM_MESHES " + std::to_string(scene.meshes.size()));
     d.push_back("CELL_VOLUMES " + std::to_string(cell.volumes.size()));
     if (scene.render.shaders == ShaderScheme::PerCombination && !cell.volumes.empty()) {
@@ -65,7 +57,7 @@ void CellScene::bind_textures() const {
         return;
     glBindTextureUnit(VF_UNIT_TF, tf_.id());
     glBindTextureUnit(VF_UNIT_TF_STEP, tf_step_.id());
-    volumes_.bind();
+    volumes().bind();
 }
 
 bool CellScene::prepare_program(GLuint program) {

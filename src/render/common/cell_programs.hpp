@@ -18,22 +18,21 @@
 #include "gl/objects.hpp"
 #include "gl/program.hpp"
 #include "render/common/gpu_volume.hpp"
-#include "render/common/resident_scene.hpp"
-#include "render/common/volume_atlas.hpp"
+#include "render/common/scene_resources.hpp"
 
 namespace volfuse::render {
 
 class CellScene {
 public:
-    // Builds the BSP (scene.render.bsp) and uploads the volumes and TFs. Throws InputError
-    // naming the scene (and `who`, the renderer) for too many volumes or a mesh that is not
-    // closed and convex.
-    CellScene(const Scene& scene, const char* who);
+    // Takes the BSP (scene.render.bsp) and the volumes from `shared` (or makes them when it
+    // is null) and uploads the TFs. Throws InputError naming the scene (and `who`, the
+    // renderer) for too many volumes or a mesh that is not closed and convex.
+    CellScene(const Scene& scene, std::shared_ptr<SceneResources> shared, const char* who);
 
-    const Scene& scene() const { return resident_.scene(); }
-    const ResidentScene& resident() const { return resident_; }
-    const fusion::SceneCells& cells() const { return cells_; }
-    const VolumeAtlas& volumes() const { return volumes_; }
+    const Scene& scene() const { return *scene_; }
+    const std::shared_ptr<SceneResources>& resources() const { return resources_; }
+    const fusion::SceneCells& cells() const { return *cells_; }
+    const VolumeAtlas& volumes() const { return resources_->atlas(); }
 
     // The defines of the variant for `cell` under the scene's shader scheme (the per-count
     // scheme gives every cell of n volumes the same ones), followed by
@@ -53,13 +52,13 @@ public:
     // bricks uploaded.
     std::uint64_t begin_frame(const Camera& camera) {
         prepared_.clear();
-        return volumes_.follow_camera(resident_, camera);
+        return resources_->follow_camera(camera);
     }
 
 private:
-    ResidentScene resident_; // first: the members below are made from its scene
-    fusion::SceneCells cells_;
-    VolumeAtlas volumes_;
+    const Scene* scene_;
+    std::shared_ptr<SceneResources> resources_;
+    const fusion::SceneCells* cells_; // resources_'
     gl::Texture tf_, tf_step_;
     std::set<GLuint> prepared_;
 };

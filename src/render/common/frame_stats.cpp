@@ -19,7 +19,9 @@ void finish_frame(Frame& frame, double gpu_ms, const gl::ProgramCache& programs,
                       " during the frame");
 }
 
-void add_volume_stats(Frame& frame, const VolumeAtlas& volumes, const ResidentScene& resident) {
+void add_volume_stats(Frame& frame, const SceneResources& resources) {
+    const VolumeAtlas& volumes = resources.atlas();
+    const ResidentScene& resident = resources.resident();
     frame.stats.bricks = std::uint64_t(volumes.bricks());
     frame.stats.atlases = volumes.atlases();
     frame.stats.volume_bytes = std::uint64_t(volumes.bytes());

@@ -7,8 +7,7 @@
 #include <volfuse/renderer.hpp>
 
 #include "gl/program.hpp"
-#include "render/common/resident_scene.hpp"
-#include "render/common/volume_atlas.hpp"
+#include "render/common/scene_resources.hpp"
 
 namespace volfuse::render {
 
@@ -20,6 +19,6 @@ void finish_frame(Frame& frame, double gpu_ms, const gl::ProgramCache& programs,
 
 // Fills frame.stats' bricks, atlases and volume_bytes from the renderer's volumes, and the
 // pyramid levels it drew them from (levels, pyramid_ms, pyramid_bytes).
-void add_volume_stats(Frame& frame, const VolumeAtlas& volumes, const ResidentScene& resident);
+void add_volume_stats(Frame& frame, const SceneResources& resources);
 
 } // namespace volfuse::render

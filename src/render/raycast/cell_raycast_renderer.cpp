@@ -54,7 +54,10 @@ struct CellDraw {
 class CellRaycastRenderer final : public Renderer {
 public:
     std::string_view name() const override { return "cell-raycast"; }
-    void set_scene(const Scene& scene) override;
+    void set_scene(const Scene& scene, std::shared_ptr<SceneResources> shared) override;
+    std::shared_ptr<SceneResources> resources() const override {
+        return cells_ ? cells_->resources() : nullptr;
+    }
     Frame render(const Camera& camera) override;
 
 private:
@@ -74,9 +77,8 @@ private:
     Box3 cell_bounds_{glm::dvec3(-0.5), glm::dvec3(0.5)}; // world bounds of the cells
 };
 
-void CellRaycastRenderer::set_scene(const Scene& given) {
-    cells_.emplace(given, "cell-raycast");
-    const Scene& scene = cells_->scene(); // with coarser levels where the GPU budget asks
+void CellRaycastRenderer::set_scene(const Scene& scene, std::shared_ptr<SceneResources> shared) {
+    cells_.emplace(scene, std::move(shared), "cell-raycast");
     const fusion::SceneCells& sc = cells_->cells();
     std::vector<FaceVertex> vertices;
     draws_.clear();
@@ -261,7 +263,7 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
     frame.stats.samples = counters[VF_STAT_SAMPLES];
     frame.stats.rays = counters[VF_STAT_RAYS]; // cell segments: a ray crossing n cells counts n
     frame.stats.cells = queue.size();
-    add_volume_stats(frame, cs.volumes(), cs.resident());
+    add_volume_stats(frame, *cs.resources());
     frame.stats.bricks_uploaded = uploaded;
     frame.stats.oracle_ms = oracle_.ms;
     frame.stats.preintegration_ms = preintegration_.ms;

@@ -23,7 +23,7 @@
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/preintegration_texture.hpp"
 #include "render/common/ray_bounds.hpp"
-#include "render/common/resident_scene.hpp"
+#include "render/common/scene_resources.hpp"
 #include "render/common/stat_counters.hpp"
 #include "render/common/volume_atlas.hpp"
 #include "transfer/preintegration.hpp"
@@ -37,17 +37,16 @@ public:
 
     std::string_view name() const override { return "raycast"; }
 
-    void set_scene(const Scene& given) override {
-        resident_ = ResidentScene(given, "raycast");
-        const Scene& scene = resident_.scene();
+    void set_scene(const Scene& scene, std::shared_ptr<SceneResources> shared) override {
         if (scene.volumes.empty())
             throw InputError(scene.source, "the scene has no volumes");
         if (!scene.meshes.empty())
             throw InputError(scene.source,
                              "meshes: the raycast renderer draws volumes only; use cell-raycast "
                              "(convex meshes) or the reference");
+        resources_ = take_resources(scene, std::move(shared), "raycast");
         scene_ = &scene;
-        volumes_ = VolumeAtlas(scene, resident_, "raycast");
+        const VolumeAtlas& volumes = resources_->atlas();
         tf_ = upload_transfer_functions(scene.volumes);
         tf_step_ = upload_step_transfer_functions(scene);
         bounds_ = RayBounds(scene, "raycast");
@@ -59,7 +58,7 @@ public:
         // The oracle drives the march of a lone volume (the steps wholly inside its box).
         oracle_ = {};
         if (scene.render.oracle != OracleMode::None && scene.volumes.size() == 1)
-            oracle_ = make_oracle_texture(scene.volumes[0], volumes_.volumes()[0], scene.render,
+            oracle_ = make_oracle_texture(scene.volumes[0], volumes.volumes()[0], scene.render,
                                           kOracleLmax);
         // Pre-integrated segments for a lone volume that asks for them, a table per length
         // the oracle may give.
@@ -70,14 +69,14 @@ public:
                 doubling_lengths(scene.render.step, oracle_.texture ? kOracleLmax : 0));
     }
 
+    std::shared_ptr<SceneResources> resources() const override { return resources_; }
     Frame render(const Camera& camera) override;
 
 private:
     // First member: the context must exist before any GL object below is made.
     gl::GlContext& context_ = gl::GlContext::instance();
-    const Scene* scene_ = nullptr; // resident_'s
-    ResidentScene resident_;
-    VolumeAtlas volumes_;
+    const Scene* scene_ = nullptr;
+    std::shared_ptr<SceneResources> resources_;
     gl::Texture tf_, tf_step_;
     RayBounds bounds_;
     OracleTexture oracle_;
@@ -94,7 +93,7 @@ private:
 Frame RaycastRenderer::render(const Camera& camera) {
     const auto start = std::chrono::steady_clock::now();
     const Scene& scene = *scene_;
-    const std::uint64_t uploaded = volumes_.follow_camera(resident_, camera);
+    const std::uint64_t uploaded = resources_->follow_camera(camera);
     const bool perspective = camera.projection == Projection::Perspective;
     programs_.reset_counters();
     const int width = scene.width, height = scene.height;
@@ -104,7 +103,7 @@ Frame RaycastRenderer::render(const Camera& camera) {
     timer_.begin();
     bounds_.draw(camera, programs_);
 
-    std::vector<std::string> defines = volumes_.defines();
+    std::vector<std::string> defines = resources_->atlas().defines();
     defines.insert(defines.end(),
                    {std::string("PERSPECTIVE ") + (perspective ? "1" : "0"),
                     "NUM_CLIPS " + std::to_string(clips_.planes.size()), oracle_define(oracle_)});
@@ -125,7 +124,7 @@ Frame RaycastRenderer::render(const Camera& camera) {
     glBindTextureUnit(VF_UNIT_BOUNDS, bounds_.texture());
     bind_preintegration(preintegration_);
     bind_oracle(program, oracle_);
-    volumes_.bind();
+    resources_->atlas().bind();
     stats_.bind();
     glBindVertexArray(empty_vao_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -136,7 +135,7 @@ Frame RaycastRenderer::render(const Camera& camera) {
     const std::vector<std::uint64_t> counters = stats_.read();
     frame.stats.samples = counters[VF_STAT_SAMPLES];
     frame.stats.rays = counters[VF_STAT_RAYS];
-    add_volume_stats(frame, volumes_, resident_);
+    add_volume_stats(frame, *resources_);
     frame.stats.bricks_uploaded = uploaded;
     frame.stats.oracle_ms = oracle_.ms;
     frame.stats.preintegration_ms = preintegration_.ms;

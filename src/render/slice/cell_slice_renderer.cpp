@@ -74,7 +74,10 @@ void add_polygon(std::vector<Vertex>& out, const std::vector<glm::dvec3>& polygo
 class CellSliceRenderer final : public Renderer {
 public:
     std::string_view name() const override { return "cell-slice"; }
-    void set_scene(const Scene& scene) override;
+    void set_scene(const Scene& scene, std::shared_ptr<SceneResources> shared) override;
+    std::shared_ptr<SceneResources> resources() const override {
+        return cells_ ? cells_->resources() : nullptr;
+    }
     Frame render(const Camera& camera) override;
 
 private:
@@ -107,9 +110,8 @@ private:
     bool early_termination_ = false;
 };
 
-void CellSliceRenderer::set_scene(const Scene& given) {
-    cells_.emplace(given, "cell-slice");
-    const Scene& scene = cells_->scene(); // with coarser levels where the GPU budget asks
+void CellSliceRenderer::set_scene(const Scene& scene, std::shared_ptr<SceneResources> shared) {
+    cells_.emplace(scene, std::move(shared), "cell-slice");
     const fusion::SceneCells& sc = cells_->cells();
     geometry_.clear();
     for (const fusion::Cell& cell : sc.cells) {
@@ -370,7 +372,7 @@ Frame CellSliceRenderer::render(const Camera& camera) {
     frame.image = color_.read_image(scene.background);
     frame.stats.samples = stats_.read()[VF_STAT_SAMPLES];
     frame.stats.cells = draws.size();
-    add_volume_stats(frame, cs.volumes(), cs.resident());
+    add_volume_stats(frame, *cs.resources());
     frame.stats.bricks_uploaded = uploaded;
     frame.stats.preintegration_ms = preintegration_.ms;
     finish_frame(frame, timer_.elapsed_ms(), programs_, start, "cell-slice");

@@ -1,0 +1,115 @@
+// Renderers sharing one scene's uploads (SceneResources), and progressive refinement over
+// them: every rung's renderer draws what a renderer made for the rung's scene alone would,
+// the last rung is the scene's own image, and the rungs approach it.
+#include <gtest/gtest.h>
+#include <stdexcept>
+
+#include <volfuse/progressive.hpp>
+#include <volfuse/renderer.hpp>
+
+#include "../render/scenes.hpp"
+#include "render/common/scene_resources.hpp"
+#include "testing.hpp"
+
+namespace volfuse::testing {
+namespace {
+
+Scene blob_scene() {
+    auto v = blob_volume({48, 48, 48}, {1.0, 1.0, 1.0}, 7);
+    Scene s = test_scene({centred_volume(v, {0, 1, 0}, 20.0, {1.0, 0.6, 0.3}, 0.3)});
+    s.render.early_termination = true;
+    return s;
+}
+
+// The same pixels: renderers sharing resources must not change a bit of the image.
+void expect_identical(const std::string& name, const Image& a, const Image& b) {
+    EXPECT_TRUE(images_match(name, a, b, {200.0, 0.0, 0.0}));
+}
+
+TEST(SharedResources, RenderersOfScenesThatDifferInStepSizeAndRendererShareOneUpload) {
+    const Scene scene = blob_scene();
+    Scene variant = scene;
+    variant.render.step = 1.0;
+    variant.width = variant.height = 64;
+    auto first = make_renderer("raycast");
+    first->set_scene(scene);
+    ASSERT_TRUE(first->resources());
+    for (const char* name : {"raycast", "cell-raycast", "cell-slice", "abuffer", "adaptive"}) {
+        SCOPED_TRACE(name);
+        auto shared = make_renderer(name);
+        shared->set_scene(variant, first->resources());
+        EXPECT_EQ(shared->resources(), first->resources()); // no second upload
+        auto alone = make_renderer(name);
+        alone->set_scene(variant);
+        EXPECT_NE(alone->resources(), first->resources());
+        expect_identical(std::string("shared-") + name, shared->render(variant.camera).image,
+                         alone->render(variant.camera).image);
+    }
+    // The cell renderers share the BSP cells as well: built once for both.
+    auto raycast_cells = make_renderer("cell-raycast");
+    raycast_cells->set_scene(scene, first->resources());
+    const double with_cells = first->resources()->setup_ms();
+    auto slice_cells = make_renderer("cell-slice");
+    slice_cells->set_scene(scene, first->resources());
+    EXPECT_EQ(first->resources()->setup_ms(), with_cells);
+}
+
+TEST(SharedResources, ASceneWithOtherVolumeDataOrPlacementIsRefused) {
+    const Scene scene = blob_scene();
+    auto first = make_renderer("raycast");
+    first->set_scene(scene);
+    Scene moved = scene;
+    moved.volumes[0].transform[3][0] += 1.0;
+    auto second = make_renderer("raycast");
+    EXPECT_THROW(second->set_scene(moved, first->resources()), std::logic_error);
+    Scene other = scene;
+    other.volumes[0].volume = blob_volume({48, 48, 48}, {1.0, 1.0, 1.0}, 8);
+    EXPECT_THROW(second->set_scene(other, first->resources()), std::logic_error);
+    Scene bricked = scene;
+    bricked.render.brick_size = 16;
+    EXPECT_THROW(second->set_scene(bricked, first->resources()), std::logic_error);
+}
+
+TEST(Progressive, TheLastRungIsTheScenesImageAndTheRungsApproachIt) {
+    const Scene scene = blob_scene();
+    for (const char* name : {"raycast", "cell-raycast", "cell-slice", "abuffer", "adaptive"}) {
+        SCOPED_TRACE(name);
+        ProgressiveRenderer progressive(scene, name, 30.0);
+        const std::vector<Rung>& ladder = progressive.ladder();
+        ASSERT_EQ(ladder.size(), 5u);
+        EXPECT_EQ(ladder.front(), (Rung{1, 4, 4})); // 48 voxels: level 2 would leave 12
+        for (std::size_t r = 0; r < ladder.size(); ++r)
+            EXPECT_TRUE(progressive.costs().has_measured(r) || r > 0) << r;
+
+        std::vector<Frame> frames;
+        for (std::size_t r = 0; r < ladder.size(); ++r) {
+            frames.push_back(progressive.render(scene.camera, r));
+            EXPECT_EQ(frames.back().image.width, scene.width);
+            EXPECT_EQ(frames.back().image.height, scene.height);
+            EXPECT_TRUE(progressive.costs().has_measured(r));
+        }
+        const Frame plain = render(name, scene);
+        expect_identical(std::string("progressive-top-") + name, frames.back().image, plain.image);
+        // Coarser rungs: fewer samples, and none farther from the final image than the one
+        // before (by more than 0.1 dB: on this smooth volume a finer step at the same image
+        // size adds next to nothing), all above 30 dB.
+        double previous = 0.0;
+        for (std::size_t r = 0; r + 1 < ladder.size(); ++r) {
+            const double psnr = compare_images(frames[r].image, plain.image).psnr_db;
+            std::printf("%s rung %zu (%s): %.2f dB, %llu samples\n", name, r,
+                        rung_label(ladder[r]).c_str(), psnr,
+                        (unsigned long long)frames[r].stats.samples);
+            EXPECT_GT(psnr, previous - 0.1) << rung_label(ladder[r]);
+            EXPECT_GT(psnr, 30.0) << rung_label(ladder[r]);
+            previous = psnr;
+            if (frames[r].stats.samples > 0) {
+                EXPECT_LT(frames[r].stats.samples, plain.stats.samples);
+            }
+        }
+        // The coarse level's volume is an eighth of the full one on the GPU.
+        EXPECT_LT(frames[0].stats.volume_bytes * 4, plain.stats.volume_bytes);
+    }
+}
+
+} // namespace
+} // namespace volfuse::testing
