@@ -7,3 +7,7 @@ target_link_libraries(volfuse_micro_bench PRIVATE volfuse_render_common benchmar
 # bench/run-bsp runs it and plots the CSV with bench/plot_bsp.py.
 add_executable(volfuse_bsp_bench bsp_complexity.cpp)
 target_link_libraries(volfuse_bsp_bench PRIVATE volfuse_fusion CLI11::CLI11)
+
+# The cost of a renderer switch with and without shared uploads (bench/README.md, "Viewer").
+add_executable(volfuse_switch_bench switch_bench.cpp)
+target_link_libraries(volfuse_switch_bench PRIVATE volfuse_render volfuse_scene)

@@ -19,8 +19,28 @@ constexpr double kNearMargin = 1e-3; // world units the trim needs between eye a
 
 } // namespace
 
-RayBounds::RayBounds(const Scene& scene, const std::string& owner)
-    : width_(scene.width), height_(scene.height) {
+OccupancyBoundary::OccupancyBoundary(const Scene& scene, const std::string& owner) {
+    std::vector<glm::vec3> triangles;
+    union_box = Box3{glm::dvec3(std::numeric_limits<double>::infinity()),
+                     glm::dvec3(-std::numeric_limits<double>::infinity())};
+    for (const SceneVolume& sv : scene.volumes) {
+        first.push_back(GLint(triangles.size()));
+        // A bar on stderr (a terminal) past 2^26 voxels, about a second of work.
+        const Progress progress = sv.volume->voxel_count() > (std::size_t(1) << 26)
+                                      ? terminal_progress(owner + ": occupancy")
+                                      : Progress();
+        append_occupancy_boundary(sv, compute_occupancy(sv, progress), triangles);
+        count.push_back(GLsizei(triangles.size()) - first.back());
+        const Box3 b = world_bounds(sv.world_from_index(), sv.volume->dims);
+        union_box.lo = glm::min(union_box.lo, b.lo);
+        union_box.hi = glm::max(union_box.hi, b.hi);
+    }
+    mesh = gl::create_position_buffer(std::move(triangles));
+}
+
+RayBounds::RayBounds(const Scene& scene, const OccupancyBoundary& boundary,
+                     const std::string& owner)
+    : boundary_(&boundary), width_(scene.width), height_(scene.height) {
     const GLsizei layers = GLsizei(std::max<std::size_t>(scene.volumes.size(), 1));
     texture_ = gl::create_texture(GL_TEXTURE_2D_ARRAY);
     glTextureStorage3D(texture_.id(), 1, GL_RG32F, width_, height_, layers);
@@ -30,25 +50,10 @@ RayBounds::RayBounds(const Scene& scene, const std::string& owner)
     glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0, texture_.id(), 0, 0);
     if (glCheckNamedFramebufferStatus(fbo_.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw GlError(owner + ": the ray-bounds target is incomplete (RG32F needed)");
-    std::vector<glm::vec3> triangles;
-    union_ = Box3{glm::dvec3(std::numeric_limits<double>::infinity()),
-                  glm::dvec3(-std::numeric_limits<double>::infinity())};
-    for (const SceneVolume& sv : scene.volumes) {
-        first_.push_back(GLint(triangles.size()));
-        // A bar on stderr (a terminal) past 2^26 voxels, about a second of work.
-        const Progress progress = sv.volume->voxel_count() > (std::size_t(1) << 26)
-                                      ? terminal_progress(owner + ": occupancy")
-                                      : Progress();
-        append_occupancy_boundary(sv, compute_occupancy(sv, progress), triangles);
-        count_.push_back(GLsizei(triangles.size()) - first_.back());
-        const Box3 b = world_bounds(sv.world_from_index(), sv.volume->dims);
-        union_.lo = glm::min(union_.lo, b.lo);
-        union_.hi = glm::max(union_.hi, b.hi);
-    }
-    mesh_ = gl::create_position_buffer(std::move(triangles));
 }
 
 bool RayBounds::trim_start(const Camera& camera) const {
+    const Box3& union_ = boundary_->union_box;
     // The trim by occupied faces needs every face in front of the near plane.
     if (camera.projection == Projection::Orthographic) {
         const glm::dvec3 f = camera_basis(camera).forward;
@@ -66,8 +71,9 @@ bool RayBounds::trim_start(const Camera& camera) const {
 
 void RayBounds::draw(const Camera& camera, gl::ProgramCache& programs) {
     const bool perspective = camera.projection == Projection::Perspective;
+    const OccupancyBoundary& b = *boundary_;
     const glm::mat4 view_proj =
-        view_projection(camera, width_, height_, depth_range(camera, union_));
+        view_projection(camera, width_, height_, depth_range(camera, b.union_box));
     const GLuint program =
         programs.get({"raycast/ray_bounds.vert",
                       "raycast/ray_bounds.frag",
@@ -83,13 +89,13 @@ void RayBounds::draw(const Camera& camera, gl::ProgramCache& programs) {
     glUniform3fv(glGetUniformLocation(program, "u_eye"), 1, glm::value_ptr(glm::vec3(camera.eye)));
     glUniform3fv(glGetUniformLocation(program, "u_forward"), 1,
                  glm::value_ptr(glm::vec3(camera_basis(camera).forward)));
-    glBindVertexArray(mesh_.vao.id());
+    glBindVertexArray(b.mesh.vao.id());
     const float far_t = std::numeric_limits<float>::max();
     const float clear[] = {far_t, far_t, 0, 0}; // no face: first t = +inf, last t = -inf
-    for (std::size_t v = 0; v < first_.size(); ++v) {
+    for (std::size_t v = 0; v < b.first.size(); ++v) {
         glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0, texture_.id(), 0, GLint(v));
         glClearBufferfv(GL_COLOR, 0, clear);
-        glDrawArrays(GL_TRIANGLES, first_[v], count_[v]);
+        glDrawArrays(GL_TRIANGLES, b.first[v], b.count[v]);
     }
     glDisable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);

@@ -18,11 +18,23 @@
 
 namespace volfuse::render {
 
+// The outer boundary of each volume's occupied bricks in one triangle buffer, and the
+// union of the volumes' boxes: what RayBounds draws, made once per scene's uploads
+// (SceneResources).
+struct OccupancyBoundary {
+    OccupancyBoundary(const Scene& scene, const std::string& owner);
+    gl::PositionBuffer mesh;  // every volume's boundary triangles
+    std::vector<GLint> first; // per volume: its triangles in mesh
+    std::vector<GLsizei> count;
+    Box3 union_box;
+};
+
 class RayBounds {
 public:
     RayBounds() = default;
-    // The occupied-brick boundary of all the scene's volumes, and a target of its size.
-    RayBounds(const Scene& scene, const std::string& owner);
+    // A target of the scene's image size for `boundary` (made for the same volumes), which
+    // must outlive it.
+    RayBounds(const Scene& scene, const OccupancyBoundary& boundary, const std::string& owner);
 
     // Draws the bounds for `camera`; leaves blending off and the framebuffer unbound.
     void draw(const Camera& camera, gl::ProgramCache& programs);
@@ -34,10 +46,7 @@ public:
 private:
     gl::Texture texture_;
     gl::Framebuffer fbo_;
-    gl::PositionBuffer mesh_;  // every volume's boundary triangles
-    std::vector<GLint> first_; // per volume: its triangles in mesh_
-    std::vector<GLsizei> count_;
-    Box3 union_;
+    const OccupancyBoundary* boundary_ = nullptr;
     int width_ = 0, height_ = 0;
 };
 

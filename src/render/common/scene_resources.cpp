@@ -81,6 +81,15 @@ const fusion::SceneCells& SceneResources::cells() {
     return *cells_;
 }
 
+const render::OccupancyBoundary& SceneResources::occupancy_boundary(const char* who) {
+    if (!boundary_) {
+        const auto start = std::chrono::steady_clock::now();
+        boundary_.emplace(scene_, who);
+        setup_ms_ += ms_since(start);
+    }
+    return *boundary_;
+}
+
 namespace render {
 
 std::shared_ptr<SceneResources>

@@ -1,6 +1,7 @@
 // What the GL renderers of one scene share (include/volfuse/renderer.hpp): its volumes on
 // the GPU, that is the residency plan (ResidentScene) and the atlases with their page
-// tables (VolumeAtlas), and, made when a cell renderer first asks, its BSP cells.
+// tables (VolumeAtlas), and, made when a renderer first asks, its BSP cells and the
+// boundary of its occupied bricks (RayBounds).
 //
 // A renderer takes them for its own scene when that scene differs from the one they were
 // made for only in what they do not depend on (serves()): the renderer, render.step, the
@@ -17,6 +18,7 @@
 #include <volfuse/scene.hpp>
 
 #include "fusion/scene_cells.hpp"
+#include "render/common/ray_bounds.hpp"
 #include "render/common/resident_scene.hpp"
 #include "render/common/volume_atlas.hpp"
 
@@ -38,6 +40,9 @@ public:
     const render::VolumeAtlas& atlas() const { return atlas_; }
     // The BSP cells of the scene (render.bsp), built on the first call.
     const fusion::SceneCells& cells();
+    // The occupied-brick boundary of its volumes (RayBounds), made on the first call;
+    // `who` names the renderer in its progress bar.
+    const render::OccupancyBoundary& occupancy_boundary(const char* who);
     // Before a frame: VolumeAtlas::follow_camera; returns the bricks uploaded.
     std::uint64_t follow_camera(const Camera& camera) {
         return atlas_.follow_camera(resident_, camera);
@@ -49,6 +54,7 @@ private:
     render::ResidentScene resident_;
     render::VolumeAtlas atlas_;
     std::optional<fusion::SceneCells> cells_;
+    std::optional<render::OccupancyBoundary> boundary_;
     double setup_ms_ = 0.0;
 };
 
