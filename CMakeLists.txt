@@ -18,6 +18,18 @@ option(VOLFUSE_BUILD_BENCH "Build the Google Benchmark micro benchmarks" ON)
 # scripts/fuzz configures build-fuzz with clang++-14). Everything in such a build is compiled
 # with coverage and the address and undefined-behaviour sanitizers; the g++ build is untouched.
 option(VOLFUSE_FUZZ "Build the libFuzzer targets (clang, fuzz/)" OFF)
+# The Python module (python/, pybind11 from Debian); not in sanitizer or fuzzing builds,
+# whose runtimes a plain python3 cannot load.
+if(VOLFUSE_SANITIZE OR VOLFUSE_FUZZ)
+    set(python_default OFF)
+else()
+    set(python_default ON)
+endif()
+option(VOLFUSE_BUILD_PYTHON "Build the Python module (python/)" ${python_default})
+if(VOLFUSE_BUILD_PYTHON)
+    # The module links the static libraries into a shared object.
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 add_compile_options(-Wall -Wextra -Wshadow)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -57,6 +69,17 @@ include(cmake/EmbedShaders.cmake)
 
 add_subdirectory(src)
 add_subdirectory(apps)
+if(VOLFUSE_BUILD_PYTHON)
+    # Debian's python3 (python3-numpy, python3-pytest) unless Python_EXECUTABLE is given:
+    # a python3 earlier on the PATH (pyenv, a venv) may lack numpy.
+    if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+        set(Python_EXECUTABLE /usr/bin/python3)
+    endif()
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
+    find_package(pybind11 CONFIG REQUIRED)
+    add_subdirectory(python)
+endif()
 if(VOLFUSE_BUILD_TESTS)
     enable_testing()
     find_package(GTest REQUIRED)

@@ -70,9 +70,10 @@ public:
     void set_scene(const Scene& scene) { set_scene(scene, nullptr); }
     // The same, drawing from `shared` (another renderer's resources()) instead of making its
     // own: `scene` may differ from the scene they were made for only in the renderer,
-    // render.step, the image size, the camera, the background and the settings of one
-    // renderer (oracle, adaptive, abuffer, shaders, pre-integration); anything else is a
-    // caller's bug (std::logic_error). CPU renderers ignore it.
+    // render.step, the image size, the camera, the background, the settings of one
+    // renderer (oracle, adaptive, abuffer, shaders, pre-integration) and, where the volumes
+    // fit the GPU budget whole, the transfer functions; anything else is a caller's bug
+    // (std::logic_error). CPU renderers ignore it.
     virtual void set_scene(const Scene& scene, std::shared_ptr<SceneResources> shared) = 0;
     // What this renderer draws from, for others to share; null for CPU renderers and before
     // set_scene.

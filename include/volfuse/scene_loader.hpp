@@ -7,6 +7,8 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <string>
 
 #include <volfuse/progress.hpp>
@@ -19,6 +21,10 @@ namespace volfuse {
 struct SceneOverrides {
     int width = 0; // image.size when both are > 0 (each at most 16384), else the file's
     int height = 0;
+    // Data given in memory (the Python bindings): a volume's or mesh's "file" equal to a key
+    // takes that value instead of reading a file.
+    std::map<std::string, std::shared_ptr<const Volume>> volumes;
+    std::map<std::string, std::shared_ptr<const TriangleMesh>> meshes;
 };
 
 Scene load_scene(const std::filesystem::path& path, const Progress& progress = {},

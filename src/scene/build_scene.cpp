@@ -42,8 +42,8 @@ fs::path resolve(const std::string& file, const fs::path& base_dir, const std::s
 // The loaded volumes of one scene by file (canonical path) or procedural spec.
 class VolumeCache {
 public:
-    VolumeCache(const SceneDesc& desc, fs::path base_dir)
-        : desc_(desc), base_dir_(std::move(base_dir)) {}
+    VolumeCache(const SceneDesc& desc, fs::path base_dir, const SceneOverrides& overrides)
+        : desc_(desc), base_dir_(std::move(base_dir)), in_memory_(overrides.volumes) {}
 
     // The volume as the file (or procedural spec) holds it, then downsampled as asked.
     std::shared_ptr<const Volume> get(const VolumeDesc& v, const Progress& progress) {
@@ -65,6 +65,8 @@ private:
                 slot = std::make_shared<const Volume>(make_procedural_volume(v, progress));
             return slot;
         }
+        if (const auto given = in_memory_.find(v.file); given != in_memory_.end())
+            return given->second;
         const fs::path file = resolve(v.file, base_dir_, desc_.source, v.path + ".file");
         std::error_code ec;
         fs::path key = fs::weakly_canonical(file, ec);
@@ -97,12 +99,14 @@ private:
 
     const SceneDesc& desc_;
     fs::path base_dir_;
+    const std::map<std::string, std::shared_ptr<const Volume>>& in_memory_;
     std::map<std::string, std::shared_ptr<const Volume>> volumes_;
     std::map<std::pair<const Volume*, int>, std::shared_ptr<const Volume>> downsampled_;
 };
 
 std::shared_ptr<const TriangleMesh> make_mesh(const MeshDesc& m, const fs::path& base_dir,
-                                              const std::string& source) {
+                                              const std::string& source,
+                                              const SceneOverrides& overrides) {
     if (m.shape) {
         const ShapeDesc& s = *m.shape;
         switch (s.kind) {
@@ -116,6 +120,8 @@ std::shared_ptr<const TriangleMesh> make_mesh(const MeshDesc& m, const fs::path&
                 geometry::make_sphere(s.radius, s.subdivisions));
         }
     }
+    if (const auto given = overrides.meshes.find(*m.file); given != overrides.meshes.end())
+        return given->second;
     const fs::path file = resolve(*m.file, base_dir, source, m.path + ".file");
     try {
         return std::make_shared<const TriangleMesh>(load_mesh(file));
@@ -371,7 +377,8 @@ SceneMesh make_isosurface(const IsosurfaceDesc& d, const Scene& scene, const std
 
 } // namespace
 
-Scene build_scene(const SceneDesc& desc, const fs::path& base_dir, const Progress& progress) {
+Scene build_scene(const SceneDesc& desc, const fs::path& base_dir, const Progress& progress,
+                  const SceneOverrides& overrides) {
     Scene scene;
     scene.source = desc.source;
     scene.width = desc.width;
@@ -379,7 +386,7 @@ Scene build_scene(const SceneDesc& desc, const fs::path& base_dir, const Progres
     scene.background = desc.background;
     scene.render = desc.render;
 
-    VolumeCache cache(desc, base_dir);
+    VolumeCache cache(desc, base_dir, overrides);
     const double count = double(desc.volumes.size());
     for (std::size_t i = 0; i < desc.volumes.size(); ++i) {
         const VolumeDesc& d = desc.volumes[i];
@@ -403,7 +410,7 @@ Scene build_scene(const SceneDesc& desc, const fs::path& base_dir, const Progres
     for (const MeshDesc& d : desc.meshes) {
         SceneMesh m;
         m.name = d.name;
-        m.mesh = make_mesh(d, base_dir, desc.source);
+        m.mesh = make_mesh(d, base_dir, desc.source, overrides);
         if (m.mesh->triangles.empty())
             throw InputError(desc.source, d.path + ": the mesh has no triangles");
         place(m, d.look);

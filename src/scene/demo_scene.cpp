@@ -83,7 +83,7 @@ Scene demo_scene() {
     desc.camera.fov_y_deg = 30.0;
     desc.volumes = {tissue_volume(), capsule_volume()};
     desc.render.step = 0.5;
-    return scene::build_scene(desc, {}, {});
+    return scene::build_scene(desc, {}, {}, {});
 }
 
 } // namespace volfuse

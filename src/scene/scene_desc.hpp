@@ -16,6 +16,7 @@
 #include <volfuse/camera.hpp>
 #include <volfuse/progress.hpp>
 #include <volfuse/scene.hpp>
+#include <volfuse/scene_loader.hpp>
 #include <volfuse/transfer_function.hpp>
 
 #include "procedural.hpp"
@@ -135,8 +136,9 @@ SceneDesc parse_scene_desc(const nlohmann::json& document, const std::string& so
 
 // Loads every volume (files relative to `base_dir`, each distinct file once, shared between
 // the entries that name it), applies the data-dependent defaults and returns the Scene.
-// `progress` goes from 0 to 1 over the loading. Throws InputError naming source and path.
+// `progress` goes from 0 to 1 over the loading. A "file" that `overrides` holds in memory is
+// taken from there. Throws InputError naming source and path.
 Scene build_scene(const SceneDesc& desc, const std::filesystem::path& base_dir,
-                  const Progress& progress);
+                  const Progress& progress, const SceneOverrides& overrides);
 
 } // namespace volfuse::scene

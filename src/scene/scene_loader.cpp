@@ -41,7 +41,7 @@ Scene parse_scene(const std::string& json_text, const std::filesystem::path& bas
         desc.width = overrides.width;
         desc.height = overrides.height;
     }
-    return scene::build_scene(desc, base_dir, progress);
+    return scene::build_scene(desc, base_dir, progress, overrides);
 }
 
 } // namespace volfuse

@@ -45,6 +45,20 @@ TEST(SharedResources, RenderersOfScenesThatDifferInStepSizeAndRendererShareOneUp
         expect_identical(std::string("shared-") + name, shared->render(variant.camera).image,
                          alone->render(variant.camera).image);
     }
+    // Another transfer function, where the volume is drawn whole: the uploads stay, what
+    // is occupied (the ray bounds) does not.
+    Scene recoloured = variant;
+    recoloured.volumes[0].tf = TransferFunction::preset("grayscale");
+    for (const char* name : {"raycast", "cell-raycast", "abuffer"}) {
+        SCOPED_TRACE(name);
+        auto shared = make_renderer(name);
+        shared->set_scene(recoloured, first->resources());
+        EXPECT_EQ(shared->resources(), first->resources());
+        auto alone = make_renderer(name);
+        alone->set_scene(recoloured);
+        expect_identical(std::string("shared-tf-") + name, shared->render(recoloured.camera).image,
+                         alone->render(recoloured.camera).image);
+    }
     // The cell renderers share the BSP cells as well: built once for both.
     auto raycast_cells = make_renderer("cell-raycast");
     raycast_cells->set_scene(scene, first->resources());

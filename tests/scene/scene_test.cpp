@@ -234,7 +234,9 @@ TEST(SceneLoader, TheDefaultCameraFitsTheBoundingSphereToTheView) {
     }
 
     // --size is given to parse_scene() in place of image.size: the camera is framed for it.
-    const volfuse::SceneOverrides tall{256, 1024};
+    volfuse::SceneOverrides tall;
+    tall.width = 256;
+    tall.height = 1024;
     const Scene overridden = volfuse::parse_scene("{" + parts + "}", {}, "t.json", {}, tall);
     const Scene written = parse("{" + parts + R"(, "image": {"size": [256, 1024]}})");
     EXPECT_EQ(overridden.width, 256);

@@ -119,7 +119,7 @@ void ABufferRenderer::set_scene(const Scene& scene, std::shared_ptr<SceneResourc
     if (!scene.volumes.empty()) {
         tf_ = upload_transfer_functions(scene.volumes);
         tf_step_ = upload_step_transfer_functions(scene);
-        ray_bounds_ = RayBounds(scene, resources_->occupancy_boundary("abuffer"), "abuffer");
+        ray_bounds_ = RayBounds(scene, resources_->occupancy_boundary(scene, "abuffer"), "abuffer");
     }
 
     // Every triangle in world space, indexed: the meshes, then each volume's box cut by its

@@ -38,9 +38,9 @@ OccupancyBoundary::OccupancyBoundary(const Scene& scene, const std::string& owne
     mesh = gl::create_position_buffer(std::move(triangles));
 }
 
-RayBounds::RayBounds(const Scene& scene, const OccupancyBoundary& boundary,
+RayBounds::RayBounds(const Scene& scene, std::shared_ptr<const OccupancyBoundary> boundary,
                      const std::string& owner)
-    : boundary_(&boundary), width_(scene.width), height_(scene.height) {
+    : boundary_(std::move(boundary)), width_(scene.width), height_(scene.height) {
     const GLsizei layers = GLsizei(std::max<std::size_t>(scene.volumes.size(), 1));
     texture_ = gl::create_texture(GL_TEXTURE_2D_ARRAY);
     glTextureStorage3D(texture_.id(), 1, GL_RG32F, width_, height_, layers);

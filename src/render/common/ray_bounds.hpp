@@ -7,6 +7,7 @@
 // samples where it can contribute; the union of layers bounds the whole scene's.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,9 +33,10 @@ struct OccupancyBoundary {
 class RayBounds {
 public:
     RayBounds() = default;
-    // A target of the scene's image size for `boundary` (made for the same volumes), which
-    // must outlive it.
-    RayBounds(const Scene& scene, const OccupancyBoundary& boundary, const std::string& owner);
+    // A target of the scene's image size for `boundary` (made for the same volumes and
+    // transfer functions).
+    RayBounds(const Scene& scene, std::shared_ptr<const OccupancyBoundary> boundary,
+              const std::string& owner);
 
     // Draws the bounds for `camera`; leaves blending off and the framebuffer unbound.
     void draw(const Camera& camera, gl::ProgramCache& programs);
@@ -46,7 +48,7 @@ public:
 private:
     gl::Texture texture_;
     gl::Framebuffer fbo_;
-    const OccupancyBoundary* boundary_ = nullptr;
+    std::shared_ptr<const OccupancyBoundary> boundary_;
     int width_ = 0, height_ = 0;
 };
 

@@ -19,15 +19,16 @@ fusion::BspOptions bsp_options(const Scene& scene) {
     return o;
 }
 
-// What the plan, the atlases and the cells read of a volume.
-std::string volume_mismatch(const SceneVolume& a, const SceneVolume& b) {
+// What the plan, the atlases and the cells read of a volume; the transfer function only
+// decides which bricks a plan (`planned`, under a GPU budget) leaves out as empty.
+std::string volume_mismatch(const SceneVolume& a, const SceneVolume& b, bool planned) {
     if (a.volume != b.volume)
         return "volume data";
     if (a.transform != b.transform)
         return "transform";
     if (a.window_lo != b.window_lo || a.window_hi != b.window_hi)
         return "window";
-    if (a.tf.table() != b.tf.table())
+    if (planned && a.tf.table() != b.tf.table())
         return "transfer_function";
     if (!(a.shading == b.shading))
         return "shading";
@@ -50,7 +51,9 @@ std::string SceneResources::mismatch(const Scene& scene) const {
     if (scene.volumes.size() != own.volumes.size())
         return "volumes: their number";
     for (std::size_t i = 0; i < own.volumes.size(); ++i)
-        if (std::string what = volume_mismatch(own.volumes[i], scene.volumes[i]); !what.empty())
+        if (std::string what = volume_mismatch(own.volumes[i], scene.volumes[i],
+                                               resident_.levels_of(i) != nullptr);
+            !what.empty())
             return "volumes[" + std::to_string(i) + "]: " + what;
     if (scene.meshes.size() != own.meshes.size())
         return "meshes: their number";
@@ -81,13 +84,17 @@ const fusion::SceneCells& SceneResources::cells() {
     return *cells_;
 }
 
-const render::OccupancyBoundary& SceneResources::occupancy_boundary(const char* who) {
+std::shared_ptr<const render::OccupancyBoundary>
+SceneResources::occupancy_boundary(const Scene& scene, const char* who) {
+    for (std::size_t i = 0; i < scene.volumes.size(); ++i)
+        if (scene.volumes[i].tf.table() != scene_.volumes[i].tf.table())
+            return std::make_shared<const render::OccupancyBoundary>(scene, who);
     if (!boundary_) {
         const auto start = std::chrono::steady_clock::now();
-        boundary_.emplace(scene_, who);
+        boundary_ = std::make_shared<const render::OccupancyBoundary>(scene_, who);
         setup_ms_ += ms_since(start);
     }
-    return *boundary_;
+    return boundary_;
 }
 
 namespace render {

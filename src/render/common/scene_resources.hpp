@@ -40,9 +40,12 @@ public:
     const render::VolumeAtlas& atlas() const { return atlas_; }
     // The BSP cells of the scene (render.bsp), built on the first call.
     const fusion::SceneCells& cells();
-    // The occupied-brick boundary of its volumes (RayBounds), made on the first call;
-    // `who` names the renderer in its progress bar.
-    const render::OccupancyBoundary& occupancy_boundary(const char* who);
+    // The occupied-brick boundary of `scene`'s volumes (RayBounds): the one made on the
+    // first call when the transfer functions are these resources' own, else one for it
+    // alone (what is occupied depends on them); `who` names the renderer in its progress
+    // bar.
+    std::shared_ptr<const render::OccupancyBoundary> occupancy_boundary(const Scene& scene,
+                                                                        const char* who);
     // Before a frame: VolumeAtlas::follow_camera; returns the bricks uploaded.
     std::uint64_t follow_camera(const Camera& camera) {
         return atlas_.follow_camera(resident_, camera);
@@ -54,7 +57,7 @@ private:
     render::ResidentScene resident_;
     render::VolumeAtlas atlas_;
     std::optional<fusion::SceneCells> cells_;
-    std::optional<render::OccupancyBoundary> boundary_;
+    std::shared_ptr<const render::OccupancyBoundary> boundary_;
     double setup_ms_ = 0.0;
 };
 

@@ -129,8 +129,8 @@ void CellRaycastRenderer::set_scene(const Scene& scene, std::shared_ptr<SceneRes
     empty_vao_ = gl::create_vertex_array();
     color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "cell-raycast");
     exit_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "cell-raycast");
-    bounds_ =
-        RayBounds(scene, cells_->resources()->occupancy_boundary("cell-raycast"), "cell-raycast");
+    bounds_ = RayBounds(scene, cells_->resources()->occupancy_boundary(scene, "cell-raycast"),
+                        "cell-raycast");
     // As the raycaster: the oracle drives a lone volume's whole steps, and pre-integrated
     // segments take them when its transfer function asks, a table per length the oracle
     // may give.

@@ -49,7 +49,7 @@ public:
         const VolumeAtlas& volumes = resources_->atlas();
         tf_ = upload_transfer_functions(scene.volumes);
         tf_step_ = upload_step_transfer_functions(scene);
-        bounds_ = RayBounds(scene, resources_->occupancy_boundary("raycast"), "raycast");
+        bounds_ = RayBounds(scene, resources_->occupancy_boundary(scene, "raycast"), "raycast");
         color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "raycast");
         stats_ = StatCounters(VF_STAT_COUNT);
         empty_vao_ = gl::create_vertex_array();
