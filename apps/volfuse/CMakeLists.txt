@@ -11,6 +11,11 @@ add_custom_target(volfuse_version_strings
     BYPRODUCTS ${version_strings}
     VERBATIM)
 
+# The exception -> exit code rule, a library of its own so tests/cli can check every class.
+add_library(volfuse_cli_exit_codes STATIC exit_codes.cpp)
+target_include_directories(volfuse_cli_exit_codes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(volfuse_cli_exit_codes PUBLIC volfuse_core)
+
 add_executable(volfuse
     main.cpp
     cli_common.cpp
@@ -26,6 +31,7 @@ add_executable(volfuse
     ${version_strings})
 add_dependencies(volfuse volfuse_version_strings)
 target_include_directories(volfuse PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(volfuse PRIVATE volfuse_scene volfuse_render volfuse_progressive volfuse_fusion CLI11::CLI11
+target_link_libraries(volfuse PRIVATE volfuse_cli_exit_codes volfuse_scene volfuse_render
+    volfuse_progressive volfuse_fusion CLI11::CLI11
     nlohmann_json::nlohmann_json)
 set_target_properties(volfuse PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

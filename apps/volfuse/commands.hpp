@@ -1,7 +1,7 @@
 // The volfuse subcommands and what they share. Each cmd_*.cpp adds one subcommand to the CLI11
 // app and returns the action main() runs once parsing succeeded. Actions report failures by
-// throwing: volfuse::InputError and std::invalid_argument (exit 1), UsageError (exit 2),
-// volfuse::GlError (exit 3); main() turns them into "volfuse: ..." on stderr.
+// throwing: volfuse::InputError (exit 1), UsageError (exit 2), volfuse::GlError (exit 3);
+// main() turns them into "volfuse: ..." on stderr by report_current_exception().
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -11,19 +11,14 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <stdexcept>
 #include <string>
 
 #include <volfuse/renderer.hpp>
 #include <volfuse/scene.hpp>
 
-namespace volfuse::cli {
+#include "exit_codes.hpp"
 
-// A command line that parsed but does not make sense (exit 2), e.g. neither SCENE nor --demo.
-class UsageError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
+namespace volfuse::cli {
 
 struct Command {
     CLI::App* app;            // the subcommand, owned by the parent app

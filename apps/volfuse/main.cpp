@@ -1,13 +1,13 @@
 // volfuse: the command-line tool. Subcommands render, info, diff, bench, bsp and dch live in
 // cmd_*.cpp; --version in version.cpp.
-// Exit codes: 0 ok, 1 bad input (a file, scene or value the user gave), 2 usage (the command
-// line itself), 3 OpenGL failure. Every message on stderr begins with "volfuse: ".
+// Exit codes (exit_codes.hpp, docs/errors.md): 0 ok, 1 bad input or a limit of the scene,
+// 2 usage (the command line itself), 3 OpenGL: no context or a driver failure, 4 internal
+// error. Every message on stderr begins with "volfuse: ".
 #include <iostream>
 #include <vector>
 
-#include <volfuse/error.hpp>
-
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "version.hpp"
 
 int main(int argc, char** argv) {
@@ -30,27 +30,14 @@ int main(int argc, char** argv) {
         std::cerr << "volfuse: " << e.what()
                   << "\nRun 'volfuse --help' or 'volfuse COMMAND "
                      "--help' for usage.\n";
-        return 2;
+        return kExitUsage;
     }
     try {
         for (const Command& c : commands)
             if (c.app->parsed())
                 return c.run();
-        return 2; // unreachable: require_subcommand(1)
-    } catch (const UsageError& e) {
-        std::cerr << "volfuse: " << e.what() << "\n";
-        return 2;
-    } catch (const volfuse::InputError& e) {
-        std::cerr << "volfuse: " << e.what() << "\n";
-        return 1;
-    } catch (const std::invalid_argument& e) {
-        std::cerr << "volfuse: " << e.what() << "\n";
-        return 1;
-    } catch (const volfuse::GlError& e) {
-        std::cerr << "volfuse: OpenGL: " << e.what() << "\n";
-        return 3;
-    } catch (const std::exception& e) {
-        std::cerr << "volfuse: error: " << e.what() << "\n";
-        return 1;
+        return kExitUsage; // unreachable: require_subcommand(1)
+    } catch (...) {
+        return report_current_exception(std::cerr);
     }
 }

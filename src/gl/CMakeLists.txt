@@ -1,6 +1,6 @@
 # Thin layer over OpenGL 4.5 and EGL: context, shader sources and variants, objects, timers.
 # Knows no scene and no renderer.
-add_library(volfuse_gl STATIC context.cpp shader_source.cpp program.cpp)
+add_library(volfuse_gl STATIC context.cpp errors.cpp shader_source.cpp program.cpp)
 target_include_directories(volfuse_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(volfuse_gl PUBLIC volfuse_core PkgConfig::EPOXY)
 volfuse_embed_shaders(volfuse_gl ${PROJECT_SOURCE_DIR}/shaders

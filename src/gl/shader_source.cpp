@@ -17,8 +17,10 @@ std::string shader_source(std::string_view name) {
     if (const char* dir = std::getenv("VOLFUSE_SHADER_DIR")) {
         std::ifstream in(std::string(dir) + "/" + std::string(name));
         if (!in)
-            throw GlError("shader '" + std::string(name) +
-                          "' not found in VOLFUSE_SHADER_DIR=" + dir);
+            throw InputError(std::string("VOLFUSE_SHADER_DIR=") + dir,
+                             "no shader '" + std::string(name) +
+                                 "' in it (the developer switch reads every shader from there; "
+                                 "unset it to use the embedded ones)");
         std::stringstream ss;
         ss << in.rdbuf();
         return ss.str();
@@ -26,7 +28,8 @@ std::string shader_source(std::string_view name) {
     for (const auto& [shader_name, text] : embedded_shaders())
         if (shader_name == name)
             return std::string(text);
-    throw GlError("shader '" + std::string(name) + "' is not embedded in this build");
+    throw std::logic_error("shader_source(): shader '" + std::string(name) +
+                           "' is not embedded in this build (src/gl/CMakeLists.txt lists them)");
 }
 
 namespace {

@@ -14,7 +14,8 @@
 namespace volfuse::gl {
 
 // The source of shader `name` (a path under shaders/, e.g. "raycast/raycast.frag").
-// With VOLFUSE_SHADER_DIR set, read from that folder instead. Throws GlError when unknown.
+// With VOLFUSE_SHADER_DIR set, read from that folder instead. Throws InputError naming
+// VOLFUSE_SHADER_DIR when the file is not there, std::logic_error for a name not embedded.
 std::string shader_source(std::string_view name);
 
 struct AssembledShader {

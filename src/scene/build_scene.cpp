@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 #include <volfuse/error.hpp>
@@ -359,11 +360,12 @@ SceneMesh make_isosurface(const IsosurfaceDesc& d, const Scene& scene, const std
     m.name = d.name;
     m.mesh = std::make_shared<const TriangleMesh>(
         geometry::marching_cubes(*it->volume, d.value, it->world_from_index()));
-    if (m.mesh->triangles.empty())
-        throw InputError(source, d.path + ".value: the volume never crosses " +
-                                     std::to_string(d.value) + " (its range is " +
-                                     std::to_string(it->volume->min_value) + " .. " +
-                                     std::to_string(it->volume->max_value) + ")");
+    if (m.mesh->triangles.empty()) {
+        std::ostringstream what; // numbers in 6 significant digits, no trailing zeros
+        what << d.path << ".value: the volume never crosses " << d.value << " (its range is "
+             << it->volume->min_value << " .. " << it->volume->max_value << ")";
+        throw InputError(source, what.str());
+    }
     place(m, d.look);
     m.transform = glm::dmat4(1.0); // marching_cubes gave world positions
     return m;

@@ -13,6 +13,7 @@
 
 #include "fusion/scene_cells.hpp"
 #include "gl/context.hpp"
+#include "gl/errors.hpp"
 #include "gl/objects.hpp"
 #include "gl/program.hpp"
 #include "gl/timer.hpp"
@@ -77,7 +78,8 @@ public:
 private:
     // Fills the lists; the counts may exceed the segments' capacity.
     FillCount fill(const Camera& camera, const glm::mat4& view_proj);
-    void resize_pool(std::uint64_t segment_fragments);
+    // `key`: the scene key that set the need, named when it passes the driver's limits.
+    void resize_pool(std::uint64_t segment_fragments, const std::string& key);
     void resolve(const Camera& camera);
 
     // First member: the context must exist before any GL object below is made.
@@ -165,6 +167,9 @@ void ABufferRenderer::set_scene(const Scene& scene, std::shared_ptr<SceneResourc
     pixels_ = gl::create_buffer();
     glNamedBufferStorage(pixels_.id(), GLsizeiptr(8 * std::size_t(width_) * std::size_t(height_)),
                          nullptr, GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+    const std::uint64_t pixels = std::uint64_t(width_) * std::uint64_t(height_);
+    gl::check_allocation({scene.source, "image.size", "the abuffer renderer's list heads",
+                          8 * pixels, "render a smaller image (image.size or --size)"});
     output_ = FrameTarget(width_, height_, GL_RGBA32F, "abuffer");
     fill_fbo_ = gl::create_framebuffer();
     glNamedFramebufferParameteri(fill_fbo_.id(), GL_FRAMEBUFFER_DEFAULT_WIDTH, width_);
@@ -184,6 +189,9 @@ void ABufferRenderer::set_scene(const Scene& scene, std::shared_ptr<SceneResourc
     page_states_ = gl::create_buffer(); // resolve.comp's PageState: 48 bytes per pixel
     glNamedBufferStorage(page_states_.id(), GLsizeiptr(48 * std::size_t(width_) * height_), nullptr,
                          0);
+    gl::check_allocation(
+        {scene.source, "image.size", "the abuffer renderer's pixel groups and page states",
+         (4 * groups + 48) * pixels, "render a smaller image (image.size or --size)"});
     glGetIntegerv(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &max_block_bytes_);
     clips_ = clip_uniforms(scene.volumes);
     std::string sizes;
@@ -194,20 +202,30 @@ void ABufferRenderer::set_scene(const Scene& scene, std::shared_ptr<SceneResourc
     segment_capacity_ = 0;
     const std::uint64_t initial =
         ab.initial_pool ? ab.initial_pool : 4 * std::uint64_t(width_) * height_;
-    resize_pool((initial + kFillSegments - 1) / kFillSegments);
+    resize_pool((initial + kFillSegments - 1) / kFillSegments,
+                ab.initial_pool ? "render.abuffer.initial_pool" : "image.size");
 }
 
-void ABufferRenderer::resize_pool(std::uint64_t segment_fragments) {
+void ABufferRenderer::resize_pool(std::uint64_t segment_fragments, const std::string& key) {
     const std::uint64_t limit = std::uint64_t(max_block_bytes_) / kFragmentBytes;
     const std::uint64_t fragments = std::max<std::uint64_t>(segment_fragments, 1) * kFillSegments;
+    const std::string way_around =
+        key == "image.size" ? "render a smaller image (image.size or --size) or fewer overlapping "
+                              "surfaces and volume boxes"
+                            : "lower it (0: 4 a pixel, grown to the frame's need)";
     if (fragments > limit)
-        throw GlError("abuffer: the frame needs " + std::to_string(fragments) +
-                      " fragments, the driver's storage blocks hold at most " +
-                      std::to_string(limit) + " (" + std::to_string(max_block_bytes_ >> 20) +
-                      " MiB); use a smaller image or fewer layers");
+        throw InputError(
+            scene_->source,
+            key + ": the abuffer renderer's fragment pool would hold " + std::to_string(fragments) +
+                " fragments, more than the driver's storage blocks hold (" + std::to_string(limit) +
+                ", " + std::to_string(max_block_bytes_ >> 20) + " MiB); " + way_around);
     segment_capacity_ = fragments / kFillSegments;
     pool_ = gl::create_buffer();
     glNamedBufferStorage(pool_.id(), GLsizeiptr(fragments * kFragmentBytes), nullptr, 0);
+    gl::check_allocation(
+        {scene_->source, key,
+         "the abuffer renderer's fragment pool (" + std::to_string(fragments) + " fragments)",
+         fragments * kFragmentBytes, way_around});
 }
 
 FillCount ABufferRenderer::fill(const Camera& camera, const glm::mat4& view_proj) {
@@ -325,9 +343,12 @@ void ABufferRenderer::resolve(const Camera& camera) {
             while (size > 1 && page_loop_iterations(max_depth, size) > gl::kLlvmpipeLoopBudget)
                 size /= 2;
             if (page_loop_iterations(max_depth, size) > gl::kLlvmpipeLoopBudget)
-                throw GlError("abuffer: a pixel has " + std::to_string(max_depth) +
-                              " fragments, more than llvmpipe's loop limit lets one resolve "
-                              "page walk");
+                throw InputError(scene.source,
+                                 "a pixel of the abuffer renderer's frame has " +
+                                     std::to_string(max_depth) +
+                                     " fragments, more than llvmpipe's loop limit lets one "
+                                     "resolve page walk (docs/llvmpipe.md); render fewer "
+                                     "overlapping surfaces and volume boxes, or on a GPU");
         }
         std::vector<std::string> defines = resources_->atlas().defines();
         defines.insert(defines.end(), {"COMPUTE_STAGE 1", define("ARRAY_SIZE", size),
@@ -377,11 +398,12 @@ Frame ABufferRenderer::render(const Camera& camera) {
     FillCount produced = fill(camera, view_proj);
     frame.stats.fills = 1;
     if (produced.fullest > segment_capacity_) { // overflow: nothing is dropped, fill again
-        resize_pool(produced.fullest + produced.fullest / 8);
+        resize_pool(produced.fullest + produced.fullest / 8, "image.size");
         produced = fill(camera, view_proj);
         ++frame.stats.fills;
         if (produced.fullest > segment_capacity_)
-            throw GlError("abuffer: the second fill produced more fragments than the first");
+            throw std::logic_error("ABufferRenderer::render(): the second fill produced more "
+                                   "fragments than the first counted");
     }
     stage_timer_.mark("fill");
     resolve(camera);

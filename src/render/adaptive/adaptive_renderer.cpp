@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include <volfuse/error.hpp>
@@ -51,6 +52,13 @@ double corner_cosine(const Scene& scene) {
     const double half = std::tan(glm::radians(scene.camera.fov_y_deg) * 0.5);
     const double aspect = double(scene.width) / double(scene.height);
     return 1.0 / std::sqrt(1.0 + half * half * (1.0 + aspect * aspect));
+}
+
+// `value` > 0 rounded up to 3 significant digits: a step to suggest that is not below the one
+// that fits.
+double round_up(double value) {
+    const double unit = std::pow(10.0, std::floor(std::log10(value)) - 2.0);
+    return std::ceil(value / unit) * unit;
 }
 
 class AdaptiveRenderer final : public Renderer {
@@ -177,12 +185,12 @@ Frame AdaptiveRenderer::render(const Camera& camera) {
         // The smallest step whose walk fits: iterations grow about linearly with slices.
         const double ratio =
             double(sampling::slice_walk_iterations(last, lmax_)) / double(gl::kLlvmpipeLoopBudget);
-        throw InputError(scene.source,
-                         "render.step: the adaptive renderer would walk " +
-                             std::to_string(last + 1) + " slices of " + std::to_string(step) +
-                             " through this volume, more than llvmpipe's loop limit allows "
-                             "(docs/llvmpipe.md); take a step of at least " +
-                             std::to_string(step * ratio * 1.01) + " or another renderer");
+        std::ostringstream what; // steps in 6 significant digits, no trailing zeros
+        what << "render.step: the adaptive renderer would walk " << last + 1 << " slices of "
+             << step << " through this volume, more than llvmpipe's loop limit allows "
+             << "(docs/llvmpipe.md); take a step of at least " << round_up(step * ratio * 1.01)
+             << " or another renderer";
+        throw InputError(scene.source, what.str());
     }
     glUniform1i(loc("u_last_slice"), int(last));
     glUniform1f(loc("u_lateral"), float(pixel / step));

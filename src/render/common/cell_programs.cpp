@@ -1,6 +1,7 @@
 // Shared set-up of the cell renderers (see cell_programs.hpp).
 #include "render/common/cell_programs.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -76,6 +77,19 @@ bool CellScene::prepare_program(GLuint program) {
         glProgramUniform1i(program, loc(indexed("u_mesh_shaded", j)), m.shading.enabled ? 1 : 0);
     }
     return true;
+}
+
+std::string cell_faces_owner(const Scene& scene, const fusion::Cell& cell) {
+    std::vector<int> faces(scene.meshes.size(), 0);
+    for (int m : cell.face_mesh)
+        if (m >= 0)
+            ++faces[std::size_t(m)];
+    const auto most = std::max_element(faces.begin(), faces.end());
+    if (most == faces.end() || *most == 0)
+        return "its volume boxes and clip planes give them";
+    const std::size_t m = std::size_t(most - faces.begin());
+    return std::string(indexed("meshes", int(m))) + " (\"" + scene.meshes[m].name +
+           "\") gives it " + std::to_string(*most);
 }
 
 void CellScene::set_cell_uniforms(GLuint program, const fusion::Cell& cell) const {

@@ -63,4 +63,9 @@ private:
     std::set<GLuint> prepared_;
 };
 
+// Who gives `cell` most of its faces, for the message of a cell past a shader's face limit:
+// `meshes[j] ("name") gives it F` for the mesh with the most faces on the cell, else "its
+// volume boxes and clip planes give them".
+std::string cell_faces_owner(const Scene& scene, const fusion::Cell& cell);
+
 } // namespace volfuse::render

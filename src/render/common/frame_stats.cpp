@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include <volfuse/error.hpp>
+#include "gl/errors.hpp"
 
 namespace volfuse::render {
 
@@ -14,9 +14,8 @@ void finish_frame(Frame& frame, double gpu_ms, const gl::ProgramCache& programs,
     frame.stats.program_switches = programs.switches();
     frame.stats.wall_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (GLenum err = glGetError(); err != GL_NO_ERROR)
-        throw GlError(std::string(renderer) + ": OpenGL error " + std::to_string(err) +
-                      " during the frame");
+    gl::check_errors("the " + std::string(renderer) + " renderer's frame",
+                     "render a smaller image (image.size or --size) or lower render.gpu_memory");
 }
 
 void add_volume_stats(Frame& frame, const SceneResources& resources) {

@@ -12,8 +12,8 @@
 namespace volfuse::render {
 
 // Fills frame.stats' gpu_ms (the frame's timer-query time), programs_compiled,
-// program_switches and wall_ms (since `start`); throws GlError naming `renderer` when GL
-// reports an error.
+// program_switches and wall_ms (since `start`); throws GpuMemoryError or GlError naming `renderer`
+// when GL reports an error.
 void finish_frame(Frame& frame, double gpu_ms, const gl::ProgramCache& programs,
                   std::chrono::steady_clock::time_point start, const char* renderer);
 

@@ -2,16 +2,41 @@
 #include "render/common/frame_target.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <vector>
 
 #include <volfuse/error.hpp>
 
+#include "gl/errors.hpp"
+
 namespace volfuse::render {
+
+namespace {
+
+// Bytes a texel of the colour formats renderers draw into takes.
+std::uint64_t texel_bytes(GLenum format) {
+    switch (format) {
+    case GL_RGBA32F:
+        return 16;
+    case GL_RGBA16F:
+        return 8;
+    default:
+        assert(format == GL_RGBA8 && "FrameTarget: a colour format without its size");
+        return 4;
+    }
+}
+
+} // namespace
 
 FrameTarget::FrameTarget(int width, int height, GLenum format, const std::string& owner)
     : width_(width), height_(height) {
     texture_ = gl::create_texture(GL_TEXTURE_2D);
     glTextureStorage2D(texture_.id(), 1, format, width, height);
+    gl::check_allocation({"", "image.size",
+                          "the " + owner + " renderer's " + std::to_string(width) + "x" +
+                              std::to_string(height) + " colour target",
+                          std::uint64_t(width) * std::uint64_t(height) * texel_bytes(format),
+                          "render a smaller image (image.size or --size)"});
     glTextureParameteri(texture_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(texture_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     fbo_ = gl::create_framebuffer();

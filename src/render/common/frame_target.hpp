@@ -14,7 +14,8 @@ namespace volfuse::render {
 class FrameTarget {
 public:
     FrameTarget() = default;
-    // Throws GlError naming `owner` when the framebuffer is incomplete.
+    // `owner`: the renderer, as "raycast". Throws GpuMemoryError when the GPU has no room
+    // for it, GlError naming `owner` when the framebuffer is incomplete.
     FrameTarget(int width, int height, GLenum format, const std::string& owner);
 
     GLuint texture() const { return texture_.id(); }

@@ -8,6 +8,7 @@
 
 #include <volfuse/error.hpp>
 
+#include "gl/errors.hpp"
 #include "render/common/occupancy.hpp"
 #include "render/common/view_projection.hpp"
 
@@ -44,6 +45,13 @@ RayBounds::RayBounds(const Scene& scene, const OccupancyBoundary& boundary,
     const GLsizei layers = GLsizei(std::max<std::size_t>(scene.volumes.size(), 1));
     texture_ = gl::create_texture(GL_TEXTURE_2D_ARRAY);
     glTextureStorage3D(texture_.id(), 1, GL_RG32F, width_, height_, layers);
+    gl::check_allocation(
+        {scene.source, "image.size",
+         "the " + owner + " renderer's ray bounds (" + std::to_string(width_) + "x" +
+             std::to_string(height_) + " RG32F, " + std::to_string(layers) +
+             (layers == 1 ? " layer)" : " layers)"),
+         8 * std::uint64_t(width_) * std::uint64_t(height_) * std::uint64_t(layers),
+         "render a smaller image (image.size or --size)"});
     glTextureParameteri(texture_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(texture_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     fbo_ = gl::create_framebuffer();

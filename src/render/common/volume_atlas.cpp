@@ -14,6 +14,7 @@
 #include <volfuse/progress.hpp>
 
 #include "gl/context.hpp"
+#include "gl/errors.hpp"
 #include "render/common/bindings.hpp"
 #include "sampling/atlas_packing.hpp"
 #include "sampling/residency.hpp"
@@ -71,6 +72,9 @@ GLenum internal_format(TexelFormat f) {
 }
 int texel_bytes(TexelFormat f) {
     return f == TexelFormat::R8 ? 1 : f == TexelFormat::R16 ? 2 : 4;
+}
+const char* format_name(TexelFormat f) {
+    return f == TexelFormat::R8 ? "R8" : f == TexelFormat::R16 ? "R16" : "R32F";
 }
 
 // Uploads brick b of `v` (cut by `layout`) at `origin` of `atlas`, converted to its format
@@ -137,9 +141,20 @@ void upload_gradient_brick(const SceneVolume& sv, const Volume& v,
                         GL_SHORT, texels.data());
 }
 
-gl::Texture create_atlas(GLenum format, const glm::ivec3& extent) {
+// A 3D texture of `extent` texels of `format` (`texel` bytes each, `label` as "R16"); `what`
+// names it in the message of a GPU out of memory, which names the scene's render.gpu_memory.
+gl::Texture create_atlas(GLenum format, const char* label, const glm::ivec3& extent,
+                         std::int64_t texel, const std::string& what, const Scene& scene) {
     gl::Texture tex = gl::create_texture(GL_TEXTURE_3D);
     glTextureStorage3D(tex.id(), 1, format, extent.x, extent.y, extent.z);
+    gl::check_allocation({scene.source, "render.gpu_memory",
+                          what + " (" + label + ", " + std::to_string(extent.x) + "x" +
+                              std::to_string(extent.y) + "x" + std::to_string(extent.z) + ")",
+                          std::uint64_t(extent.x) * std::uint64_t(extent.y) *
+                              std::uint64_t(extent.z) * std::uint64_t(texel),
+                          "lower render.gpu_memory (now " +
+                              std::to_string(gpu_memory_budget(scene.render) >> 20) +
+                              " MiB): the volumes are then drawn from coarser levels"});
     glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
@@ -391,11 +406,14 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const ResidentScene& resident, cons
         const glm::ivec3 e = plan.placement.extent;
         const std::int64_t texels = std::int64_t(e.x) * e.y * e.z;
         const float atlas = float(atlases_.size());
-        gl::Texture tex = create_atlas(internal_format(plan.format), e);
+        const std::string name = renderer + "'s volume atlas " + std::to_string(atlases_.size());
+        gl::Texture tex = create_atlas(internal_format(plan.format), format_name(plan.format), e,
+                                       texel_bytes(plan.format), name, scene);
         bytes_ += texels * texel_bytes(plan.format);
         gl::Texture gradients;
         if (plan.gradients) {
-            gradients = create_atlas(GL_RGBA16_SNORM, e);
+            gradients = create_atlas(GL_RGBA16_SNORM, "RGBA16", e, kGradientBytes,
+                                     name + "'s gradients", scene);
             bytes_ += texels * kGradientBytes;
         }
         for (std::size_t k = 0; k < plan.bricks.size(); ++k) {

@@ -238,9 +238,14 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
         glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
         if (cap) {
             if (draw.planes.size() > std::size_t(kMaxCapPlanes))
-                throw GlError("cell-raycast: a cell at the eye has " +
-                              std::to_string(draw.planes.size()) + " faces, at most " +
-                              std::to_string(kMaxCapPlanes) + " supported");
+                throw InputError(scene.source,
+                                 "camera.eye: the near plane cuts a BSP cell of " +
+                                     std::to_string(draw.planes.size()) + " faces (" +
+                                     cell_faces_owner(scene, cell) + "), at most " +
+                                     std::to_string(kMaxCapPlanes) +
+                                     " fit the cell-raycast renderer's cap shader; move the "
+                                     "eye out of that cell, give the meshes fewer faces, or "
+                                     "use abuffer");
             glProgramUniform1i(program, glGetUniformLocation(program, "u_cap_planes"),
                                GLint(draw.planes.size()));
             glProgramUniform4fv(program, glGetUniformLocation(program, "u_cap_plane"),

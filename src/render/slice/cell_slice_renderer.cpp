@@ -11,6 +11,7 @@
 
 #include "fusion/render_queue.hpp"
 #include "gl/context.hpp"
+#include "gl/errors.hpp"
 #include "gl/objects.hpp"
 #include "gl/program.hpp"
 #include "gl/timer.hpp"
@@ -124,8 +125,13 @@ void CellSliceRenderer::set_scene(const Scene& scene, std::shared_ptr<SceneResou
                 g.mesh_faces.push_back({face.vertices, face.plane.normal, cell.face_mesh[f]});
         }
         if (!cell.volumes.empty() && g.planes.size() > std::size_t(kMaxCellPlanes))
-            throw GlError("cell-slice: a cell has " + std::to_string(g.planes.size()) +
-                          " faces, at most " + std::to_string(kMaxCellPlanes) + " supported");
+            throw InputError(scene.source,
+                             "a BSP cell of the cell-slice renderer has " +
+                                 std::to_string(g.planes.size()) + " faces (" +
+                                 cell_faces_owner(scene, cell) + "), at most " +
+                                 std::to_string(kMaxCellPlanes) +
+                                 " fit its shader; give the meshes fewer faces (a shape's "
+                                 "segments or subdivisions), or use cell-raycast or abuffer");
         geometry_.push_back(std::move(g));
     }
     vbo_ = gl::create_buffer();
@@ -142,6 +148,9 @@ void CellSliceRenderer::set_scene(const Scene& scene, std::shared_ptr<SceneResou
     color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "cell-slice");
     stencil_ = gl::create_texture(GL_TEXTURE_2D);
     glTextureStorage2D(stencil_.id(), 1, GL_DEPTH24_STENCIL8, scene.width, scene.height);
+    gl::check_allocation({scene.source, "image.size", "the cell-slice renderer's stencil",
+                          4 * std::uint64_t(scene.width) * std::uint64_t(scene.height),
+                          "render a smaller image (image.size or --size)"});
     slice_fbo_ = gl::create_framebuffer();
     glNamedFramebufferTexture(slice_fbo_.id(), GL_COLOR_ATTACHMENT0, color_.texture(), 0);
     glNamedFramebufferTexture(slice_fbo_.id(), GL_DEPTH_STENCIL_ATTACHMENT, stencil_.id(), 0);
