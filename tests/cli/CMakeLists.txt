@@ -6,12 +6,14 @@ target_compile_definitions(volfuse_run_cli PRIVATE VOLFUSE_CLI="$<TARGET_FILE:vo
 volfuse_test(cli_test LABEL cpu SOURCES cli_test.cpp
              LIBS volfuse_run_cli volfuse_core nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE VOLFUSE_VERSION="${PROJECT_VERSION}")
+volfuse_test(exit_codes_test LABEL cpu SOURCES exit_codes_test.cpp LIBS volfuse_cli_exit_codes)
 volfuse_test(cli_gltest LABEL gl SOURCES cli_gltest.cpp
              LIBS volfuse_run_cli volfuse_core nlohmann_json::nlohmann_json)
 add_dependencies(volfuse_run_cli volfuse)
 volfuse_test(bsp_cli_test LABEL cpu SOURCES bsp_cli_test.cpp
              LIBS volfuse_run_cli volfuse_core nlohmann_json::nlohmann_json)
 target_compile_definitions(bsp_cli_test PRIVATE VOLFUSE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+volfuse_test(errors_cli_gltest LABEL gl SOURCES errors_cli_gltest.cpp LIBS volfuse_run_cli)
 volfuse_test(dch_cli_gltest LABEL gl SOURCES dch_cli_gltest.cpp
              LIBS volfuse_run_cli volfuse_core nlohmann_json::nlohmann_json)
 

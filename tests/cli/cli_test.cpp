@@ -119,6 +119,21 @@ TEST(Cli, BadInputExitsOneAndWritesNothing) {
     EXPECT_FALSE(fs::exists(dir / "out.png"));
 }
 
+// No OpenGL context (no EGL vendor library): exit 3, said as an OpenGL failure, no image.
+// The CPU reference needs none and renders.
+TEST(Cli, NoOpenGlContextExitsThree) {
+    const fs::path dir = scratch_dir("no-context");
+    const std::string env = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json";
+    const volfuse::testing::CliResult r =
+        run_cli("render --demo --renderer raycast --size 8x8 -o " + (dir / "gl.png").string(), env);
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    EXPECT_EQ(r.output.rfind("volfuse: OpenGL: EGL: ", 0), 0u) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "gl.png"));
+    const volfuse::testing::CliResult ref = run_cli(
+        "render --demo --renderer reference --size 8x8 -o " + (dir / "ref.png").string(), env);
+    EXPECT_EQ(ref.exit_code, 0) << ref.output;
+}
+
 TEST(Cli, InfoPrintsTheDimensionsOfColin27) {
     const fs::path ch2 = fs::absolute(volfuse::testing::data_path("mricron/ch2.nii.gz"));
     VOLFUSE_REQUIRE_DATA(ch2);
