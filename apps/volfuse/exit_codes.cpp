@@ -15,7 +15,7 @@ int report_current_exception(std::ostream& err) {
     } catch (const UsageError& e) {
         err << "volfuse: " << e.what() << "\n";
         return kExitUsage;
-    } catch (const InputError& e) { // the GPU out of memory too (GpuMemoryError)
+    } catch (const InputError& e) { // GpuMemoryError too: a limit of the scene
         err << "volfuse: " << e.what() << "\n";
         return kExitInput;
     } catch (const GlError& e) {

@@ -1,4 +1,5 @@
-# Thin layer over OpenGL 4.5 and EGL: context, shader sources and variants, objects, timers.
+# Thin layer over OpenGL 4.5 and EGL: context, shader sources and variants, objects, GL errors
+# and the allocation check, timers.
 # Knows no scene and no renderer.
 add_library(volfuse_gl STATIC context.cpp errors.cpp shader_source.cpp program.cpp)
 target_include_directories(volfuse_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -3,6 +3,8 @@
 
 #include <cstdio>
 
+#include <volfuse/error.hpp>
+
 namespace volfuse::gl {
 
 namespace {

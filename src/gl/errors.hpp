@@ -8,20 +8,6 @@
 #include <epoxy/gl.h>
 #include <string>
 
-#include <volfuse/error.hpp>
-
-namespace volfuse {
-
-// The GPU ran out of memory (GL_OUT_OF_MEMORY) allocating what the scene needs: a limit of
-// the scene, so an InputError (the CLI exits with 1) whose message says how many MiB, for
-// what, and which scene key lowers it.
-class GpuMemoryError : public InputError {
-public:
-    using InputError::InputError;
-};
-
-} // namespace volfuse
-
 namespace volfuse::gl {
 
 // "GL_OUT_OF_MEMORY", "GL_INVALID_VALUE", ...; "GL error 0x...." for codes GL 4.5 lacks.

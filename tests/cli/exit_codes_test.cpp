@@ -1,6 +1,5 @@
 // The CLI's one rule from exception to exit code and message (apps/volfuse/exit_codes.hpp,
-// docs/errors.md), class by class: what each kind of failure prints and returns. The GPU's
-// out of memory (GpuMemoryError, an InputError) is run end to end in errors_cli_gltest.
+// docs/errors.md), class by class: what each kind of failure prints and returns.
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <new>
@@ -35,6 +34,9 @@ TEST(ExitCodes, InputErrorsAndLimitsOfTheSceneExitOne) {
     const Reported input = report(InputError("s.json", "camera.fov: expected a number"));
     EXPECT_EQ(input.code, 1);
     EXPECT_EQ(input.message, "volfuse: s.json: camera.fov: expected a number\n");
+    const Reported gpu = report(GpuMemoryError("s.json: image.size", "the GPU ran out of memory"));
+    EXPECT_EQ(gpu.code, 1);
+    EXPECT_EQ(gpu.message, "volfuse: s.json: image.size: the GPU ran out of memory\n");
     const Reported host = report(std::bad_alloc());
     EXPECT_EQ(host.code, 1);
     EXPECT_EQ(host.message.rfind("volfuse: out of memory: the scene needs more host memory", 0), 0u)
