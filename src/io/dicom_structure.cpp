@@ -7,8 +7,12 @@
 #include <array>
 #include <cstdio>
 #include <string_view>
+#include <vector>
 
 #include <volfuse/error.hpp>
+#include <volfuse/io.hpp>
+
+#include "io/inflate_stream.hpp"
 
 namespace volfuse::io {
 namespace {
@@ -246,6 +250,30 @@ private:
     mutable std::size_t elements_ = 0; // top-level and nested elements with a defined length seen
 };
 
+// The data set of a Deflated Explicit VR Little Endian file (PS3.5 A.5): raw deflate from
+// just after the file meta information to the end of the stream, inflated up to the memory a
+// volume may take (max_voxel_count() of bytes).
+std::vector<std::uint8_t> inflate_data_set(std::span<const std::uint8_t> deflated,
+                                           const std::string& where) {
+    InflateStream stream(deflated, where, InflateFormat::RawDeflate);
+    const std::size_t limit = max_voxel_count(1);
+    std::vector<std::uint8_t> out;
+    constexpr std::size_t kPiece = std::size_t(1) << 20;
+    while (!stream.finished()) {
+        if (stream.truncated())
+            throw InputError(where, "not a well-formed DICOM file: the deflated data set ends "
+                                    "before its end-of-stream marker (a truncated file?)");
+        if (out.size() >= limit)
+            throw InputError(where, "the deflated data set inflates to more than " +
+                                        std::to_string(limit) +
+                                        " bytes, more than this machine's memory");
+        const std::size_t at = out.size();
+        out.resize(at + std::min(kPiece, limit - at));
+        out.resize(at + stream.read(std::span(out).subspan(at)));
+    }
+    return out;
+}
+
 } // namespace
 
 DicomStructure inspect_dicom_structure(std::span<const std::uint8_t> bytes,
@@ -273,7 +301,17 @@ DicomStructure inspect_dicom_structure(std::span<const std::uint8_t> bytes,
         if (structure.has_magic && meta_elements == 0)
             meta.fail(pos, "no file meta information after 'DICM'");
         if (structure.transfer_syntax == kDeflated) {
-            structure.content_end = bytes.size();
+            // GDCM inflates the data set and then trusts every length in it as it would in any
+            // file (a 5 KB deflated file made it allocate 1.9 GB): walk the inflated data set.
+            const std::vector<std::uint8_t> inflated = inflate_data_set(bytes.subspan(pos), where);
+            std::string uid;
+            const std::string inflated_where = where + " (its inflated data set)";
+            const Walker walk(inflated, inflated_where, uid);
+            walk.dataset(0, inflated.size(), Encoding{}, 0, true);
+            if (walk.elements() == 0)
+                walk.fail(0, "no data elements");
+            structure.series_uid = uid;
+            structure.content_end = bytes.size(); // GDCM inflates the whole rest
             return structure;
         }
 

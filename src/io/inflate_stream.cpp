@@ -1,4 +1,5 @@
-// InflateStream over zlib's inflate(): windowBits 15 + 32 lets zlib detect gzip or zlib headers.
+// InflateStream over zlib's inflate(): windowBits 15 + 32 lets zlib detect gzip or zlib headers;
+// -15 reads raw deflate.
 #include "io/inflate_stream.hpp"
 
 #include <algorithm>
@@ -25,9 +26,12 @@ bool gzip_magic_at(std::span<const std::uint8_t> bytes, std::size_t offset) {
 
 } // namespace
 
-InflateStream::InflateStream(std::span<const std::uint8_t> compressed, std::string where)
-    : state_(std::make_unique<State>()), input_(compressed), where_(std::move(where)) {
-    if (inflateInit2(&state_->z, 15 + 32) != Z_OK)
+InflateStream::InflateStream(std::span<const std::uint8_t> compressed, std::string where,
+                             InflateFormat format)
+    : state_(std::make_unique<State>()), input_(compressed), where_(std::move(where)),
+      format_(format) {
+    // windowBits -15: raw deflate.
+    if (inflateInit2(&state_->z, format == InflateFormat::RawDeflate ? -15 : 15 + 32) != Z_OK)
         throw InputError(where_, "cannot initialise zlib");
 }
 
@@ -60,7 +64,7 @@ std::size_t InflateStream::read(std::span<std::uint8_t> out) {
             // Another gzip member may follow (gzip(1) concatenates them); anything else after
             // the end-of-stream marker is trailing padding and is ignored, as gzip does.
             std::size_t next = input_used_ - z.avail_in;
-            if (gzip_magic_at(input_, next)) {
+            if (format_ == InflateFormat::Detect && gzip_magic_at(input_, next)) {
                 inflateReset(&z);
             } else {
                 finished_ = true;

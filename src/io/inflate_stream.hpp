@@ -1,7 +1,8 @@
 // Streaming inflation of gzip or zlib data held in memory, so that readers can take only the
 // bytes they need (a NIfTI header, the first volume of a 4-D file) and report progress while
 // large payloads come out. The format is detected from the first bytes (gzip magic 1f 8b, else
-// zlib); concatenated gzip members are read one after another, as gzip(1) does.
+// zlib); concatenated gzip members are read one after another, as gzip(1) does. Raw deflate
+// streams (no header) are read when asked for.
 #pragma once
 
 #include <cstddef>
@@ -12,10 +13,17 @@
 
 namespace volfuse::io {
 
+// What the compressed bytes start with.
+enum class InflateFormat {
+    Detect,     // a gzip or zlib header, told apart by the gzip magic
+    RawDeflate, // no header (RFC 1951), as in DICOM's Deflated Explicit VR Little Endian
+};
+
 class InflateStream {
 public:
     // `compressed` must outlive the stream. `where` names the file in error messages.
-    InflateStream(std::span<const std::uint8_t> compressed, std::string where);
+    InflateStream(std::span<const std::uint8_t> compressed, std::string where,
+                  InflateFormat format = InflateFormat::Detect);
     ~InflateStream();
     InflateStream(const InflateStream&) = delete;
     InflateStream& operator=(const InflateStream&) = delete;
@@ -44,6 +52,7 @@ private:
     std::uint64_t produced_ = 0;
     bool finished_ = false;
     bool truncated_ = false;
+    InflateFormat format_;
 };
 
 // The largest output deflate can produce from `compressed_bytes` of input (its best ratio is

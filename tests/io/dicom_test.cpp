@@ -267,6 +267,60 @@ TEST(Dicom, BrokenStructureIsCaughtBeforeGdcmSeesIt) {
                                    "x.dcm: not a well-formed DICOM file: element (7FE0,0010)"));
 }
 
+// A Deflated Explicit VR Little Endian file: the preamble, the file meta information naming the
+// transfer syntax, then `data_set` deflated (raw deflate, PS3.5 A.5).
+testing::Bytes deflated_dicom(const testing::Bytes& data_set) {
+    testing::Bytes file(128, 0);
+    for (char c : std::string("DICM"))
+        file.push_back(std::uint8_t(c));
+    const std::string syntax = "1.2.840.10008.1.2.1.99"; // even length: no padding
+    // (0002,0010) UI, 16-bit length, little endian.
+    const testing::Bytes element{0x02, 0x00, 0x10, 0x00, 'U', 'I', std::uint8_t(syntax.size()),
+                                 0x00};
+    file.insert(file.end(), element.begin(), element.end());
+    file.insert(file.end(), syntax.begin(), syntax.end());
+    const testing::Bytes deflated = testing::raw_deflate_bytes(data_set);
+    file.insert(file.end(), deflated.begin(), deflated.end());
+    return file;
+}
+
+// Found by fuzz_dicom: the data set of a deflated file was not walked, and GDCM allocated what
+// an element inside it announced (1.9 GB for a 5 KB file). It is now inflated and walked.
+TEST(Dicom, DeflatedDataSetsAreWalkedBeforeGdcmSeesThem) {
+    // (0028,0010) US 2 bytes = 1, then (7FE0,0010) OW announcing 0x73735B74 bytes, holding 4.
+    const testing::Bytes lying{0x28, 0x00, 0x10, 0x00, 'U',  'S',  0x02, 0x00, 0x01,
+                               0x00, 0xE0, 0x7F, 0x10, 0x00, 'O',  'W',  0x00, 0x00,
+                               0x74, 0x5B, 0x73, 0x73, 0x01, 0x02, 0x03, 0x04};
+    const testing::Bytes file = deflated_dicom(lying);
+    EXPECT_EQ(io::inspect_dicom_structure(file, "d.dcm").problem,
+              "d.dcm (its inflated data set): not a well-formed DICOM file: element (7FE0,0010) "
+              "announces 1936939892 bytes, 4 remain (at byte 10)");
+    testing::TempDir dir;
+    testing::write_bytes(dir / "d.dcm", file);
+    EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "d.dcm", {}); },
+                                   "announces 1936939892 bytes"));
+    // A deflate stream cut short, and one that is not deflate at all.
+    testing::write_bytes(dir / "cut.dcm", std::span(file.data(), file.size() - 3));
+    EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "cut.dcm", {}); },
+                                   "the deflated data set ends before its end-of-stream marker"));
+    testing::Bytes garbage = deflated_dicom({});
+    garbage.resize(garbage.size() - 2);
+    garbage.insert(garbage.end(), {0xFF, 0xFF, 0xFF, 0xFF});
+    testing::write_bytes(dir / "garbage.dcm", garbage);
+    EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "garbage.dcm", {}); },
+                                   "corrupt compressed data"));
+}
+
+TEST(Dicom, ARealDeflatedFileStillLoads) {
+    const fs::path file = testing::data_path("pydicom/image_dfl.dcm");
+    VOLFUSE_REQUIRE_DATA(file);
+    EXPECT_EQ(io::inspect_dicom_structure(io::read_file(file), "d").problem, "");
+    testing::TempDir dir;
+    link_into(dir, {{file, "one.dcm"}});
+    const Volume v = io::read_dicom_series(dir / "one.dcm", {});
+    EXPECT_GE(v.voxel_count(), 1u);
+}
+
 TEST(DicomGeometry, TiltedStackKeepsItsShearAndUnevenGapsAreNamed) {
     const io::DicomPlane plane = io::make_dicom_plane({1, 0, 0, 0, 1, 0}, {0.5, 0.25}, "p");
     // Gantry tilt: each slice 2 mm up and 0.5 mm along -y (LPS).

@@ -73,6 +73,9 @@ Bytes gzip_bytes(std::span<const std::uint8_t> bytes) {
 Bytes zlib_bytes(std::span<const std::uint8_t> bytes) {
     return deflate_bytes(bytes, 15);
 }
+Bytes raw_deflate_bytes(std::span<const std::uint8_t> bytes) {
+    return deflate_bytes(bytes, -15);
+}
 
 Bytes nifti_file(const NiftiSpec& s, std::span<const std::uint8_t> data) {
     const bool v1 = s.version == 1;

@@ -42,9 +42,10 @@ void write_bytes(const std::filesystem::path& path, std::span<const std::uint8_t
 void write_text(const std::filesystem::path& path, const std::string& text);
 Bytes to_bytes(const std::string& text);
 Bytes concat(const Bytes& a, const Bytes& b);
-// gzip (RFC 1952) or zlib (RFC 1950) streams of `bytes`.
+// gzip (RFC 1952), zlib (RFC 1950) or raw deflate (RFC 1951) streams of `bytes`.
 Bytes gzip_bytes(std::span<const std::uint8_t> bytes);
 Bytes zlib_bytes(std::span<const std::uint8_t> bytes);
+Bytes raw_deflate_bytes(std::span<const std::uint8_t> bytes);
 
 // Appends `value` in `order`.
 template <class T> void put(Bytes& out, T value, io::Endian order) {
