@@ -57,6 +57,10 @@ std::string tag_text(std::uint32_t tag) {
     return text;
 }
 
+std::string tag_text(std::uint16_t group, std::uint16_t element) {
+    return tag_text(std::uint32_t(group) << 16 | element);
+}
+
 std::string trimmed_text(std::span<const std::uint8_t> bytes, std::size_t at, std::size_t length) {
     std::string_view text(reinterpret_cast<const char*>(bytes.data() + at), length);
     while (!text.empty() && (text.back() == '\0' || text.back() == ' '))
@@ -89,6 +93,11 @@ public:
     std::uint32_t u32(std::size_t at, bool little) const {
         return little ? std::uint32_t(u16(at, true)) | std::uint32_t(u16(at + 2, true)) << 16
                       : std::uint32_t(u16(at, false)) << 16 | std::uint32_t(u16(at + 2, false));
+    }
+
+    // Whether the two bytes at `at` (which the caller checked exist) spell a VR.
+    bool vr_at(std::size_t at) const {
+        return known_vr(std::string_view(reinterpret_cast<const char*>(bytes_.data() + at), 2));
     }
 
     Header header(std::size_t pos, const Encoding& enc) const {
@@ -250,6 +259,34 @@ private:
     mutable std::size_t elements_ = 0; // top-level and nested elements with a defined length seen
 };
 
+// The encoding of a data set without file meta information (no "DICM", no group 0002), as
+// GDCM 3.0 guesses it from the first element (FileMetaInformation::ReadCompat): the tag read
+// little endian, then whether the next two bytes are a VR. GDCM reads the whole data set in
+// that encoding, and falls back to mixed readers that abort on files that break it (a data set
+// that passed as explicit big endian but whose first tag reads (0008,0005) little endian, found
+// by fuzz_dicom), so only that encoding is walked.
+Encoding encoding_gdcm_guesses(const Walker& w, std::size_t pos) {
+    if (w.size() - pos < 8)
+        w.fail(pos, "the file ends inside an element header");
+    const std::uint16_t group = w.u16(pos, true), element = w.u16(pos + 2, true);
+    const bool vr = w.vr_at(pos + 4);
+    if (group == 0x0008)
+        return Encoding{vr, true};
+    if (group == 0x0800) {
+        if (!vr)
+            w.fail(pos, "no file meta information, and the data set is implicit VR big endian "
+                        "(ACR-NEMA), which is not supported");
+        return Encoding{true, false};
+    }
+    if (element == 0x0010) // GDCM releases disagree here: implicit VR, or by the VR test
+        w.fail(pos, "no file meta information, and the first element (" + tag_text(group, element) +
+                        ") does not tell explicit from implicit VR");
+    if (!vr)
+        w.fail(pos, "no file meta information, and the first element (" + tag_text(group, element) +
+                        ") has no VR: the encoding cannot be told");
+    return Encoding{true, !(group > 0xFF || element > 0xFF)};
+}
+
 // The data set of a Deflated Explicit VR Little Endian file (PS3.5 A.5): raw deflate from
 // just after the file meta information to the end of the stream, inflated up to the memory a
 // volume may take (max_voxel_count() of bytes).
@@ -316,18 +353,22 @@ DicomStructure inspect_dicom_structure(std::span<const std::uint8_t> bytes,
         }
 
         // The declared encoding only (a file that breaks its own transfer syntax sends GDCM astray:
-        // pydicom's SC_rgb_jpeg.dcm made it allocate 1.3 GB for 4 KB); without one, each in turn.
+        // pydicom's SC_rgb_jpeg.dcm made it allocate 1.3 GB for 4 KB); without a meta header,
+        // the one GDCM will guess; with a meta header that names none, each in turn.
+        // (A file with the magic has meta information: checked above.)
+        const bool guessed = meta_elements == 0;
         const Encoding declared =
-            structure.transfer_syntax == kImplicitLittle ? Encoding{false, true}
-            : structure.transfer_syntax == kExplicitBig  ? Encoding{true, false}
-                                                         : Encoding{true, true};
+            guessed                                        ? encoding_gdcm_guesses(meta, pos)
+            : structure.transfer_syntax == kImplicitLittle ? Encoding{false, true}
+            : structure.transfer_syntax == kExplicitBig    ? Encoding{true, false}
+                                                           : Encoding{true, true};
         const std::array<Encoding, 3> all{Encoding{true, true}, Encoding{false, true},
                                           Encoding{true, false}};
         std::string first_problem;
         for (int attempt = -1; attempt < int(all.size()); ++attempt) {
             const Encoding enc = attempt < 0 ? declared : all[std::size_t(attempt)];
             if (attempt >= 0 &&
-                (!structure.transfer_syntax.empty() ||
+                (!structure.transfer_syntax.empty() || guessed ||
                  (enc.explicit_vr == declared.explicit_vr && enc.little == declared.little)))
                 continue;
             std::string uid;

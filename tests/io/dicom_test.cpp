@@ -321,6 +321,34 @@ TEST(Dicom, ARealDeflatedFileStillLoads) {
     EXPECT_GE(v.voxel_count(), 1u);
 }
 
+// Found by fuzz_dicom: a file without meta information that walked as explicit VR big endian,
+// while its first tag, read little endian, is (0008,0005): GDCM guessed explicit little endian,
+// failed, fell back to its mixed reader and aborted on an assertion. Only GDCM's guess is walked.
+TEST(Dicom, WithoutMetaInformationOnlyGdcmsGuessIsWalked) {
+    const testing::Bytes mixed{0x08, 0x00, 0x05, 0x00, 'C',  'S',  0x00, 0x0A, 'U',
+                               'I',  0x12, 0x00, '2',  0x05, 0x00, 0x00, 0x00, '.'};
+    EXPECT_EQ(io::inspect_dicom_structure(mixed, "m.dcm").problem,
+              "m.dcm: not a well-formed DICOM file: element (0008,0005) announces 2560 bytes, 10 "
+              "remain (at byte 0)");
+    testing::TempDir dir;
+    testing::write_bytes(dir / "m.dcm", mixed);
+    EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "m.dcm", {}); },
+                                   "not a DICOM file GDCM can read"));
+    // Implicit VR big endian (ACR-NEMA) and a first element without a VR are named.
+    const testing::Bytes acr_nema{0x00, 0x08, 0x00, 0x05, 0x00, 0x00, 0x00, 0x00};
+    EXPECT_NE(io::inspect_dicom_structure(acr_nema, "a.dcm").problem.find("ACR-NEMA"),
+              std::string::npos);
+    const testing::Bytes no_vr{0x10, 0x00, 0x20, 0x00, 0x04, 0x00, 0x00, 0x00, 1, 2, 3, 4};
+    EXPECT_NE(io::inspect_dicom_structure(no_vr, "v.dcm").problem.find("has no VR"),
+              std::string::npos);
+    // pydicom's files without meta information, both byte orders, still pass.
+    for (const char* name : {"ExplVR_BigEndNoMeta.dcm", "ExplVR_LitEndNoMeta.dcm"}) {
+        const fs::path file = testing::data_path(std::string("pydicom/") + name);
+        VOLFUSE_REQUIRE_DATA(file);
+        EXPECT_EQ(io::inspect_dicom_structure(io::read_file(file), name).problem, "") << name;
+    }
+}
+
 TEST(DicomGeometry, TiltedStackKeepsItsShearAndUnevenGapsAreNamed) {
     const io::DicomPlane plane = io::make_dicom_plane({1, 0, 0, 0, 1, 0}, {0.5, 0.25}, "p");
     // Gantry tilt: each slice 2 mm up and 0.5 mm along -y (LPS).
