@@ -134,6 +134,15 @@ public:
                           " remain");
     }
 
+    // Item and sequence delimiters have length 0 (PS3.5 7.5). GDCM reads the length of the one
+    // that ends encapsulated pixel data as a fragment's and allocates it (368 MB for a 3 KB
+    // JPEG 2000 file whose last byte was changed; found by fuzz_dicom).
+    void delimiter(std::size_t pos, const Header& h) const {
+        if (h.length != 0)
+            fail(pos, "the delimiter " + tag_text(h.tag) + " has length " +
+                          std::to_string(h.length) + " (expected 0)");
+    }
+
     bool zeros_from(std::size_t pos) const {
         return std::all_of(bytes_.begin() + std::ptrdiff_t(pos), bytes_.end(),
                            [](std::uint8_t b) { return b == 0; });
@@ -157,6 +166,7 @@ public:
             if (h.tag == kItemEnd) {
                 if (end != kOpen)
                     fail(pos, "an item delimiter inside an item of defined length");
+                delimiter(pos, h);
                 return h.value;
             }
             if (h.tag >> 16 == 0xFFFE)
@@ -198,6 +208,7 @@ public:
             if (h.tag == kSequenceEnd) {
                 if (end != kOpen)
                     fail(pos, "a sequence delimiter inside a sequence of defined length");
+                delimiter(pos, h);
                 return h.value;
             }
             if (h.tag != kItem)
@@ -218,8 +229,10 @@ public:
     std::size_t fragments(std::size_t pos, const Encoding& enc) const {
         for (std::size_t item = 0;; ++item) {
             const Header h = header(pos, Encoding{false, enc.little});
-            if (h.tag == kSequenceEnd)
+            if (h.tag == kSequenceEnd) {
+                delimiter(pos, h);
                 return h.value;
+            }
             if (h.tag != kItem || h.length == kUndefined)
                 fail(pos, "expected a pixel data fragment (FFFE,E000) of defined length");
             fits(pos, h, kOpen);

@@ -21,7 +21,8 @@ struct DicomStructure {
 };
 
 // Walks the whole file. `problem` names the first element that does not fit, an unknown VR,
-// unbalanced sequence or item delimiters, nesting deeper than 32 levels, a file with the magic
+// unbalanced sequence or item delimiters, a delimiter whose length is not 0, nesting deeper
+// than 32 levels, a file with the magic
 // but no meta header, or one without any element. The data set is walked in the declared
 // transfer syntax; without file meta information, in the one GDCM guesses from the first
 // element (and such a file is refused when that guess cannot be made); with meta information

@@ -349,6 +349,40 @@ TEST(Dicom, WithoutMetaInformationOnlyGdcmsGuessIsWalked) {
     }
 }
 
+// Found by fuzz_dicom: the sequence delimiter after encapsulated pixel data carried a length,
+// which GDCM read as one more fragment's and allocated (368 MB for a 3 KB file).
+TEST(Dicom, DelimitersOfNonZeroLengthAreRefused) {
+    const auto file = [](std::uint8_t length_high_byte) {
+        testing::Bytes f(128, 0);
+        const std::string syntax = "1.2.840.10008.1.2.4.91"; // JPEG 2000, even length
+        const testing::Bytes head{
+            'D', 'I', 'C', 'M', 0x02, 0x00, 0x10, 0x00, 'U', 'I', std::uint8_t(syntax.size()),
+            0x00};
+        f.insert(f.end(), head.begin(), head.end());
+        f.insert(f.end(), syntax.begin(), syntax.end());
+        // (0028,0010) US 1, then (7FE0,0010) OB of undefined length: an empty offset table,
+        // one 4-byte fragment, the sequence delimiter.
+        const testing::Bytes pixels{
+            0x28, 0x00, 0x10, 0x00, 'U',  'S',  0x02, 0x00, 0x01, 0x00,
+            0xE0, 0x7F, 0x10, 0x00, 'O',  'B',  0x00, 0x00, 0xFF, 0xFF,
+            0xFF, 0xFF, 0xFE, 0xFF, 0x00, 0xE0, 0x00, 0x00, 0x00, 0x00,
+            0xFE, 0xFF, 0x00, 0xE0, 0x04, 0x00, 0x00, 0x00, 1,    2,
+            3,    4,    0xFE, 0xFF, 0xDD, 0xE0, 0x00, 0x00, 0x00, length_high_byte};
+        f.insert(f.end(), pixels.begin(), pixels.end());
+        return f;
+    };
+    EXPECT_EQ(io::inspect_dicom_structure(file(0), "j.dcm").problem, "");
+    const testing::Bytes lying = file(0x17);
+    EXPECT_EQ(io::inspect_dicom_structure(lying, "j.dcm").problem,
+              "j.dcm: not a well-formed DICOM file: the delimiter (FFFE,E0DD) has length 385875968 "
+              "(expected 0) (at byte " +
+                  std::to_string(lying.size() - 8) + ")");
+    testing::TempDir dir;
+    testing::write_bytes(dir / "j.dcm", lying);
+    EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "j.dcm", {}); },
+                                   "the delimiter (FFFE,E0DD) has length 385875968"));
+}
+
 TEST(DicomGeometry, TiltedStackKeepsItsShearAndUnevenGapsAreNamed) {
     const io::DicomPlane plane = io::make_dicom_plane({1, 0, 0, 0, 1, 0}, {0.5, 0.25}, "p");
     // Gantry tilt: each slice 2 mm up and 0.5 mm along -y (LPS).
