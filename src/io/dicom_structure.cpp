@@ -342,6 +342,10 @@ DicomStructure inspect_dicom_structure(std::span<const std::uint8_t> bytes,
             const Header h = meta.header(pos, Encoding{});
             if (h.length == kUndefined)
                 meta.fail(pos, "a meta element of undefined length");
+            // GDCM asserts (aborts) on a sequence in the meta information (found by fuzz_dicom).
+            if (h.vr == "SQ")
+                meta.fail(pos, "meta element " + tag_text(h.tag) +
+                                   " is a sequence (SQ); group 0002 holds none");
             meta.fits(pos, h, kOpen);
             if (h.tag == 0x00020010u)
                 structure.transfer_syntax = trimmed_text(bytes, h.value, h.length);

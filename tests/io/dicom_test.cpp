@@ -383,6 +383,21 @@ TEST(Dicom, DelimitersOfNonZeroLengthAreRefused) {
                                    "the delimiter (FFFE,E0DD) has length 385875968"));
 }
 
+// Found by fuzz_dicom: a meta element whose VR was changed to SQ made GDCM assert (abort).
+TEST(Dicom, ASequenceInTheMetaInformationIsRefused) {
+    testing::Bytes file(128, 0);
+    const testing::Bytes meta{'D', 'I',  'C',  'M',  0x02, 0x00, 0x01, 0x00, 'S',
+                              'Q', 0x00, 0x00, 0x02, 0x00, 0x00, 0x00, 0x00, 0x01};
+    file.insert(file.end(), meta.begin(), meta.end());
+    EXPECT_EQ(io::inspect_dicom_structure(file, "s.dcm").problem,
+              "s.dcm: not a well-formed DICOM file: meta element (0002,0001) is a sequence (SQ); "
+              "group 0002 holds none (at byte 132)");
+    testing::TempDir dir;
+    testing::write_bytes(dir / "s.dcm", file);
+    EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "s.dcm", {}); },
+                                   "is a sequence (SQ)"));
+}
+
 TEST(DicomGeometry, TiltedStackKeepsItsShearAndUnevenGapsAreNamed) {
     const io::DicomPlane plane = io::make_dicom_plane({1, 0, 0, 0, 1, 0}, {0.5, 0.25}, "p");
     // Gantry tilt: each slice 2 mm up and 0.5 mm along -y (LPS).
