@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <gdcmDicts.h>
+#include <gdcmGlobal.h>
+#include <gdcmVR.h>
 #include <string_view>
 #include <vector>
 
@@ -25,6 +28,9 @@ constexpr std::uint32_t kItemEnd = 0xFFFEE00Du;
 constexpr std::uint32_t kSequenceEnd = 0xFFFEE0DDu;
 constexpr std::uint32_t kPixelData = 0x7FE00010u;
 constexpr std::uint32_t kSeriesUid = 0x0020000Eu;
+// Groups whose elements GDCM's image reader reads through gdcm::Attribute<> (Walker::typed_vr):
+// identification, acquisition, geometry, image pixel description and RT dose.
+constexpr std::array<std::uint16_t, 5> kTypedGroups{0x0008, 0x0018, 0x0020, 0x0028, 0x3004};
 
 constexpr std::string_view kImplicitLittle = "1.2.840.10008.1.2";
 constexpr std::string_view kExplicitBig = "1.2.840.10008.1.2.2";
@@ -134,6 +140,28 @@ public:
                           " remain");
     }
 
+    // GDCM's image reader takes the image's attributes through its typed gdcm::Attribute<>,
+    // which asserts (aborts) when the element's VR does not overlap its dictionary VR (Columns
+    // written as OB; found by fuzz_dicom). Top-level explicit-VR elements of the image's groups
+    // (kTypedGroups) are checked the same way: UN, or a VR the dictionary allows.
+    void typed_vr(std::size_t pos, const Header& h) const {
+        const std::uint16_t group = std::uint16_t(h.tag >> 16);
+        if (h.vr.empty() ||
+            std::find(kTypedGroups.begin(), kTypedGroups.end(), group) == kTypedGroups.end())
+            return;
+        const gdcm::VR expected = gdcm::Global::GetInstance()
+                                      .GetDicts()
+                                      .GetDictEntry(gdcm::Tag(group, std::uint16_t(h.tag)))
+                                      .GetVR();
+        if (expected == gdcm::VR::INVALID || expected == gdcm::VR::VR_END)
+            return; // not in the dictionary: GDCM reads it as bytes, if at all
+        const gdcm::VR found(gdcm::VR::GetVRType(std::string(h.vr).c_str()));
+        if (!expected.Compatible(found))
+            fail(pos, "element " + tag_text(h.tag) + " has VR " + std::string(h.vr) +
+                          ", the DICOM dictionary gives " +
+                          gdcm::VR::GetVRString(gdcm::VR::VRType(expected)));
+    }
+
     // Item and sequence delimiters have length 0 (PS3.5 7.5). GDCM reads the length of the one
     // that ends encapsulated pixel data as a fragment's and allocates it (368 MB for a 3 KB
     // JPEG 2000 file whose last byte was changed; found by fuzz_dicom).
@@ -189,6 +217,8 @@ public:
                 continue;
             }
             fits(pos, h, end);
+            if (top)
+                typed_vr(pos, h);
             if (sequence)
                 items(h.value, h.value + h.length, inner, depth + 1);
             if (top && h.tag == kSeriesUid)

@@ -22,15 +22,16 @@ struct DicomStructure {
 
 // Walks the whole file. `problem` names the first element that does not fit, an unknown VR,
 // unbalanced sequence or item delimiters, a delimiter whose length is not 0, nesting deeper
-// than 32 levels, a file with the magic but no meta header or with a sequence in it, or one
-// without any element. The data set is walked in the declared transfer syntax; without file
-// meta information, in the one GDCM guesses from the first element (and such a file is
-// refused when that guess cannot be made); with meta information that names none, explicit
-// little, implicit little and explicit big endian in turn. The data set of a deflated transfer
-// syntax (1.2.840.10008.1.2.1.99) is inflated (up to the memory a volume may take) and walked;
-// its problems name "FILE (its inflated data set)" and offsets into the inflated bytes. Zero
-// bytes after the last element are allowed (some files carry such padding). RLE Lossless
-// frames also have their segment table checked.
+// than 32 levels, a file with the magic but no meta header or with a sequence in it, a
+// top-level element of groups 0008, 0018, 0020, 0028 or 3004 whose VR GDCM's dictionary does
+// not accept (GDCM asserts on those), or one without any element. The data set is walked in the
+// declared transfer syntax; without file meta information, in the one GDCM guesses from the first
+// element (and such a file is refused when that guess cannot be made); with meta information that
+// names none, explicit little, implicit little and explicit big endian in turn. The data set of a
+// deflated transfer syntax (1.2.840.10008.1.2.1.99) is inflated (up to the memory a volume may
+// take) and walked; its problems name "FILE (its inflated data set)" and offsets into the inflated
+// bytes. Zero bytes after the last element are allowed (some files carry such padding). RLE
+// Lossless frames also have their segment table checked.
 DicomStructure inspect_dicom_structure(std::span<const std::uint8_t> bytes,
                                        const std::string& where);
 

@@ -398,6 +398,30 @@ TEST(Dicom, ASequenceInTheMetaInformationIsRefused) {
                                    "is a sequence (SQ)"));
 }
 
+// Found by fuzz_dicom: Columns (0028,0011) written as OB made GDCM's typed attribute reader
+// assert (abort). The image's elements must carry a VR GDCM's dictionary accepts (or UN).
+TEST(Dicom, ImageElementsWithTheWrongVrAreRefused) {
+    const auto file = [](std::uint8_t v, std::uint8_t r) {
+        testing::Bytes f(128, 0);
+        const std::string syntax("1.2.840.10008.1.2.1\0", 20); // explicit VR little endian
+        const testing::Bytes head{'D', 'I', 'C', 'M', 0x02, 0x00, 0x10, 0x00, 'U', 'I', 20, 0x00};
+        f.insert(f.end(), head.begin(), head.end());
+        f.insert(f.end(), syntax.begin(), syntax.end());
+        // (0028,0011) with a long-VR header (OB, UN) and the value 1.
+        const testing::Bytes columns{0x28, 0x00, 0x11, 0x00, v, r, 0, 0, 2, 0, 0, 0, 1, 0};
+        f.insert(f.end(), columns.begin(), columns.end());
+        return f;
+    };
+    EXPECT_EQ(io::inspect_dicom_structure(file('O', 'B'), "c.dcm").problem,
+              "c.dcm: not a well-formed DICOM file: element (0028,0011) has VR OB, the DICOM "
+              "dictionary gives US (at byte 160)");
+    EXPECT_EQ(io::inspect_dicom_structure(file('U', 'N'), "c.dcm").problem, "");
+    testing::TempDir dir;
+    testing::write_bytes(dir / "c.dcm", file('O', 'B'));
+    EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "c.dcm", {}); },
+                                   "element (0028,0011) has VR OB"));
+}
+
 TEST(DicomGeometry, TiltedStackKeepsItsShearAndUnevenGapsAreNamed) {
     const io::DicomPlane plane = io::make_dicom_plane({1, 0, 0, 0, 1, 0}, {0.5, 0.25}, "p");
     // Gantry tilt: each slice 2 mm up and 0.5 mm along -y (LPS).
