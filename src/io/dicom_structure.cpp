@@ -162,6 +162,21 @@ public:
                           gdcm::VR::GetVRString(gdcm::VR::VRType(expected)));
     }
 
+    // Pixel data is a value, never a sequence, and encapsulated (undefined length) only in
+    // explicit VR as OB, OW or UN (PS3.5 A.4): GDCM asserts (aborts) otherwise (pixel data
+    // written as SQ; found by fuzz_dicom).
+    void pixel_data_header(std::size_t pos, const Header& h, const Encoding& enc) const {
+        if (h.vr == "SQ")
+            fail(pos, "pixel data (7FE0,0010) with VR SQ");
+        if (h.length != kUndefined)
+            return;
+        if (!enc.explicit_vr)
+            fail(pos, "encapsulated pixel data (7FE0,0010) in an implicit VR data set");
+        if (h.vr != "OB" && h.vr != "OW" && h.vr != "UN")
+            fail(pos, "encapsulated pixel data (7FE0,0010) with VR " + std::string(h.vr) +
+                          " (expected OB, OW or UN)");
+    }
+
     // Item and sequence delimiters have length 0 (PS3.5 7.5). GDCM reads the length of the one
     // that ends encapsulated pixel data as a fragment's and allocates it (368 MB for a 3 KB
     // JPEG 2000 file whose last byte was changed; found by fuzz_dicom).
@@ -205,6 +220,8 @@ public:
                 (!enc.explicit_vr && h.length == kUndefined && h.tag != kPixelData);
             // An undefined-length UN holds a sequence encoded in implicit VR little endian.
             const Encoding inner = un_sequence ? Encoding{false, true} : enc;
+            if (h.tag == kPixelData)
+                pixel_data_header(pos, h, enc);
             if (h.length == kUndefined) {
                 if (h.tag == kPixelData)
                     pos = fragments(h.value, enc);

@@ -24,7 +24,8 @@ struct DicomStructure {
 // unbalanced sequence or item delimiters, a delimiter whose length is not 0, nesting deeper
 // than 32 levels, a file with the magic but no meta header or with a sequence in it, a
 // top-level element of groups 0008, 0018, 0020, 0028 or 3004 whose VR GDCM's dictionary does
-// not accept (GDCM asserts on those), or one without any element. The data set is walked in the
+// not accept (GDCM asserts on those), pixel data as a sequence or encapsulated other than as
+// explicit-VR OB, OW or UN, or a file without any element. The data set is walked in the
 // declared transfer syntax; without file meta information, in the one GDCM guesses from the first
 // element (and such a file is refused when that guess cannot be made); with meta information that
 // names none, explicit little, implicit little and explicit big endian in turn. The data set of a

@@ -267,21 +267,24 @@ TEST(Dicom, BrokenStructureIsCaughtBeforeGdcmSeesIt) {
                                    "x.dcm: not a well-formed DICOM file: element (7FE0,0010)"));
 }
 
-// A Deflated Explicit VR Little Endian file: the preamble, the file meta information naming the
-// transfer syntax, then `data_set` deflated (raw deflate, PS3.5 A.5).
-testing::Bytes deflated_dicom(const testing::Bytes& data_set) {
+// A DICOM file: the preamble, "DICM", file meta information holding only the transfer
+// syntax UID `syntax` (padded to an even length with NUL), then `data_set` as it is.
+testing::Bytes dicom_file(std::string syntax, const testing::Bytes& data_set) {
+    if (syntax.size() % 2)
+        syntax.push_back('\0');
     testing::Bytes file(128, 0);
-    for (char c : std::string("DICM"))
-        file.push_back(std::uint8_t(c));
-    const std::string syntax = "1.2.840.10008.1.2.1.99"; // even length: no padding
-    // (0002,0010) UI, 16-bit length, little endian.
-    const testing::Bytes element{0x02, 0x00, 0x10, 0x00, 'U', 'I', std::uint8_t(syntax.size()),
-                                 0x00};
-    file.insert(file.end(), element.begin(), element.end());
+    // "DICM", then (0002,0010) UI with its 16-bit length, little endian.
+    const testing::Bytes head{
+        'D', 'I', 'C', 'M', 0x02, 0x00, 0x10, 0x00, 'U', 'I', std::uint8_t(syntax.size()), 0x00};
+    file.insert(file.end(), head.begin(), head.end());
     file.insert(file.end(), syntax.begin(), syntax.end());
-    const testing::Bytes deflated = testing::raw_deflate_bytes(data_set);
-    file.insert(file.end(), deflated.begin(), deflated.end());
+    file.insert(file.end(), data_set.begin(), data_set.end());
     return file;
+}
+
+// A Deflated Explicit VR Little Endian file holding `data_set` (raw deflate, PS3.5 A.5).
+testing::Bytes deflated_dicom(const testing::Bytes& data_set) {
+    return dicom_file("1.2.840.10008.1.2.1.99", testing::raw_deflate_bytes(data_set));
 }
 
 // Found by fuzz_dicom: the data set of a deflated file was not walked, and GDCM allocated what
@@ -353,23 +356,15 @@ TEST(Dicom, WithoutMetaInformationOnlyGdcmsGuessIsWalked) {
 // which GDCM read as one more fragment's and allocated (368 MB for a 3 KB file).
 TEST(Dicom, DelimitersOfNonZeroLengthAreRefused) {
     const auto file = [](std::uint8_t length_high_byte) {
-        testing::Bytes f(128, 0);
-        const std::string syntax = "1.2.840.10008.1.2.4.91"; // JPEG 2000, even length
-        const testing::Bytes head{
-            'D', 'I', 'C', 'M', 0x02, 0x00, 0x10, 0x00, 'U', 'I', std::uint8_t(syntax.size()),
-            0x00};
-        f.insert(f.end(), head.begin(), head.end());
-        f.insert(f.end(), syntax.begin(), syntax.end());
         // (0028,0010) US 1, then (7FE0,0010) OB of undefined length: an empty offset table,
         // one 4-byte fragment, the sequence delimiter.
-        const testing::Bytes pixels{
+        const testing::Bytes data_set{
             0x28, 0x00, 0x10, 0x00, 'U',  'S',  0x02, 0x00, 0x01, 0x00,
             0xE0, 0x7F, 0x10, 0x00, 'O',  'B',  0x00, 0x00, 0xFF, 0xFF,
             0xFF, 0xFF, 0xFE, 0xFF, 0x00, 0xE0, 0x00, 0x00, 0x00, 0x00,
             0xFE, 0xFF, 0x00, 0xE0, 0x04, 0x00, 0x00, 0x00, 1,    2,
             3,    4,    0xFE, 0xFF, 0xDD, 0xE0, 0x00, 0x00, 0x00, length_high_byte};
-        f.insert(f.end(), pixels.begin(), pixels.end());
-        return f;
+        return dicom_file("1.2.840.10008.1.2.4.91", data_set); // JPEG 2000
     };
     EXPECT_EQ(io::inspect_dicom_structure(file(0), "j.dcm").problem, "");
     const testing::Bytes lying = file(0x17);
@@ -402,15 +397,9 @@ TEST(Dicom, ASequenceInTheMetaInformationIsRefused) {
 // assert (abort). The image's elements must carry a VR GDCM's dictionary accepts (or UN).
 TEST(Dicom, ImageElementsWithTheWrongVrAreRefused) {
     const auto file = [](std::uint8_t v, std::uint8_t r) {
-        testing::Bytes f(128, 0);
-        const std::string syntax("1.2.840.10008.1.2.1\0", 20); // explicit VR little endian
-        const testing::Bytes head{'D', 'I', 'C', 'M', 0x02, 0x00, 0x10, 0x00, 'U', 'I', 20, 0x00};
-        f.insert(f.end(), head.begin(), head.end());
-        f.insert(f.end(), syntax.begin(), syntax.end());
-        // (0028,0011) with a long-VR header (OB, UN) and the value 1.
-        const testing::Bytes columns{0x28, 0x00, 0x11, 0x00, v, r, 0, 0, 2, 0, 0, 0, 1, 0};
-        f.insert(f.end(), columns.begin(), columns.end());
-        return f;
+        // (0028,0011) with a long-VR header (OB, UN) and the value 1, explicit VR little endian.
+        return dicom_file("1.2.840.10008.1.2.1",
+                          {0x28, 0x00, 0x11, 0x00, v, r, 0, 0, 2, 0, 0, 0, 1, 0});
     };
     EXPECT_EQ(io::inspect_dicom_structure(file('O', 'B'), "c.dcm").problem,
               "c.dcm: not a well-formed DICOM file: element (0028,0011) has VR OB, the DICOM "
@@ -420,6 +409,38 @@ TEST(Dicom, ImageElementsWithTheWrongVrAreRefused) {
     testing::write_bytes(dir / "c.dcm", file('O', 'B'));
     EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "c.dcm", {}); },
                                    "element (0028,0011) has VR OB"));
+}
+
+// Found by fuzz_dicom: pixel data written as SQ made GDCM assert (abort); encapsulated pixel
+// data must be explicit-VR OB, OW or UN.
+TEST(Dicom, PixelDataThatGdcmCannotTakeIsRefused) {
+    const auto problem = [](const std::string& syntax, const testing::Bytes& pixel_header) {
+        // (0028,0010) = 1 in the syntax's encoding, the pixel data header, an empty offset
+        // table and the sequence delimiter.
+        testing::Bytes data_set =
+            syntax == "1.2.840.10008.1.2"
+                ? testing::Bytes{0x28, 0x00, 0x10, 0x00, 0x02, 0x00, 0x00, 0x00, 0x01, 0x00}
+                : testing::Bytes{0x28, 0x00, 0x10, 0x00, 'U', 'S', 0x02, 0x00, 0x01, 0x00};
+        data_set.insert(data_set.end(), pixel_header.begin(), pixel_header.end());
+        const testing::Bytes tail{0xFE, 0xFF, 0x00, 0xE0, 0, 0, 0, 0,
+                                  0xFE, 0xFF, 0xDD, 0xE0, 0, 0, 0, 0};
+        data_set.insert(data_set.end(), tail.begin(), tail.end());
+        return io::inspect_dicom_structure(dicom_file(syntax, data_set), "p.dcm").problem;
+    };
+    const std::string jpeg = "1.2.840.10008.1.2.4.80", implicit = "1.2.840.10008.1.2";
+    const auto undefined = [](char v, char r) {
+        return testing::Bytes{0xE0, 0x7F, 0x10, 0x00, std::uint8_t(v), std::uint8_t(r), 0, 0,
+                              0xFF, 0xFF, 0xFF, 0xFF};
+    };
+    EXPECT_EQ(problem(jpeg, undefined('O', 'B')), "");
+    EXPECT_NE(problem(jpeg, undefined('S', 'Q')).find("pixel data (7FE0,0010) with VR SQ"),
+              std::string::npos);
+    EXPECT_NE(problem(jpeg, undefined('U', 'T'))
+                  .find("encapsulated pixel data (7FE0,0010) with VR UT (expected OB, OW or UN)"),
+              std::string::npos);
+    EXPECT_NE(problem(implicit, {0xE0, 0x7F, 0x10, 0x00, 0xFF, 0xFF, 0xFF, 0xFF})
+                  .find("encapsulated pixel data (7FE0,0010) in an implicit VR data set"),
+              std::string::npos);
 }
 
 TEST(DicomGeometry, TiltedStackKeepsItsShearAndUnevenGapsAreNamed) {
