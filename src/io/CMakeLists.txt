@@ -20,6 +20,7 @@ add_library(volfuse_io STATIC
     xml_tokenizer.cpp
     dicom_geometry.cpp
     dicom_structure.cpp
+    dicom_codestream.cpp
     dicom_header.cpp
     dicom.cpp
     mesh/load_mesh.cpp

@@ -17,6 +17,7 @@
 #include <volfuse/error.hpp>
 #include <volfuse/io.hpp>
 
+#include "dicom_codestream.hpp"
 #include "dicom_geometry.hpp"
 #include "dicom_header.hpp"
 #include "dicom_structure.hpp"
@@ -253,6 +254,8 @@ Pixels decode_pixels(const DicomHeader& header) {
     const DicomStructure structure = inspect_dicom_structure(bytes, where);
     if (!structure.problem.empty())
         throw InputError("", structure.problem);
+    check_codestreams(bytes, structure.fragments, structure.transfer_syntax, header.rows,
+                      header.columns, where);
     const std::span<const std::uint8_t> content =
         std::span<const std::uint8_t>(bytes).first(structure.content_end);
     SpanStream stream(content);

@@ -224,7 +224,7 @@ public:
                 pixel_data_header(pos, h, enc);
             if (h.length == kUndefined) {
                 if (h.tag == kPixelData)
-                    pos = fragments(h.value, enc);
+                    pos = fragments(h.value, enc, top);
                 else if (sequence)
                     pos = items(h.value, kOpen, inner, depth + 1);
                 else
@@ -273,7 +273,8 @@ public:
     }
 
     // Encapsulated pixel data: an offset table item and fragment items, then a delimiter.
-    std::size_t fragments(std::size_t pos, const Encoding& enc) const {
+    // `top`: the image's own pixel data, whose fragments are recorded in `fragments_`.
+    std::size_t fragments(std::size_t pos, const Encoding& enc, bool top) const {
         for (std::size_t item = 0;; ++item) {
             const Header h = header(pos, Encoding{false, enc.little});
             if (h.tag == kSequenceEnd) {
@@ -285,6 +286,8 @@ public:
             fits(pos, h, kOpen);
             if (rle_ && item > 0)
                 rle_header(pos, h);
+            if (top && item > 0)
+                fragments_.push_back({h.value, h.length});
             pos = h.value + h.length;
         }
     }
@@ -310,6 +313,7 @@ public:
     }
 
     void set_rle(bool rle) { rle_ = rle; }
+    std::vector<DicomFragment> take_pixel_fragments() { return std::move(fragments_); }
 
 private:
     std::span<const std::uint8_t> bytes_;
@@ -317,6 +321,7 @@ private:
     std::string& series_uid_; // set when the top level passes (0020,000E)
     bool rle_ = false;        // the transfer syntax is RLE Lossless: check each frame's RLE header
     mutable std::size_t elements_ = 0; // top-level and nested elements with a defined length seen
+    mutable std::vector<DicomFragment> fragments_; // of the top-level pixel data, in file order
 };
 
 // The encoding of a data set without file meta information (no "DICM", no group 0002), as
@@ -443,6 +448,7 @@ DicomStructure inspect_dicom_structure(std::span<const std::uint8_t> bytes,
                 if (walk.elements() == 0)
                     walk.fail(pos, "no data elements");
                 structure.series_uid = uid;
+                structure.fragments = walk.take_pixel_fragments();
                 return structure;
             } catch (const InputError& e) {
                 if (first_problem.empty()) {

@@ -9,8 +9,15 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace volfuse::io {
+
+// A fragment of encapsulated pixel data: its bytes in the file.
+struct DicomFragment {
+    std::size_t offset = 0;
+    std::size_t length = 0;
+};
 
 struct DicomStructure {
     bool has_magic = false;      // "DICM" after the 128-byte preamble
@@ -18,6 +25,9 @@ struct DicomStructure {
     std::string series_uid;      // (0020,000E) when the walk got that far, even in a broken file
     std::size_t content_end = 0; // end of the last element (trailing zero padding excluded)
     std::string problem;         // empty: sound; else "where: not a well-formed DICOM file: ..."
+    // The fragments of the top-level encapsulated pixel data after its offset table (none when
+    // the pixel data is native, or the data set deflated).
+    std::vector<DicomFragment> fragments;
 };
 
 // Walks the whole file. `problem` names the first element that does not fit, an unknown VR,

@@ -13,6 +13,7 @@
 #include <volfuse/error.hpp>
 #include <volfuse/io.hpp>
 
+#include "io/dicom_codestream.hpp"
 #include "io/dicom_geometry.hpp"
 #include "io/dicom_structure.hpp"
 #include "io/raw_data.hpp"
@@ -441,6 +442,83 @@ TEST(Dicom, PixelDataThatGdcmCannotTakeIsRefused) {
     EXPECT_NE(problem(implicit, {0xE0, 0x7F, 0x10, 0x00, 0xFF, 0xFF, 0xFF, 0xFF})
                   .find("encapsulated pixel data (7FE0,0010) in an implicit VR data set"),
               std::string::npos);
+}
+
+// A JPEG 2000 codestream start: SOC and SIZ for an image of `columns` x `rows` on tiles of
+// `tile` x `tile`, one 16-bit component.
+testing::Bytes j2k_header(std::uint32_t columns, std::uint32_t rows, std::uint32_t tile) {
+    testing::Bytes b{0xFF, 0x4F, 0xFF, 0x51, 0x00, 41, 0x00, 0x00};
+    for (std::uint32_t v : {columns, rows, 0u, 0u, tile, tile, 0u, 0u})
+        for (int shift : {24, 16, 8, 0})
+            b.push_back(std::uint8_t(v >> shift));
+    const testing::Bytes component{0x00, 0x01, 0x0F, 0x01, 0x01}; // Csiz 1; Ssiz, XRsiz, YRsiz
+    b.insert(b.end(), component.begin(), component.end());
+    return b;
+}
+
+// Found by fuzz_dicom: OpenJPEG sized its buffers from a SIZ marker that said 256 x 16253952
+// where Rows said 1024, and allocated 16 GB for a 3 KB file. Every fragment that starts an
+// image must describe Columns x Rows of one component.
+TEST(Dicom, CodestreamHeadersMustAgreeWithRowsAndColumns) {
+    const std::string j2k = "1.2.840.10008.1.2.4.90";
+    const auto fragment = [](const testing::Bytes& bytes) {
+        return std::vector<io::DicomFragment>{{0, bytes.size()}};
+    };
+    const auto problem = [&](const testing::Bytes& bytes, const std::string& syntax) {
+        return testing::input_error(
+            [&] { io::check_codestreams(bytes, fragment(bytes), syntax, 1024, 256, "f.dcm"); });
+    };
+    EXPECT_NO_THROW(io::check_codestreams(
+        j2k_header(256, 1024, 256), fragment(j2k_header(256, 1024, 256)), j2k, 1024, 256, "f.dcm"));
+    EXPECT_EQ(problem(j2k_header(256, 16253952, 256), j2k),
+              "f.dcm: pixel data fragment 1: its JPEG 2000 header describes 256 x 16253952 pixels "
+              "of 1 component(s); the DICOM header says 256 x 1024 (Columns x Rows) of 1");
+    EXPECT_NE(problem(j2k_header(256, 1024, 1), j2k).find("262144 tiles, more than 65535"),
+              std::string::npos);
+    // The same inside a JP2 file: the signature box, then the codestream box.
+    testing::Bytes jp2{0,    0,    0, 12, 'j', 'P', ' ', ' ', 0x0D, 0x0A,
+                       0x87, 0x0A, 0, 0,  0,   0,   'j', 'p', '2',  'c'};
+    const testing::Bytes wide = j2k_header(512, 1024, 512);
+    jp2.insert(jp2.end(), wide.begin(), wide.end());
+    EXPECT_NE(problem(jp2, j2k).find("describes 512 x 1024"), std::string::npos);
+    // JPEG and JPEG-LS frame headers: SOI, an APP0 segment to skip, SOF0 or SOF55.
+    const auto jpeg = [](std::uint8_t sof, std::uint8_t components) {
+        return testing::Bytes{0xFF, 0xD8, 0xFF, 0xE0, 0x00, 0x04, 'J',  'F',  0xFF,
+                              sof,  0x00, 0x0B, 0x08, 0x04, 0x00, 0x01, 0x00, components};
+    };
+    EXPECT_NO_THROW(io::check_codestreams(jpeg(0xC0, 1), fragment(jpeg(0xC0, 1)),
+                                          "1.2.840.10008.1.2.4.50", 1024, 256, "f.dcm"));
+    EXPECT_NE(problem(jpeg(0xC0, 3), "1.2.840.10008.1.2.4.50")
+                  .find("JPEG header describes "
+                        "256 x 1024 pixels of 3"),
+              std::string::npos);
+    EXPECT_NE(problem(jpeg(0xF7, 3), "1.2.840.10008.1.2.4.80").find("JPEG-LS header"),
+              std::string::npos);
+    // Cut short, and a JPEG syntax whose first fragment holds no header.
+    const testing::Bytes whole = j2k_header(256, 1024, 256);
+    EXPECT_NE(problem(testing::Bytes(whole.begin(), whole.begin() + 20), j2k)
+                  .find("the JPEG 2000 header is cut short"),
+              std::string::npos);
+    EXPECT_NE(problem(testing::Bytes{1, 2, 3, 4}, j2k)
+                  .find("pixel data fragment 1 does not begin with a JPEG, JPEG-LS or JPEG 2000 "
+                        "header, as transfer syntax 1.2.840.10008.1.2.4.90 needs"),
+              std::string::npos);
+
+    // Through the reader, with the reproducer's SIZ.
+    testing::Bytes data_set{0x28, 0x00, 0x10, 0x00, 'U',  'S', 0x02, 0x00, 0x00, 0x04, // Rows
+                            0x28, 0x00, 0x11, 0x00, 'U',  'S', 0x02, 0x00, 0x00, 0x01, // Columns
+                            0x28, 0x00, 0x00, 0x01, 'U',  'S', 0x02, 0x00, 0x10, 0x00, // Bits
+                            0xE0, 0x7F, 0x10, 0x00, 'O',  'B', 0x00, 0x00, 0xFF, 0xFF, 0xFF,
+                            0xFF, 0xFE, 0xFF, 0x00, 0xE0, 0,   0,    0,    0}; // empty offset table
+    const testing::Bytes tall = j2k_header(256, 16253952, 256);
+    const testing::Bytes item{0xFE, 0xFF, 0x00, 0xE0, std::uint8_t(tall.size()), 0, 0, 0};
+    const testing::Bytes end{0xFE, 0xFF, 0xDD, 0xE0, 0, 0, 0, 0};
+    for (const testing::Bytes* part : {&item, &tall, &end})
+        data_set.insert(data_set.end(), part->begin(), part->end());
+    testing::TempDir dir;
+    testing::write_bytes(dir / "tall.dcm", dicom_file(j2k, data_set));
+    EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "tall.dcm", {}); },
+                                   "its JPEG 2000 header describes 256 x 16253952 pixels"));
 }
 
 TEST(DicomGeometry, TiltedStackKeepsItsShearAndUnevenGapsAreNamed) {
