@@ -18,9 +18,10 @@
 namespace volfuse {
 
 // The most voxels of `bytes_per_voxel` bytes a volume may have: as many as this machine's
-// physical memory holds (a mapped file's pages go through it too). Readers refuse larger
-// ones before allocating, counting the bytes a voxel takes in memory (its file type's, or
-// a float's when converted); there is no other limit on the voxel count (indices are 64-bit).
+// physical memory holds (a mapped file's pages go through it too), or the bytes the developer
+// switch VOLFUSE_MAX_VOLUME_BYTES gives when that is less. Readers refuse larger ones before
+// allocating, counting the bytes a voxel takes in memory (its file type's, or a float's when
+// converted); there is no other limit on the voxel count (indices are 64-bit).
 std::size_t max_voxel_count(std::size_t bytes_per_voxel = sizeof(float));
 
 Volume load_volume(const std::filesystem::path& path, const Progress& progress = {});

@@ -7,6 +7,7 @@
 #include <bit>
 #include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -105,9 +106,16 @@ namespace volfuse {
 
 std::size_t max_voxel_count(std::size_t bytes_per_voxel) {
     const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-    const std::uint64_t bytes = pages > 0 && page > 0
-                                    ? std::uint64_t(pages) * std::uint64_t(page)
-                                    : std::uint64_t(8) << 30; // unknown: assume 8 GiB
+    std::uint64_t bytes = pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page)
+                                                : std::uint64_t(8) << 30; // unknown: assume 8 GiB
+    // VOLFUSE_MAX_VOLUME_BYTES (a developer switch, as VOLFUSE_MAX_ATLAS_BYTES) lowers it:
+    // scripts/fuzz sets it below libFuzzer's memory limit, so that a volume a file may rightly
+    // claim but the run cannot hold is refused instead of allocated. Read at each use.
+    if (const char* text = std::getenv("VOLFUSE_MAX_VOLUME_BYTES")) {
+        const long long asked = std::atoll(text);
+        if (asked > 0)
+            bytes = std::min(bytes, std::uint64_t(asked));
+    }
     return std::size_t(bytes / std::max<std::size_t>(bytes_per_voxel, 1));
 }
 

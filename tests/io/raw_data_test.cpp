@@ -2,6 +2,7 @@
 // scaling, bounded reading, inflation with caps, truncation and corruption.
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <gtest/gtest.h>
 #include <limits>
 
@@ -19,6 +20,23 @@ namespace {
 using testing::Bytes;
 
 using testing::input_error;
+
+// scripts/fuzz lowers the limit below libFuzzer's 2 GiB (fuzz_dicom: a JPEG 2000 file may
+// rightly claim 256 x 16253952 voxels, which no fuzzing run can hold).
+TEST(CheckedVoxelCount, TheDeveloperSwitchLowersTheLimit) {
+    const std::size_t physical = max_voxel_count(1);
+    setenv("VOLFUSE_MAX_VOLUME_BYTES", "1048576", 1);
+    EXPECT_EQ(max_voxel_count(1), std::min<std::size_t>(physical, 1048576));
+    EXPECT_EQ(max_voxel_count(4), std::min<std::size_t>(physical, 1048576) / 4);
+    EXPECT_NE(input_error([] {
+                  checked_voxel_count({1024, 1024, 2}, 1, "f");
+              }).find("more than this machine's memory"),
+              std::string::npos);
+    setenv("VOLFUSE_MAX_VOLUME_BYTES", "-5", 1); // ignored, as is anything but a positive count
+    EXPECT_EQ(max_voxel_count(1), physical);
+    unsetenv("VOLFUSE_MAX_VOLUME_BYTES");
+    EXPECT_EQ(max_voxel_count(1), physical);
+}
 
 TEST(CheckedVoxelCount, CountsAndRefusesBeforeAllocating) {
     EXPECT_EQ(checked_voxel_count({181, 217, 181}, 1, "f"), std::size_t(181) * 217 * 181);
