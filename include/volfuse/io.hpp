@@ -10,6 +10,7 @@
 // naming the file and what was wrong; orientation follows DESIGN.md §1 (RAS world).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 
 #include <volfuse/progress.hpp>
@@ -17,11 +18,17 @@
 
 namespace volfuse {
 
-// The most voxels of `bytes_per_voxel` bytes a volume may have: as many as this machine's
-// physical memory holds (a mapped file's pages go through it too), or the bytes the developer
-// switch VOLFUSE_MAX_VOLUME_BYTES gives when that is less. Readers refuse larger ones before
-// allocating, counting the bytes a voxel takes in memory (its file type's, or a float's when
-// converted); there is no other limit on the voxel count (indices are 64-bit).
+// The most bytes a reader may hold for what one input claims: this machine's physical memory,
+// or the byte count the developer switch VOLFUSE_MAX_INPUT_BYTES gives when that is less
+// (scripts/fuzz sets 256 MiB; anything but a whole number > 0 there is an InputError). Every
+// allocation sized from a file is checked against it, or against the file's own size, before
+// it is made (README, "Limits").
+std::uint64_t max_input_bytes();
+
+// The most voxels of `bytes_per_voxel` bytes a volume may have: max_input_bytes() of them (a
+// mapped file's pages count too). Readers refuse larger ones before allocating, counting the
+// bytes a voxel takes in memory (its file type's, or a float's when converted); there is no
+// other limit on the voxel count (indices are 64-bit).
 std::size_t max_voxel_count(std::size_t bytes_per_voxel = sizeof(float));
 
 Volume load_volume(const std::filesystem::path& path, const Progress& progress = {});

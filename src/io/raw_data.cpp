@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <charconv>
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
@@ -38,9 +39,7 @@ std::uint64_t file_size_or_throw(const std::filesystem::path& path) {
 
 std::vector<std::uint8_t> read_bytes(const std::filesystem::path& path, std::uint64_t offset,
                                      std::uint64_t count) {
-    if (count > std::numeric_limits<std::size_t>::max() ||
-        count > std::uint64_t(std::numeric_limits<std::streamsize>::max()))
-        throw InputError(path.string(), "file too large to read");
+    check_input_bytes(count, path.string(), offset == 0 ? "reading the file" : "reading a part");
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw InputError(path.string(), "cannot open file");
@@ -104,24 +103,73 @@ std::vector<std::uint8_t> inflate(std::span<const std::uint8_t> compressed, std:
 
 namespace volfuse {
 
-std::size_t max_voxel_count(std::size_t bytes_per_voxel) {
+namespace {
+
+std::uint64_t physical_memory_bytes() {
     const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-    std::uint64_t bytes = pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page)
-                                                : std::uint64_t(8) << 30; // unknown: assume 8 GiB
-    // VOLFUSE_MAX_VOLUME_BYTES (a developer switch, as VOLFUSE_MAX_ATLAS_BYTES) lowers it:
-    // scripts/fuzz sets it below libFuzzer's memory limit, so that a volume a file may rightly
-    // claim but the run cannot hold is refused instead of allocated. Read at each use.
-    if (const char* text = std::getenv("VOLFUSE_MAX_VOLUME_BYTES")) {
-        const long long asked = std::atoll(text);
-        if (asked > 0)
-            bytes = std::min(bytes, std::uint64_t(asked));
-    }
-    return std::size_t(bytes / std::max<std::size_t>(bytes_per_voxel, 1));
+    return pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page)
+                                 : std::uint64_t(8) << 30; // unknown: assume 8 GiB
+}
+
+// VOLFUSE_MAX_INPUT_BYTES (a developer switch, as VOLFUSE_MAX_ATLAS_BYTES), read at each use; 0
+// when unset. scripts/fuzz sets it below libFuzzer's memory limit, so that what a file may
+// rightly claim but the run cannot hold is refused instead of allocated.
+std::uint64_t switch_bytes() {
+    const char* text = std::getenv("VOLFUSE_MAX_INPUT_BYTES");
+    if (!text)
+        return 0;
+    const std::string_view value(text);
+    std::uint64_t bytes = 0;
+    const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), bytes);
+    if (error != std::errc() || end != value.data() + value.size() || bytes == 0)
+        throw InputError("VOLFUSE_MAX_INPUT_BYTES", "expected a whole number of bytes > 0, got '" +
+                                                        std::string(value.substr(0, 40)) + "'");
+    return bytes;
+}
+
+} // namespace
+
+std::uint64_t max_input_bytes() {
+    const std::uint64_t asked = switch_bytes();
+    const std::uint64_t physical = physical_memory_bytes();
+    return asked > 0 ? std::min(asked, physical) : physical;
+}
+
+std::size_t max_voxel_count(std::size_t bytes_per_voxel) {
+    return std::size_t(max_input_bytes() / std::max<std::size_t>(bytes_per_voxel, 1));
 }
 
 } // namespace volfuse
 
 namespace volfuse::io {
+
+namespace {
+
+// "12.3 GiB", or "256.0 MiB" below a GiB.
+std::string bytes_in_gib(double bytes) {
+    char text[32];
+    if (bytes >= double(1 << 30))
+        std::snprintf(text, sizeof text, "%.1f GiB", bytes / double(1 << 30));
+    else
+        std::snprintf(text, sizeof text, "%.1f MiB", bytes / double(1 << 20));
+    return text;
+}
+
+} // namespace
+
+std::string input_limit_text() {
+    const std::uint64_t limit = max_input_bytes();
+    return (limit < physical_memory_bytes() ? "the limit VOLFUSE_MAX_INPUT_BYTES sets ("
+                                            : "this machine's memory (") +
+           bytes_in_gib(double(limit)) + ")";
+}
+
+void check_input_bytes(std::uint64_t bytes, const std::string& where, const std::string& what) {
+    if (bytes > max_input_bytes())
+        throw InputError(where, what + " of " + std::to_string(bytes) + " bytes (" +
+                                    bytes_in_gib(double(bytes)) + ") would take more than " +
+                                    input_limit_text());
+}
 
 bool looks_gzipped(std::span<const std::uint8_t> bytes) {
     return bytes.size() >= 2 && bytes[0] == 0x1f && bytes[1] == 0x8b;
@@ -144,15 +192,12 @@ std::size_t checked_voxel_count(const glm::i64vec3& dims, std::size_t bytes_per_
     // they can overflow 64 bits.
     const std::uint64_t limit = max_voxel_count(bytes_per_voxel);
     std::uint64_t count = std::uint64_t(dims.x) * std::uint64_t(dims.y);
-    if (count > limit || count * std::uint64_t(dims.z) > limit) {
-        char need[96];
-        std::snprintf(
-            need, sizeof(need), " need %.1f GiB, more than this machine's memory (%.1f GiB)",
-            double(dims.x) * double(dims.y) * double(dims.z) *
-                double(std::max<std::size_t>(bytes_per_voxel, 1)) / double(1 << 30),
-            double(limit) * double(std::max<std::size_t>(bytes_per_voxel, 1)) / double(1 << 30));
-        throw InputError(where, "dimensions " + dims_text() + need);
-    }
+    if (count > limit || count * std::uint64_t(dims.z) > limit)
+        throw InputError(where,
+                         "dimensions " + dims_text() + " need " +
+                             bytes_in_gib(double(dims.x) * double(dims.y) * double(dims.z) *
+                                          double(std::max<std::size_t>(bytes_per_voxel, 1))) +
+                             ", more than " + input_limit_text());
     count *= std::uint64_t(dims.z);
     if (bytes_per_voxel != 0 && count > std::numeric_limits<std::size_t>::max() / bytes_per_voxel)
         throw InputError(where, "dimensions " + dims_text() + " do not fit in memory");

@@ -18,7 +18,8 @@ namespace volfuse::io {
 enum class Endian { Little, Big };
 Endian native_endian();
 
-// The whole file; throws InputError(path, ...) when it cannot be read.
+// The whole file; throws InputError(path, ...) when it cannot be read or is larger than
+// max_input_bytes() (check_input_bytes).
 std::vector<std::uint8_t> read_file(const std::filesystem::path& path);
 // At most `max_bytes` of the file starting at `offset`; throws when the file is shorter than
 // offset (but returns fewer bytes when it ends early: callers check the size they need).
@@ -31,9 +32,16 @@ std::vector<std::uint8_t> inflate(std::span<const std::uint8_t> compressed, std:
                                   const std::string& where);
 bool looks_gzipped(std::span<const std::uint8_t> bytes);
 
+// What max_input_bytes() stands for, in messages: "this machine's memory (15.6 GiB)", or "the
+// limit VOLFUSE_MAX_INPUT_BYTES sets (256.0 MiB)".
+std::string input_limit_text();
+// Throws InputError(where, "WHAT of N bytes (...) would take more than LIMIT") when `bytes` is
+// more than max_input_bytes(). Call before allocating by a size taken from a file.
+void check_input_bytes(std::uint64_t bytes, const std::string& where, const std::string& what);
+
 // Throws InputError(where, ...) unless every dimension is >= 1 and the voxel count fits in
-// max_voxel_count(bytes_per_voxel) and, times `bytes_per_voxel`, in size_t. Call before
-// allocating.
+// max_voxel_count(bytes_per_voxel) ("dimensions X x Y x Z need N GiB, more than LIMIT"). Call
+// before allocating.
 std::size_t checked_voxel_count(const glm::i64vec3& dims, std::size_t bytes_per_voxel,
                                 const std::string& where);
 

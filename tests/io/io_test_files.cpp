@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <random>
 #include <stdexcept>
+#include <sys/resource.h>
 #include <unistd.h>
 #include <zlib.h>
 
@@ -142,6 +143,12 @@ Bytes nifti_file(const NiftiSpec& s, std::span<const std::uint8_t> data) {
     out.resize(std::max<std::size_t>(header + 4, std::size_t(offset)), 0);
     out.insert(out.end(), data.begin(), data.end());
     return out;
+}
+
+double peak_rss_mib() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return double(usage.ru_maxrss) / 1024.0; // KiB on Linux
 }
 
 std::string inrimage_header(const std::string& lines, std::size_t size) {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -104,6 +105,32 @@ template <class F>
         return ::testing::AssertionFailure() << "threw a non-InputError: " << e.what();
     }
     return ::testing::AssertionFailure() << "did not throw";
+}
+
+// The process's peak resident memory so far, in MiB (getrusage).
+double peak_rss_mib();
+
+// The resource-limit tests' check (README, "Limits"): `load` throws InputError holding
+// `expected` within `seconds`, and the process's peak resident memory grows by at most 256 MiB
+// meanwhile (the claims tested are of GiBs): the input was refused before anything sized from
+// its claims was filled.
+template <class F>
+::testing::AssertionResult refused_quickly(F&& load, const std::string& expected,
+                                           double seconds = 1.0) {
+    const double rss = peak_rss_mib();
+    const auto start = std::chrono::steady_clock::now();
+    auto result = throws_input_error(load, expected);
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!result)
+        return result;
+    if (elapsed > seconds)
+        return ::testing::AssertionFailure()
+               << "refused after " << elapsed << " s, more than " << seconds << " s";
+    if (peak_rss_mib() - rss > 256)
+        return ::testing::AssertionFailure()
+               << "peak memory grew by " << peak_rss_mib() - rss << " MiB before the refusal";
+    return ::testing::AssertionSuccess();
 }
 
 // tests/io/samples/`name`: small files VTK itself wrote (samples/make_vtk_samples.py).

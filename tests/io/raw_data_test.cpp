@@ -22,20 +22,35 @@ using testing::Bytes;
 using testing::input_error;
 
 // scripts/fuzz lowers the limit below libFuzzer's 2 GiB (fuzz_dicom: a JPEG 2000 file may
-// rightly claim 256 x 16253952 voxels, which no fuzzing run can hold).
-TEST(CheckedVoxelCount, TheDeveloperSwitchLowersTheLimit) {
-    const std::size_t physical = max_voxel_count(1);
-    setenv("VOLFUSE_MAX_VOLUME_BYTES", "1048576", 1);
-    EXPECT_EQ(max_voxel_count(1), std::min<std::size_t>(physical, 1048576));
-    EXPECT_EQ(max_voxel_count(4), std::min<std::size_t>(physical, 1048576) / 4);
-    EXPECT_NE(input_error([] {
+// rightly claim 256 x 16253952 voxels, which no fuzzing run can hold). The same limit holds
+// for every file read whole.
+TEST(MaxInputBytes, TheDeveloperSwitchLowersTheLimit) {
+    const std::uint64_t physical = max_input_bytes();
+    EXPECT_EQ(max_voxel_count(4), physical / 4);
+    setenv("VOLFUSE_MAX_INPUT_BYTES", "1048576", 1);
+    EXPECT_EQ(max_input_bytes(), std::min<std::uint64_t>(physical, 1048576));
+    EXPECT_EQ(max_voxel_count(4), std::min<std::uint64_t>(physical, 1048576) / 4);
+    EXPECT_EQ(input_error([] {
                   checked_voxel_count({1024, 1024, 2}, 1, "f");
-              }).find("more than this machine's memory"),
-              std::string::npos);
-    setenv("VOLFUSE_MAX_VOLUME_BYTES", "-5", 1); // ignored, as is anything but a positive count
-    EXPECT_EQ(max_voxel_count(1), physical);
-    unsetenv("VOLFUSE_MAX_VOLUME_BYTES");
-    EXPECT_EQ(max_voxel_count(1), physical);
+              }),
+              "f: dimensions 1024 x 1024 x 2 need 2.0 MiB, more than the limit "
+              "VOLFUSE_MAX_INPUT_BYTES sets (1.0 MiB)");
+    testing::TempDir dir;
+    testing::write_bytes(dir / "big.obj", Bytes(1048577, ' '));
+    EXPECT_EQ(input_error([&] { read_file(dir / "big.obj"); }),
+              (dir / "big.obj").string() +
+                  ": reading the file of 1048577 bytes (1.0 MiB) would take more than the limit "
+                  "VOLFUSE_MAX_INPUT_BYTES sets (1.0 MiB)");
+    EXPECT_EQ(read_file_range(dir / "big.obj", 1, 1 << 20).size(), 1u << 20);
+    // Anything but a whole number > 0 is refused, not ignored.
+    for (const char* bad : {"-5", "0", "1e6", "12 MiB", ""}) {
+        setenv("VOLFUSE_MAX_INPUT_BYTES", bad, 1);
+        EXPECT_EQ(input_error([] { max_input_bytes(); }),
+                  "VOLFUSE_MAX_INPUT_BYTES: expected a whole number of bytes > 0, got '" +
+                      std::string(bad) + "'");
+    }
+    unsetenv("VOLFUSE_MAX_INPUT_BYTES");
+    EXPECT_EQ(max_input_bytes(), physical);
 }
 
 TEST(CheckedVoxelCount, CountsAndRefusesBeforeAllocating) {
