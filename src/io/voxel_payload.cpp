@@ -192,8 +192,12 @@ VoxelData read_binary_typed(const Payload& payload, std::size_t count, VoxelType
         inflated.emplace(payload, count, type);
     return with_voxel_type(type, [&](auto tag) {
         using T = decltype(tag);
-        std::vector<T> out(count);
+        // Reserved, then filled chunk by chunk: memory follows the voxels that arrive, so a
+        // stream that ends early has taken little.
+        std::vector<T> out;
+        out.reserve(count);
         auto store = [&](const std::vector<std::uint8_t>& bytes, std::size_t done, std::size_t n) {
+            out.resize(done + n);
             for (std::size_t v = 0; v < n; ++v)
                 out[done + v] = load<T>(bytes.data() + v * size, swap);
         };
@@ -218,8 +222,10 @@ std::vector<float> read_binary_floats(const Payload& payload, std::size_t count,
         inflated.emplace(payload, count, type);
     else
         start = raw_start(payload, count, type);
-    std::vector<float> out(count);
+    std::vector<float> out;
+    out.reserve(count); // filled chunk by chunk, as in read_binary_typed()
     auto store = [&](const std::vector<std::uint8_t>& bytes, std::size_t done, std::size_t n) {
+        out.resize(done + n);
         convert_voxels_into(bytes, type, order, std::span(out).subspan(done, n), where, slope,
                             intercept, done);
     };

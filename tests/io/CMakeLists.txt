@@ -4,12 +4,13 @@ add_library(volfuse_io_test_files STATIC io_test_files.cpp)
 target_link_libraries(volfuse_io_test_files PUBLIC volfuse_io GTest::gtest ZLIB::ZLIB)
 
 # Byte helpers, NIfTI, NRRD, MetaImage, INRIMAGE-4, raw + sidecar, load_volume() dispatch and
-# damaged files; legacy VTK, VTK XML ImageData and DICOM readers. samples/ holds small files
+# damaged files; legacy VTK, VTK XML ImageData and DICOM readers; the volume readers' resource
+# limits. samples/ holds small files
 # written by VTK itself (samples/make_vtk_samples.py), found through vtk_sample().
 target_compile_definitions(volfuse_io_test_files PRIVATE
     VOLFUSE_IO_SAMPLES="${CMAKE_CURRENT_SOURCE_DIR}/samples")
 foreach(name raw_data nifti nrrd metaimage inrimage raw_sidecar load_volume damaged_files vtk vti
-        dicom)
+        dicom limits)
     volfuse_test(io_${name}_test LABEL cpu SOURCES ${name}_test.cpp
         LIBS volfuse_io volfuse_io_test_files)
 endforeach()
