@@ -17,6 +17,24 @@ namespace {
 
 using nlohmann::json;
 
+// `value` as a message shows what was found: a number, boolean or null as written, a string
+// quoted and cut after 40 bytes (a character cut in two shows as U+FFFD), an array or object
+// by its size only. Never the whole
+// value: nlohmann's dump() recurses once per level, and a sidecar nested 300000 levels deep
+// overflowed the stack in it (the parser and the destructor do not recurse).
+std::string shown(const json& value) {
+    if (value.is_array())
+        return "an array of length " + std::to_string(value.size());
+    if (value.is_object())
+        return "an object with " + std::to_string(value.size()) + " keys";
+    if (value.is_string()) {
+        const std::string& text = value.get_ref<const std::string&>();
+        return json(text.substr(0, 40)).dump(-1, ' ', false, json::error_handler_t::replace) +
+               (text.size() > 40 ? "..." : "");
+    }
+    return value.dump();
+}
+
 VoxelType parse_type(const json& value, const std::string& where) {
     static const std::pair<const char*, VoxelType> names[] = {
         {"uint8", VoxelType::U8},    {"int8", VoxelType::I8},     {"uint16", VoxelType::U16},
@@ -29,19 +47,19 @@ VoxelType parse_type(const json& value, const std::string& where) {
                 return type;
     throw InputError(where, "type: expected one of uint8, int8, uint16, int16, uint32, int32, "
                             "float32, float64, got " +
-                                value.dump());
+                                shown(value));
 }
 
 std::vector<double> numbers(const json& value, std::size_t count, const std::string& where,
                             const std::string& key) {
     if (!value.is_array() || value.size() != count)
         throw InputError(where, key + ": expected an array of " + std::to_string(count) +
-                                    " numbers, got " + value.dump());
+                                    " numbers, got " + shown(value));
     std::vector<double> out;
     for (std::size_t n = 0; n < count; ++n) {
         if (!value[n].is_number() || !std::isfinite(value[n].get<double>()))
             throw InputError(where, key + "[" + std::to_string(n) +
-                                        "]: expected a finite number, got " + value[n].dump());
+                                        "]: expected a finite number, got " + shown(value[n]));
         out.push_back(value[n].get<double>());
     }
     return out;
@@ -74,11 +92,11 @@ RawSidecar parse_raw_sidecar(std::string_view json_text, const std::string& wher
         throw InputError(where, "dims: required");
     const json& dims = doc["dims"];
     if (!dims.is_array() || dims.size() < 2 || dims.size() > 3)
-        throw InputError(where, "dims: expected [nx, ny, nz] or [nx, ny], got " + dims.dump());
+        throw InputError(where, "dims: expected [nx, ny, nz] or [nx, ny], got " + shown(dims));
     for (std::size_t a = 0; a < dims.size(); ++a) {
         if (!dims[a].is_number_integer() || dims[a].get<std::int64_t>() < 1)
             throw InputError(where, "dims[" + std::to_string(a) +
-                                        "]: expected an integer >= 1, got " + dims[a].dump());
+                                        "]: expected an integer >= 1, got " + shown(dims[a]));
         s.dims[int(a)] = dims[a].get<std::int64_t>();
     }
     const std::size_t axes = dims.size();
@@ -94,12 +112,12 @@ RawSidecar parse_raw_sidecar(std::string_view json_text, const std::string& wher
         else if (e == "big")
             s.endian = Endian::Big;
         else
-            throw InputError(where, "endian: expected \"little\" or \"big\", got " + e.dump());
+            throw InputError(where, "endian: expected \"little\" or \"big\", got " + shown(e));
     }
     if (doc.contains("offset")) {
         const json& o = doc["offset"];
         if (!o.is_number_integer() || o.get<std::int64_t>() < 0)
-            throw InputError(where, "offset: expected a byte count >= 0, got " + o.dump());
+            throw InputError(where, "offset: expected a byte count >= 0, got " + shown(o));
         s.offset = o.get<std::uint64_t>();
     }
 

@@ -86,6 +86,28 @@ TEST(RawSidecar, ErrorsNameTheKey) {
     EXPECT_NE(message.find("7777E77777"), std::string::npos) << message;
 }
 
+// Found in the audit of issue 14 item 4: messages showed the value found with nlohmann's dump(),
+// which recurses once per level (a sidecar nested 300000 levels deep overflowed the stack) and
+// copies the whole value. They now show a scalar, a string's first 40 bytes or a size.
+TEST(RawSidecar, MessagesShowAValueBrieflyHoweverDeepOrLong) {
+    auto error = [](const std::string& json) {
+        return input_error([&] { parse_raw_sidecar(json, "s.json"); });
+    };
+    const std::size_t depth = 300000;
+    auto message = error(R"({"dims": )" + std::string(depth, '[') + std::string(depth, ']') +
+                         R"(, "type": "uint8"})");
+    EXPECT_EQ(message, "s.json: dims: expected [nx, ny, nz] or [nx, ny], got an array of length 1");
+    message = error(R"({"dims": [2, 2, 2], "type": ")" + std::string(1 << 20, 'x') + "\"}");
+    EXPECT_NE(message.find("got \"" + std::string(40, 'x') + "\"..."), std::string::npos);
+    EXPECT_LT(message.size(), 200u) << message;
+    message = error(R"({"dims": [2, 2, 2], "type": {"a": 1, "b": 2}})");
+    EXPECT_NE(message.find("got an object with 2 keys"), std::string::npos) << message;
+    // A character cut in two by the 40 bytes shows as U+FFFD, not as an exception.
+    message = error(R"({"dims": [2, 2, 2], "type": ")" + std::string(39, 'x') + "\u00e9\"}");
+    EXPECT_NE(message.find(std::string(39, 'x') + "\xEF\xBF\xBD\"..."), std::string::npos)
+        << message;
+}
+
 TEST(RawSidecar, MissingSidecarAndShortData) {
     testing::TempDir dir;
     testing::write_bytes(dir / "n.raw", Bytes(7, 0));
