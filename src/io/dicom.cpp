@@ -353,7 +353,10 @@ Volume read_dicom_series(const fs::path& path, const Progress& progress) {
     }
 
     const std::size_t slice_voxels = std::size_t(first.columns) * first.rows;
-    std::vector<float> voxels(total);
+    // Reserved, not filled: memory is taken slice by slice as they decode, so a series whose
+    // headers claim more than its files hold fails having taken little.
+    std::vector<float> voxels;
+    voxels.reserve(total);
     if (series.multi_frame) {
         const Pixels pixels = decode_pixels(first);
         volume.source_type = pixels.type;
@@ -365,8 +368,7 @@ Volume read_dicom_series(const fs::path& path, const Progress& progress) {
                 all.subspan(order[k] * slice_bytes, slice_bytes), pixels.type, native_endian(),
                 slice_voxels, where, first.slope * first.dose_scaling,
                 first.intercept * first.dose_scaling);
-            std::copy(values.begin(), values.end(),
-                      voxels.begin() + std::ptrdiff_t(k * slice_voxels));
+            voxels.insert(voxels.end(), values.begin(), values.end());
         }
         if (progress)
             progress(1.0);
@@ -386,8 +388,7 @@ Volume read_dicom_series(const fs::path& path, const Progress& progress) {
             const std::vector<float> values =
                 convert_voxels(bytes, pixels.type, native_endian(), slice_voxels, h.file.string(),
                                h.slope * h.dose_scaling, h.intercept * h.dose_scaling);
-            std::copy(values.begin(), values.end(),
-                      voxels.begin() + std::ptrdiff_t(k * slice_voxels));
+            voxels.insert(voxels.end(), values.begin(), values.end());
             if (progress)
                 progress(kHeaderShare + (1.0 - kHeaderShare) * double(k + 1) / double(slices));
         }

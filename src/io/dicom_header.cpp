@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <gdcmDataSet.h>
 #include <gdcmReader.h>
 #include <gdcmStringFilter.h>
@@ -141,8 +142,8 @@ private:
 };
 
 // The pixel description, checked before GDCM decodes anything: GDCM 3.0 asserts (aborts) on
-// values outside what it supports, e.g. SamplesPerPixel above 4.
-void check_pixel_description(const Attributes& a) {
+// values outside what it supports, e.g. SamplesPerPixel above 4. Returns BitsAllocated.
+unsigned check_pixel_description(const Attributes& a) {
     if (const unsigned samples = a.count(kSamples, 1); samples != 1)
         a.fail(kSamples,
                "expected 1 (volfuse reads grey-scale images), found " + std::to_string(samples));
@@ -162,13 +163,29 @@ void check_pixel_description(const Attributes& a) {
     const double representation = a.number(kPixelRepresentation).value_or(0);
     if (representation != 0 && representation != 1)
         a.fail(kPixelRepresentation, "expected 0 (unsigned) or 1 (signed)");
+    return unsigned(*allocated);
 }
 
-void read_image_attributes(const Attributes& a, DicomHeader& h) {
-    check_pixel_description(a);
+// `structure`: the file's, for the length of native pixel data.
+void read_image_attributes(const Attributes& a, const DicomStructure& structure, DicomHeader& h) {
+    const unsigned bits = check_pixel_description(a);
     h.rows = a.count(kRows, 0);
     h.columns = a.count(kColumns, 0);
     h.frames = a.count(kFrames, 1);
+    // Native pixel data must hold every frame before the series' voxels are sized from these
+    // counts (a file of a few KB may claim 65535 x 65535 pixels).
+    // Each count is at most 1e9: the product (up to 8e27) in double, exact up to 2^53.
+    const double need = double(h.rows) * double(h.columns) * double(h.frames) * (bits / 8);
+    if (structure.pixel_data_length && double(*structure.pixel_data_length) < need) {
+        char need_text[32];
+        std::snprintf(need_text, sizeof need_text, "%.0f", need);
+        throw InputError(
+            h.file.string(),
+            "PixelData (7FE0,0010) holds " + std::to_string(*structure.pixel_data_length) +
+                " bytes; " + std::to_string(h.columns) + " x " + std::to_string(h.rows) + " x " +
+                std::to_string(h.frames) + " pixels of " + std::to_string(bits) +
+                " bits (Columns x Rows x NumberOfFrames, BitsAllocated) need " + need_text);
+    }
     // GDCM 3.0's ImageReader asserts (aborts) on frame attributes without NumberOfFrames
     // (pydicom's rtdose_1frame.dcm), so such files are refused before it sees them.
     if (!a.text(kFrames) && (a.text(kFrameIncrement) || a.text(kFrameOffsets)))
@@ -220,7 +237,7 @@ std::optional<DicomHeader> read_dicom_header(const std::filesystem::path& file) 
     if (!image)
         return h; // rows == 0: not an image (a DICOMDIR, an RT structure set ...)
     try {
-        read_image_attributes(a, h);
+        read_image_attributes(a, structure, h);
     } catch (const InputError& e) {
         h.problem = e.what();
         h.rows = std::max(h.rows, 1u); // still an image, one that cannot be used

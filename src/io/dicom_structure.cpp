@@ -16,6 +16,7 @@
 #include <volfuse/io.hpp>
 
 #include "io/inflate_stream.hpp"
+#include "io/raw_data.hpp"
 
 namespace volfuse::io {
 namespace {
@@ -240,6 +241,8 @@ public:
                 items(h.value, h.value + h.length, inner, depth + 1);
             if (top && h.tag == kSeriesUid)
                 series_uid_ = trimmed_text(bytes_, h.value, h.length);
+            if (top && h.tag == kPixelData)
+                pixel_data_length_ = h.length;
             pos = h.value + h.length;
             ++elements_;
         }
@@ -314,6 +317,7 @@ public:
 
     void set_rle(bool rle) { rle_ = rle; }
     std::vector<DicomFragment> take_pixel_fragments() { return std::move(fragments_); }
+    std::optional<std::size_t> pixel_data_length() const { return pixel_data_length_; }
 
 private:
     std::span<const std::uint8_t> bytes_;
@@ -322,6 +326,7 @@ private:
     bool rle_ = false;        // the transfer syntax is RLE Lossless: check each frame's RLE header
     mutable std::size_t elements_ = 0; // top-level and nested elements with a defined length seen
     mutable std::vector<DicomFragment> fragments_; // of the top-level pixel data, in file order
+    mutable std::optional<std::size_t> pixel_data_length_; // of the top-level native pixel data
 };
 
 // The encoding of a data set without file meta information (no "DICM", no group 0002), as
@@ -353,12 +358,12 @@ Encoding encoding_gdcm_guesses(const Walker& w, std::size_t pos) {
 }
 
 // The data set of a Deflated Explicit VR Little Endian file (PS3.5 A.5): raw deflate from
-// just after the file meta information to the end of the stream, inflated up to the memory a
-// volume may take (max_voxel_count() of bytes).
+// just after the file meta information to the end of the stream, inflated up to
+// max_input_bytes(), in pieces as they come out (so a lying stream takes little).
 std::vector<std::uint8_t> inflate_data_set(std::span<const std::uint8_t> deflated,
                                            const std::string& where) {
     InflateStream stream(deflated, where, InflateFormat::RawDeflate);
-    const std::size_t limit = max_voxel_count(1);
+    const std::size_t limit = std::size_t(max_input_bytes());
     std::vector<std::uint8_t> out;
     constexpr std::size_t kPiece = std::size_t(1) << 20;
     while (!stream.finished()) {
@@ -366,9 +371,8 @@ std::vector<std::uint8_t> inflate_data_set(std::span<const std::uint8_t> deflate
             throw InputError(where, "not a well-formed DICOM file: the deflated data set ends "
                                     "before its end-of-stream marker (a truncated file?)");
         if (out.size() >= limit)
-            throw InputError(where, "the deflated data set inflates to more than " +
-                                        std::to_string(limit) +
-                                        " bytes, more than this machine's memory");
+            throw InputError(where,
+                             "the deflated data set inflates to more than " + input_limit_text());
         const std::size_t at = out.size();
         out.resize(at + std::min(kPiece, limit - at));
         out.resize(at + stream.read(std::span(out).subspan(at)));
@@ -417,6 +421,7 @@ DicomStructure inspect_dicom_structure(std::span<const std::uint8_t> bytes,
             if (walk.elements() == 0)
                 walk.fail(0, "no data elements");
             structure.series_uid = uid;
+            structure.pixel_data_length = walk.pixel_data_length();
             structure.content_end = bytes.size(); // GDCM inflates the whole rest
             return structure;
         }
@@ -449,6 +454,7 @@ DicomStructure inspect_dicom_structure(std::span<const std::uint8_t> bytes,
                     walk.fail(pos, "no data elements");
                 structure.series_uid = uid;
                 structure.fragments = walk.take_pixel_fragments();
+                structure.pixel_data_length = walk.pixel_data_length();
                 return structure;
             } catch (const InputError& e) {
                 if (first_problem.empty()) {

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -28,6 +29,8 @@ struct DicomStructure {
     // The fragments of the top-level encapsulated pixel data after its offset table (none when
     // the pixel data is native, or the data set deflated).
     std::vector<DicomFragment> fragments;
+    // The value length of the top-level pixel data when it is native (of defined length).
+    std::optional<std::size_t> pixel_data_length;
 };
 
 // Walks the whole file. `problem` names the first element that does not fit, an unknown VR,

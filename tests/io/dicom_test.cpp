@@ -521,6 +521,79 @@ TEST(Dicom, CodestreamHeadersMustAgreeWithRowsAndColumns) {
                                    "its JPEG 2000 header describes 256 x 16253952 pixels"));
 }
 
+// Appends an explicit VR little endian element: a 16-bit length for `vr` US, DS, UI or CS
+// (`value` padded to an even length with `pad`), a 32-bit one for OW.
+void put_element(testing::Bytes& out, std::uint16_t group, std::uint16_t element,
+                 const std::string& vr, testing::Bytes value, std::uint8_t pad = 0) {
+    if (value.size() % 2)
+        value.push_back(pad);
+    const auto u16 = [&out](std::size_t v) {
+        out.push_back(std::uint8_t(v));
+        out.push_back(std::uint8_t(v >> 8));
+    };
+    u16(group);
+    u16(element);
+    out.insert(out.end(), vr.begin(), vr.end());
+    if (vr == "OW") {
+        u16(0);
+        u16(value.size() & 0xFFFF);
+        u16(value.size() >> 16);
+    } else {
+        u16(value.size());
+    }
+    out.insert(out.end(), value.begin(), value.end());
+}
+
+// Slice `z` of an axial series of `columns` x `rows` 16-bit pixels, with `pixel_bytes` bytes of
+// pixel data (all 1).
+testing::Bytes series_slice(unsigned columns, unsigned rows, int z, std::size_t pixel_bytes) {
+    const auto us = [](unsigned v) {
+        return testing::Bytes{std::uint8_t(v), std::uint8_t(v >> 8)};
+    };
+    testing::Bytes data_set;
+    put_element(data_set, 0x0020, 0x000E, "UI", testing::to_bytes("1.2.3"));
+    put_element(data_set, 0x0020, 0x0032, "DS", testing::to_bytes("0\\0\\" + std::to_string(z)),
+                ' ');
+    put_element(data_set, 0x0020, 0x0037, "DS", testing::to_bytes("1\\0\\0\\0\\1\\0"), ' ');
+    put_element(data_set, 0x0028, 0x0010, "US", us(rows));
+    put_element(data_set, 0x0028, 0x0011, "US", us(columns));
+    put_element(data_set, 0x0028, 0x0100, "US", us(16));
+    testing::Bytes pixels(pixel_bytes, 0);
+    for (std::size_t i = 0; i < pixel_bytes; i += 2)
+        pixels[i] = 1;
+    put_element(data_set, 0x7FE0, 0x0010, "OW", pixels);
+    return dicom_file("1.2.840.10008.1.2.1", data_set);
+}
+
+// Issue 14 item 4: a series whose headers claim more than its files hold is refused from its
+// headers, before the voxels are sized from them: 2000 files of 400 bytes that claim 4096 x
+// 4096 slices (128 GiB as float), and 4 of 2048 x 2048, one of them short, which memory could
+// hold.
+TEST(DicomLimits, ASeriesClaimingMoreThanItsFilesHoldIsRefusedFromTheHeaders) {
+    testing::TempDir sound;
+    for (int z = 0; z < 2; ++z)
+        testing::write_bytes(sound / ("s" + std::to_string(z) + ".dcm"), series_slice(3, 2, z, 12));
+    const Volume volume = io::read_dicom_series(sound.path(), {});
+    EXPECT_EQ(volume.dims, glm::ivec3(3, 2, 2));
+    EXPECT_EQ(volume.max_value, 1.0f);
+
+    testing::TempDir many;
+    for (int z = 0; z < 2000; ++z)
+        testing::write_bytes(many / ("s" + std::to_string(z) + ".dcm"),
+                             series_slice(4096, 4096, z, 8));
+    EXPECT_TRUE(testing::refused_quickly(
+        [&] { io::read_dicom_series(many.path(), {}); },
+        "s0.dcm: PixelData (7FE0,0010) holds 8 bytes; 4096 x 4096 x 1 pixels of 16 bits "
+        "(Columns x Rows x NumberOfFrames, BitsAllocated) need 33554432",
+        20.0)); // the 2000 headers are read first: about 1 s, 6 s in the sanitizer build
+    testing::TempDir few;
+    for (int z = 0; z < 4; ++z)
+        testing::write_bytes(few / ("s" + std::to_string(z) + ".dcm"),
+                             series_slice(2048, 2048, z, z == 2 ? 8 : 2048 * 2048 * 2));
+    EXPECT_TRUE(testing::refused_quickly([&] { io::read_dicom_series(few / "s0.dcm", {}); },
+                                         "s2.dcm: PixelData (7FE0,0010) holds 8 bytes", 5.0));
+}
+
 TEST(DicomGeometry, TiltedStackKeepsItsShearAndUnevenGapsAreNamed) {
     const io::DicomPlane plane = io::make_dicom_plane({1, 0, 0, 0, 1, 0}, {0.5, 0.25}, "p");
     // Gantry tilt: each slice 2 mm up and 0.5 mm along -y (LPS).
