@@ -369,6 +369,19 @@ Volume read_vti_bytes(std::span<const std::uint8_t> bytes, const std::string& wh
                                  "Piece Extent lies outside the WholeExtent on axis " +
                                      std::to_string(a));
 
+    // The pieces must claim every voxel before the voxels are allocated (each piece's data is
+    // then checked against its own claim): a file of a few bytes may claim a WholeExtent of GiBs.
+    // Each piece lies inside the WholeExtent, so the sum, capped at `total`, cannot overflow.
+    std::size_t claimed = 0;
+    for (const PieceRef& piece : doc.pieces) {
+        const glm::i64vec3 pd = extent_dims(piece.extent);
+        claimed = std::min(total, claimed + std::size_t(pd.x * pd.y * pd.z));
+    }
+    if (claimed < total)
+        throw InputError(where, "the Pieces hold " + std::to_string(claimed) +
+                                    " voxels, fewer than the " + std::to_string(total) +
+                                    " of the WholeExtent");
+
     Volume volume;
     volume.dims = glm::ivec3(dims);
     volume.source = where;
@@ -379,9 +392,6 @@ Volume read_vti_bytes(std::span<const std::uint8_t> bytes, const std::string& wh
         const PieceRef& piece = doc.pieces[p];
         const glm::i64vec3 pd = extent_dims(piece.extent);
         const std::size_t count = std::size_t(pd.x * pd.y * pd.z);
-        if (doc.pieces.size() == 1 && count != total)
-            throw InputError(where + ":" + std::to_string(piece.line),
-                             "the only Piece does not cover the WholeExtent");
         const auto piece_progress = [&](double f) {
             if (progress)
                 progress((double(p) + f) / double(doc.pieces.size()));

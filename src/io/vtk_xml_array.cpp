@@ -9,6 +9,8 @@
 #include <charconv>
 #include <limits>
 
+#include "io/mesh/mesh_common.hpp"
+
 namespace volfuse::io {
 namespace {
 
@@ -163,7 +165,11 @@ std::vector<float> decode_vtk_binary(std::span<const std::uint8_t> payload, Voxe
                                     std::to_string(last_size) + "); the extent needs " +
                                     bytes_of(count, type));
 
-    std::vector<std::uint64_t> compressed_sizes(static_cast<std::size_t>(blocks));
+    // One size word a block must follow before the sizes are allocated (blocks of 1 byte over
+    // a 64 MB extent would otherwise take 512 MB for a file of a few hundred bytes).
+    std::vector<std::uint64_t> compressed_sizes(
+        checked_count(std::int64_t(blocks), layout.header_uint64 ? 8 : 4, reader.remaining(), where,
+                      "compressed block sizes in the compression header"));
     for (std::uint64_t& size : compressed_sizes)
         size = word();
 

@@ -102,7 +102,7 @@ TEST(Vti, WrongSizesAreInputErrors) {
         [&] {
             parse(replaced(binary, "Piece Extent=\"0 4 0 3 0 2\"", "Piece Extent=\"0 4 0 3 0 1\""));
         },
-        "the only Piece does not cover the WholeExtent"));
+        "test.vti: the Pieces hold 40 voxels, fewer than the 60 of the WholeExtent"));
     EXPECT_TRUE(throws_input_error(
         [&] {
             parse(replaced(binary, "Piece Extent=\"0 4 0 3 0 2\"", "Piece Extent=\"0 4 0 3 0 7\""));
@@ -139,7 +139,23 @@ TEST(Vti, PiecesMustCoverTheWholeExtent) {
     const std::size_t end = text.find("</Piece>", third) + std::string("</Piece>").size();
     ASSERT_NE(third, std::string::npos);
     text.erase(third, end - third);
-    EXPECT_TRUE(throws_input_error([&] { parse(text); }, "of the WholeExtent without data"));
+    EXPECT_TRUE(throws_input_error(
+        [&] { parse(text); }, "the Pieces hold 48 voxels, fewer than the 60 of the WholeExtent"));
+    // Pieces that claim enough voxels but overlap, leaving some without data.
+    EXPECT_TRUE(throws_input_error(
+        [&] {
+            parse(replaced(sample_text("small_pieces.vti"), "Piece Extent=\"1 4 1 3 0 2\"",
+                           "Piece Extent=\"0 3 0 2 0 2\""));
+        },
+        "of the WholeExtent without data"));
+    // Issue 14 item 4: pieces that claim fewer voxels than a huge WholeExtent are refused before
+    // its voxels are allocated (1 GiB as float here).
+    EXPECT_TRUE(testing::refused_quickly(
+        [&] {
+            parse(replaced(text, "WholeExtent=\"0 4 0 3 0 2\"",
+                           "WholeExtent=\"0 1023 0 1023 0 255\""));
+        },
+        "test.vti: the Pieces hold 48 voxels, fewer than the 268435456 of the WholeExtent"));
 }
 
 TEST(Vti, AppendedOffsetsAndCompressedBlocksAreChecked) {
@@ -180,6 +196,14 @@ TEST(Vti, LyingCompressionHeadersAreCaught) {
             io::decode_vtk_binary(header({1, 0, 0}), VoxelType::I16, 4, zlib, "h");
         },
         "names 1 blocks of 0 bytes"));
+    // Issue 14 item 4: more block sizes than the bytes left hold, refused before they are
+    // allocated (16 M blocks of 1 byte: 128 MiB of sizes for a header of 12 bytes).
+    EXPECT_TRUE(testing::refused_quickly(
+        [&] {
+            io::decode_vtk_binary(header({1 << 24, 1, 0}), VoxelType::U8, 1 << 24, zlib, "h");
+        },
+        "h: 16777216 compressed block sizes in the compression header need at least 4 bytes "
+        "each, but only 0 bytes are left"));
     // A compressed size larger than what is there.
     EXPECT_TRUE(throws_input_error(
         [&] {
