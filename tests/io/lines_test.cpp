@@ -475,6 +475,25 @@ TEST(LinesDamaged, TrkData) {
     EXPECT_TRUE(refuses(dir, "stub.trk", stub, "truncated"));
 }
 
+// Issue 14 item 4: a TRK claiming 2^31 - 1 streamlines, or as many points in one, is refused
+// before anything is allocated for them (each count against the bytes left in the file).
+TEST(ResourceLimits, ATrkClaimingHugeTrackCountsIsRefusedAtOnce) {
+    testing::TempDir dir;
+    TrkSpec spec;
+    spec.count = 2147483647;
+    const auto path = dir / "count.trk";
+    testing::write_bytes(path, trk_file(spec, kTrkLines));
+    EXPECT_TRUE(testing::refused_quickly(
+        [&] { load_lines(path); }, "count.trk, byte offset 988 (n_count): 2147483647 streamlines "
+                                   "need at least 4 bytes each, but only 56 bytes are left"));
+    Bytes points = trk_file(TrkSpec{}, kTrkLines);
+    put_at(points, 1000, std::int32_t(2147483647), io::Endian::Little);
+    testing::write_bytes(path, points);
+    EXPECT_TRUE(testing::refused_quickly([&] { load_lines(path); },
+                                         "2147483647 points in streamline 0 need at least 12 "
+                                         "bytes each"));
+}
+
 TEST(LinesDamaged, TckHeader) {
     testing::TempDir dir;
     EXPECT_TRUE(refuses(dir, "magic.tck", testing::to_bytes("mrtrix track\nEND\n"),

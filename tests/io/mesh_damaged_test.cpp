@@ -51,6 +51,23 @@ Bytes binary_ply(std::uint32_t face_count_in_header, int index) {
     return bytes;
 }
 
+// Issue 14 item 4: a PLY claiming 2^40 vertices is refused from its header, before anything is
+// allocated, in every format (the count against the bytes left in the file).
+TEST(ResourceLimits, APlyClaiming2To40VerticesIsRefusedAtOnce) {
+    testing::TempDir dir;
+    const std::string header = "element vertex 1099511627776\nproperty float x\nproperty float y\n"
+                               "property float z\n" +
+                               kPlyFaceHeader + "end_header\n";
+    for (const std::string format : {"ascii", "binary_little_endian", "binary_big_endian"}) {
+        const auto path = dir / (format + ".ply");
+        testing::write_text(path, "ply\nformat " + format + " 1.0\n" + header + "0 0 0\n");
+        EXPECT_TRUE(testing::refused_quickly(
+            [&] { load_mesh(path); }, format + ".ply:3: 1099511627776 vertex items need at least " +
+                                          (format == "ascii" ? "6" : "12") + " bytes each"))
+            << format;
+    }
+}
+
 TEST(MeshDamaged, Ply) {
     testing::TempDir dir;
     const std::string ascii = "ply\nformat ascii 1.0\n";

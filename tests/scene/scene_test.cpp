@@ -381,6 +381,20 @@ TEST(SceneLoader, NumbersPastTheDoublesRangeNameTheirPath) {
               "t.json: top level: expected a number within +-1.8e308, got 1e400");
 }
 
+// Issue 14 item 4: a scene nested 300000 levels deep does not overflow the stack. nlohmann's
+// parser and destructor do not recurse, and messages show only numbers as written (dump()
+// recurses once per level); the raw sidecar's messages are tested the same way.
+TEST(SceneLimits, DeeplyNestedScenesAreRefusedWithoutOverflowingTheStack) {
+    const std::size_t depth = 300000;
+    const std::string nested = std::string(depth, '[') + std::string(depth, ']');
+    EXPECT_EQ(error_of(nested), "t.json: top level: expected an object, got array");
+    EXPECT_EQ(error_of(R"({"volumes": [)" + nested + "]}"),
+              "t.json: volumes[0]: expected an object, got array");
+    EXPECT_EQ(error_of(one_volume("", R"(, "camera": {"fov": )" + nested + "}")),
+              "t.json: camera.fov: expected a number, got array");
+    EXPECT_EQ(error_of(std::string(depth, '[')).rfind("t.json:1:300001: invalid JSON: ", 0), 0u);
+}
+
 TEST(SceneLoader, DuplicateKeysAreErrorsNamingTheirPath) {
     EXPECT_EQ(error_of(one_volume("", R"(, "camera": {"fov": 20, "fov": 30})")),
               "t.json: camera.fov: duplicate key");
