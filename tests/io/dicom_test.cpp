@@ -585,7 +585,7 @@ TEST(DicomLimits, ASeriesClaimingMoreThanItsFilesHoldIsRefusedFromTheHeaders) {
         [&] { io::read_dicom_series(many.path(), {}); },
         "s0.dcm: PixelData (7FE0,0010) holds 8 bytes; 4096 x 4096 x 1 pixels of 16 bits "
         "(Columns x Rows x NumberOfFrames, BitsAllocated) need 33554432",
-        20.0)); // the 2000 headers are read first: about 1 s, 6 s in the sanitizer build
+        5.0)); // the 2000 headers are read first (1.1 s in all here)
     testing::TempDir few;
     for (int z = 0; z < 4; ++z)
         testing::write_bytes(few / ("s" + std::to_string(z) + ".dcm"),

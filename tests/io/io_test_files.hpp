@@ -110,10 +110,18 @@ template <class F>
 // The process's peak resident memory so far, in MiB (getrusage).
 double peak_rss_mib();
 
+// How much longer refused_quickly() allows in the address-sanitizer build: ASan writes the
+// shadow of each allocation it frees (128 MiB for a GiB reserved and never touched, 2.4 s).
+#ifdef __SANITIZE_ADDRESS__
+inline constexpr double kSanitizerSlowdown = 10.0;
+#else
+inline constexpr double kSanitizerSlowdown = 1.0;
+#endif
+
 // The resource-limit tests' check (README, "Limits"): `load` throws InputError holding
-// `expected` within `seconds`, and the process's peak resident memory grows by at most 256 MiB
-// meanwhile (the claims tested are of GiBs): the input was refused before anything sized from
-// its claims was filled.
+// `expected` within `seconds` (times kSanitizerSlowdown), and the process's peak resident memory
+// grows by at most 256 MiB meanwhile (the claims tested are of GiBs): the input was refused
+// before anything sized from its claims was filled.
 template <class F>
 ::testing::AssertionResult refused_quickly(F&& load, const std::string& expected,
                                            double seconds = 1.0) {
@@ -124,9 +132,9 @@ template <class F>
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!result)
         return result;
-    if (elapsed > seconds)
-        return ::testing::AssertionFailure()
-               << "refused after " << elapsed << " s, more than " << seconds << " s";
+    if (elapsed > seconds * kSanitizerSlowdown)
+        return ::testing::AssertionFailure() << "refused after " << elapsed << " s, more than "
+                                             << seconds * kSanitizerSlowdown << " s";
     if (peak_rss_mib() - rss > 256)
         return ::testing::AssertionFailure()
                << "peak memory grew by " << peak_rss_mib() - rss << " MiB before the refusal";
