@@ -6,9 +6,17 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <gdcmDicts.h>
+#include <gdcmGlobal.h>
+#include <gdcmVR.h>
 #include <string_view>
+#include <vector>
 
 #include <volfuse/error.hpp>
+#include <volfuse/io.hpp>
+
+#include "io/inflate_stream.hpp"
+#include "io/raw_data.hpp"
 
 namespace volfuse::io {
 namespace {
@@ -21,6 +29,9 @@ constexpr std::uint32_t kItemEnd = 0xFFFEE00Du;
 constexpr std::uint32_t kSequenceEnd = 0xFFFEE0DDu;
 constexpr std::uint32_t kPixelData = 0x7FE00010u;
 constexpr std::uint32_t kSeriesUid = 0x0020000Eu;
+// Groups whose elements GDCM's image reader reads through gdcm::Attribute<> (Walker::typed_vr):
+// identification, acquisition, geometry, image pixel description and RT dose.
+constexpr std::array<std::uint16_t, 5> kTypedGroups{0x0008, 0x0018, 0x0020, 0x0028, 0x3004};
 
 constexpr std::string_view kImplicitLittle = "1.2.840.10008.1.2";
 constexpr std::string_view kExplicitBig = "1.2.840.10008.1.2.2";
@@ -51,6 +62,10 @@ std::string tag_text(std::uint32_t tag) {
     char text[16];
     std::snprintf(text, sizeof text, "(%04X,%04X)", unsigned(tag >> 16), unsigned(tag & 0xFFFF));
     return text;
+}
+
+std::string tag_text(std::uint16_t group, std::uint16_t element) {
+    return tag_text(std::uint32_t(group) << 16 | element);
 }
 
 std::string trimmed_text(std::span<const std::uint8_t> bytes, std::size_t at, std::size_t length) {
@@ -87,6 +102,11 @@ public:
                       : std::uint32_t(u16(at, false)) << 16 | std::uint32_t(u16(at + 2, false));
     }
 
+    // Whether the two bytes at `at` (which the caller checked exist) spell a VR.
+    bool vr_at(std::size_t at) const {
+        return known_vr(std::string_view(reinterpret_cast<const char*>(bytes_.data() + at), 2));
+    }
+
     Header header(std::size_t pos, const Encoding& enc) const {
         if (size() - pos < 8)
             fail(pos, "the file ends inside an element header");
@@ -121,6 +141,52 @@ public:
                           " remain");
     }
 
+    // GDCM's image reader takes the image's attributes through its typed gdcm::Attribute<>,
+    // which asserts (aborts) when the element's VR does not overlap its dictionary VR (Columns
+    // written as OB; found by fuzz_dicom). Top-level explicit-VR elements of the image's groups
+    // (kTypedGroups) are checked the same way: UN, or a VR the dictionary allows.
+    void typed_vr(std::size_t pos, const Header& h) const {
+        const std::uint16_t group = std::uint16_t(h.tag >> 16);
+        if (h.vr.empty() ||
+            std::find(kTypedGroups.begin(), kTypedGroups.end(), group) == kTypedGroups.end())
+            return;
+        const gdcm::VR expected = gdcm::Global::GetInstance()
+                                      .GetDicts()
+                                      .GetDictEntry(gdcm::Tag(group, std::uint16_t(h.tag)))
+                                      .GetVR();
+        if (expected == gdcm::VR::INVALID || expected == gdcm::VR::VR_END)
+            return; // not in the dictionary: GDCM reads it as bytes, if at all
+        const gdcm::VR found(gdcm::VR::GetVRType(std::string(h.vr).c_str()));
+        if (!expected.Compatible(found))
+            fail(pos, "element " + tag_text(h.tag) + " has VR " + std::string(h.vr) +
+                          ", the DICOM dictionary gives " +
+                          gdcm::VR::GetVRString(gdcm::VR::VRType(expected)));
+    }
+
+    // Pixel data is a value, never a sequence, and encapsulated (undefined length) only in
+    // explicit VR as OB, OW or UN (PS3.5 A.4): GDCM asserts (aborts) otherwise (pixel data
+    // written as SQ; found by fuzz_dicom).
+    void pixel_data_header(std::size_t pos, const Header& h, const Encoding& enc) const {
+        if (h.vr == "SQ")
+            fail(pos, "pixel data (7FE0,0010) with VR SQ");
+        if (h.length != kUndefined)
+            return;
+        if (!enc.explicit_vr)
+            fail(pos, "encapsulated pixel data (7FE0,0010) in an implicit VR data set");
+        if (h.vr != "OB" && h.vr != "OW" && h.vr != "UN")
+            fail(pos, "encapsulated pixel data (7FE0,0010) with VR " + std::string(h.vr) +
+                          " (expected OB, OW or UN)");
+    }
+
+    // Item and sequence delimiters have length 0 (PS3.5 7.5). GDCM reads the length of the one
+    // that ends encapsulated pixel data as a fragment's and allocates it (368 MB for a 3 KB
+    // JPEG 2000 file whose last byte was changed; found by fuzz_dicom).
+    void delimiter(std::size_t pos, const Header& h) const {
+        if (h.length != 0)
+            fail(pos, "the delimiter " + tag_text(h.tag) + " has length " +
+                          std::to_string(h.length) + " (expected 0)");
+    }
+
     bool zeros_from(std::size_t pos) const {
         return std::all_of(bytes_.begin() + std::ptrdiff_t(pos), bytes_.end(),
                            [](std::uint8_t b) { return b == 0; });
@@ -144,6 +210,7 @@ public:
             if (h.tag == kItemEnd) {
                 if (end != kOpen)
                     fail(pos, "an item delimiter inside an item of defined length");
+                delimiter(pos, h);
                 return h.value;
             }
             if (h.tag >> 16 == 0xFFFE)
@@ -154,9 +221,11 @@ public:
                 (!enc.explicit_vr && h.length == kUndefined && h.tag != kPixelData);
             // An undefined-length UN holds a sequence encoded in implicit VR little endian.
             const Encoding inner = un_sequence ? Encoding{false, true} : enc;
+            if (h.tag == kPixelData)
+                pixel_data_header(pos, h, enc);
             if (h.length == kUndefined) {
                 if (h.tag == kPixelData)
-                    pos = fragments(h.value, enc);
+                    pos = fragments(h.value, enc, top);
                 else if (sequence)
                     pos = items(h.value, kOpen, inner, depth + 1);
                 else
@@ -166,10 +235,14 @@ public:
                 continue;
             }
             fits(pos, h, end);
+            if (top)
+                typed_vr(pos, h);
             if (sequence)
                 items(h.value, h.value + h.length, inner, depth + 1);
             if (top && h.tag == kSeriesUid)
                 series_uid_ = trimmed_text(bytes_, h.value, h.length);
+            if (top && h.tag == kPixelData)
+                pixel_data_length_ = h.length;
             pos = h.value + h.length;
             ++elements_;
         }
@@ -185,6 +258,7 @@ public:
             if (h.tag == kSequenceEnd) {
                 if (end != kOpen)
                     fail(pos, "a sequence delimiter inside a sequence of defined length");
+                delimiter(pos, h);
                 return h.value;
             }
             if (h.tag != kItem)
@@ -202,16 +276,21 @@ public:
     }
 
     // Encapsulated pixel data: an offset table item and fragment items, then a delimiter.
-    std::size_t fragments(std::size_t pos, const Encoding& enc) const {
+    // `top`: the image's own pixel data, whose fragments are recorded in `fragments_`.
+    std::size_t fragments(std::size_t pos, const Encoding& enc, bool top) const {
         for (std::size_t item = 0;; ++item) {
             const Header h = header(pos, Encoding{false, enc.little});
-            if (h.tag == kSequenceEnd)
+            if (h.tag == kSequenceEnd) {
+                delimiter(pos, h);
                 return h.value;
+            }
             if (h.tag != kItem || h.length == kUndefined)
                 fail(pos, "expected a pixel data fragment (FFFE,E000) of defined length");
             fits(pos, h, kOpen);
             if (rle_ && item > 0)
                 rle_header(pos, h);
+            if (top && item > 0)
+                fragments_.push_back({h.value, h.length});
             pos = h.value + h.length;
         }
     }
@@ -237,6 +316,8 @@ public:
     }
 
     void set_rle(bool rle) { rle_ = rle; }
+    std::vector<DicomFragment> take_pixel_fragments() { return std::move(fragments_); }
+    std::optional<std::size_t> pixel_data_length() const { return pixel_data_length_; }
 
 private:
     std::span<const std::uint8_t> bytes_;
@@ -244,7 +325,60 @@ private:
     std::string& series_uid_; // set when the top level passes (0020,000E)
     bool rle_ = false;        // the transfer syntax is RLE Lossless: check each frame's RLE header
     mutable std::size_t elements_ = 0; // top-level and nested elements with a defined length seen
+    mutable std::vector<DicomFragment> fragments_; // of the top-level pixel data, in file order
+    mutable std::optional<std::size_t> pixel_data_length_; // of the top-level native pixel data
 };
+
+// The encoding of a data set without file meta information (no "DICM", no group 0002), as
+// GDCM 3.0 guesses it from the first element (FileMetaInformation::ReadCompat): the tag read
+// little endian, then whether the next two bytes are a VR. GDCM reads the whole data set in
+// that encoding, and falls back to mixed readers that abort on files that break it (a data set
+// that passed as explicit big endian but whose first tag reads (0008,0005) little endian, found
+// by fuzz_dicom), so only that encoding is walked.
+Encoding encoding_gdcm_guesses(const Walker& w, std::size_t pos) {
+    if (w.size() - pos < 8)
+        w.fail(pos, "the file ends inside an element header");
+    const std::uint16_t group = w.u16(pos, true), element = w.u16(pos + 2, true);
+    const bool vr = w.vr_at(pos + 4);
+    if (group == 0x0008)
+        return Encoding{vr, true};
+    if (group == 0x0800) {
+        if (!vr)
+            w.fail(pos, "no file meta information, and the data set is implicit VR big endian "
+                        "(ACR-NEMA), which is not supported");
+        return Encoding{true, false};
+    }
+    if (element == 0x0010) // GDCM releases disagree here: implicit VR, or by the VR test
+        w.fail(pos, "no file meta information, and the first element (" + tag_text(group, element) +
+                        ") does not tell explicit from implicit VR");
+    if (!vr)
+        w.fail(pos, "no file meta information, and the first element (" + tag_text(group, element) +
+                        ") has no VR: the encoding cannot be told");
+    return Encoding{true, !(group > 0xFF || element > 0xFF)};
+}
+
+// The data set of a Deflated Explicit VR Little Endian file (PS3.5 A.5): raw deflate from
+// just after the file meta information to the end of the stream, inflated up to
+// max_input_bytes(), in pieces as they come out (so a lying stream takes little).
+std::vector<std::uint8_t> inflate_data_set(std::span<const std::uint8_t> deflated,
+                                           const std::string& where) {
+    InflateStream stream(deflated, where, InflateFormat::RawDeflate);
+    const std::size_t limit = std::size_t(max_input_bytes());
+    std::vector<std::uint8_t> out;
+    constexpr std::size_t kPiece = std::size_t(1) << 20;
+    while (!stream.finished()) {
+        if (stream.truncated())
+            throw InputError(where, "not a well-formed DICOM file: the deflated data set ends "
+                                    "before its end-of-stream marker (a truncated file?)");
+        if (out.size() >= limit)
+            throw InputError(where,
+                             "the deflated data set inflates to more than " + input_limit_text());
+        const std::size_t at = out.size();
+        out.resize(at + std::min(kPiece, limit - at));
+        out.resize(at + stream.read(std::span(out).subspan(at)));
+    }
+    return out;
+}
 
 } // namespace
 
@@ -264,6 +398,10 @@ DicomStructure inspect_dicom_structure(std::span<const std::uint8_t> bytes,
             const Header h = meta.header(pos, Encoding{});
             if (h.length == kUndefined)
                 meta.fail(pos, "a meta element of undefined length");
+            // GDCM asserts (aborts) on a sequence in the meta information (found by fuzz_dicom).
+            if (h.vr == "SQ")
+                meta.fail(pos, "meta element " + tag_text(h.tag) +
+                                   " is a sequence (SQ); group 0002 holds none");
             meta.fits(pos, h, kOpen);
             if (h.tag == 0x00020010u)
                 structure.transfer_syntax = trimmed_text(bytes, h.value, h.length);
@@ -273,23 +411,38 @@ DicomStructure inspect_dicom_structure(std::span<const std::uint8_t> bytes,
         if (structure.has_magic && meta_elements == 0)
             meta.fail(pos, "no file meta information after 'DICM'");
         if (structure.transfer_syntax == kDeflated) {
-            structure.content_end = bytes.size();
+            // GDCM inflates the data set and then trusts every length in it as it would in any
+            // file (a 5 KB deflated file made it allocate 1.9 GB): walk the inflated data set.
+            const std::vector<std::uint8_t> inflated = inflate_data_set(bytes.subspan(pos), where);
+            std::string uid;
+            const std::string inflated_where = where + " (its inflated data set)";
+            const Walker walk(inflated, inflated_where, uid);
+            walk.dataset(0, inflated.size(), Encoding{}, 0, true);
+            if (walk.elements() == 0)
+                walk.fail(0, "no data elements");
+            structure.series_uid = uid;
+            structure.pixel_data_length = walk.pixel_data_length();
+            structure.content_end = bytes.size(); // GDCM inflates the whole rest
             return structure;
         }
 
         // The declared encoding only (a file that breaks its own transfer syntax sends GDCM astray:
-        // pydicom's SC_rgb_jpeg.dcm made it allocate 1.3 GB for 4 KB); without one, each in turn.
+        // pydicom's SC_rgb_jpeg.dcm made it allocate 1.3 GB for 4 KB); without a meta header,
+        // the one GDCM will guess; with a meta header that names none, each in turn.
+        // (A file with the magic has meta information: checked above.)
+        const bool guessed = meta_elements == 0;
         const Encoding declared =
-            structure.transfer_syntax == kImplicitLittle ? Encoding{false, true}
-            : structure.transfer_syntax == kExplicitBig  ? Encoding{true, false}
-                                                         : Encoding{true, true};
+            guessed                                        ? encoding_gdcm_guesses(meta, pos)
+            : structure.transfer_syntax == kImplicitLittle ? Encoding{false, true}
+            : structure.transfer_syntax == kExplicitBig    ? Encoding{true, false}
+                                                           : Encoding{true, true};
         const std::array<Encoding, 3> all{Encoding{true, true}, Encoding{false, true},
                                           Encoding{true, false}};
         std::string first_problem;
         for (int attempt = -1; attempt < int(all.size()); ++attempt) {
             const Encoding enc = attempt < 0 ? declared : all[std::size_t(attempt)];
             if (attempt >= 0 &&
-                (!structure.transfer_syntax.empty() ||
+                (!structure.transfer_syntax.empty() || guessed ||
                  (enc.explicit_vr == declared.explicit_vr && enc.little == declared.little)))
                 continue;
             std::string uid;
@@ -300,6 +453,8 @@ DicomStructure inspect_dicom_structure(std::span<const std::uint8_t> bytes,
                 if (walk.elements() == 0)
                     walk.fail(pos, "no data elements");
                 structure.series_uid = uid;
+                structure.fragments = walk.take_pixel_fragments();
+                structure.pixel_data_length = walk.pixel_data_length();
                 return structure;
             } catch (const InputError& e) {
                 if (first_problem.empty()) {

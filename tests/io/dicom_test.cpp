@@ -13,6 +13,7 @@
 #include <volfuse/error.hpp>
 #include <volfuse/io.hpp>
 
+#include "io/dicom_codestream.hpp"
 #include "io/dicom_geometry.hpp"
 #include "io/dicom_structure.hpp"
 #include "io/raw_data.hpp"
@@ -265,6 +266,332 @@ TEST(Dicom, BrokenStructureIsCaughtBeforeGdcmSeesIt) {
     testing::write_bytes(dir / "x.dcm", too_long);
     EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "x.dcm", {}); },
                                    "x.dcm: not a well-formed DICOM file: element (7FE0,0010)"));
+}
+
+// A DICOM file: the preamble, "DICM", file meta information holding only the transfer
+// syntax UID `syntax` (padded to an even length with NUL), then `data_set` as it is.
+testing::Bytes dicom_file(std::string syntax, const testing::Bytes& data_set) {
+    if (syntax.size() % 2)
+        syntax.push_back('\0');
+    testing::Bytes file(128, 0);
+    // "DICM", then (0002,0010) UI with its 16-bit length, little endian.
+    const testing::Bytes head{
+        'D', 'I', 'C', 'M', 0x02, 0x00, 0x10, 0x00, 'U', 'I', std::uint8_t(syntax.size()), 0x00};
+    file.insert(file.end(), head.begin(), head.end());
+    file.insert(file.end(), syntax.begin(), syntax.end());
+    file.insert(file.end(), data_set.begin(), data_set.end());
+    return file;
+}
+
+// A Deflated Explicit VR Little Endian file holding `data_set` (raw deflate, PS3.5 A.5).
+testing::Bytes deflated_dicom(const testing::Bytes& data_set) {
+    return dicom_file("1.2.840.10008.1.2.1.99", testing::raw_deflate_bytes(data_set));
+}
+
+// Found by fuzz_dicom: the data set of a deflated file was not walked, and GDCM allocated what
+// an element inside it announced (1.9 GB for a 5 KB file). It is now inflated and walked.
+TEST(Dicom, DeflatedDataSetsAreWalkedBeforeGdcmSeesThem) {
+    // (0028,0010) US 2 bytes = 1, then (7FE0,0010) OW announcing 0x73735B74 bytes, holding 4.
+    const testing::Bytes lying{0x28, 0x00, 0x10, 0x00, 'U',  'S',  0x02, 0x00, 0x01,
+                               0x00, 0xE0, 0x7F, 0x10, 0x00, 'O',  'W',  0x00, 0x00,
+                               0x74, 0x5B, 0x73, 0x73, 0x01, 0x02, 0x03, 0x04};
+    const testing::Bytes file = deflated_dicom(lying);
+    EXPECT_EQ(io::inspect_dicom_structure(file, "d.dcm").problem,
+              "d.dcm (its inflated data set): not a well-formed DICOM file: element (7FE0,0010) "
+              "announces 1936939892 bytes, 4 remain (at byte 10)");
+    testing::TempDir dir;
+    testing::write_bytes(dir / "d.dcm", file);
+    EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "d.dcm", {}); },
+                                   "announces 1936939892 bytes"));
+    // A deflate stream cut short, and one that is not deflate at all.
+    testing::write_bytes(dir / "cut.dcm", std::span(file.data(), file.size() - 3));
+    EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "cut.dcm", {}); },
+                                   "the deflated data set ends before its end-of-stream marker"));
+    testing::Bytes garbage = deflated_dicom({});
+    garbage.resize(garbage.size() - 2);
+    garbage.insert(garbage.end(), {0xFF, 0xFF, 0xFF, 0xFF});
+    testing::write_bytes(dir / "garbage.dcm", garbage);
+    EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "garbage.dcm", {}); },
+                                   "corrupt compressed data"));
+}
+
+TEST(Dicom, ARealDeflatedFileStillLoads) {
+    const fs::path file = testing::data_path("pydicom/image_dfl.dcm");
+    VOLFUSE_REQUIRE_DATA(file);
+    EXPECT_EQ(io::inspect_dicom_structure(io::read_file(file), "d").problem, "");
+    testing::TempDir dir;
+    link_into(dir, {{file, "one.dcm"}});
+    const Volume v = io::read_dicom_series(dir / "one.dcm", {});
+    EXPECT_GE(v.voxel_count(), 1u);
+}
+
+// Found by fuzz_dicom: a file without meta information that walked as explicit VR big endian,
+// while its first tag, read little endian, is (0008,0005): GDCM guessed explicit little endian,
+// failed, fell back to its mixed reader and aborted on an assertion. Only GDCM's guess is walked.
+TEST(Dicom, WithoutMetaInformationOnlyGdcmsGuessIsWalked) {
+    const testing::Bytes mixed{0x08, 0x00, 0x05, 0x00, 'C',  'S',  0x00, 0x0A, 'U',
+                               'I',  0x12, 0x00, '2',  0x05, 0x00, 0x00, 0x00, '.'};
+    EXPECT_EQ(io::inspect_dicom_structure(mixed, "m.dcm").problem,
+              "m.dcm: not a well-formed DICOM file: element (0008,0005) announces 2560 bytes, 10 "
+              "remain (at byte 0)");
+    testing::TempDir dir;
+    testing::write_bytes(dir / "m.dcm", mixed);
+    EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "m.dcm", {}); },
+                                   "not a DICOM file GDCM can read"));
+    // Implicit VR big endian (ACR-NEMA) and a first element without a VR are named.
+    const testing::Bytes acr_nema{0x00, 0x08, 0x00, 0x05, 0x00, 0x00, 0x00, 0x00};
+    EXPECT_NE(io::inspect_dicom_structure(acr_nema, "a.dcm").problem.find("ACR-NEMA"),
+              std::string::npos);
+    const testing::Bytes no_vr{0x10, 0x00, 0x20, 0x00, 0x04, 0x00, 0x00, 0x00, 1, 2, 3, 4};
+    EXPECT_NE(io::inspect_dicom_structure(no_vr, "v.dcm").problem.find("has no VR"),
+              std::string::npos);
+    // pydicom's files without meta information, both byte orders, still pass.
+    for (const char* name : {"ExplVR_BigEndNoMeta.dcm", "ExplVR_LitEndNoMeta.dcm"}) {
+        const fs::path file = testing::data_path(std::string("pydicom/") + name);
+        VOLFUSE_REQUIRE_DATA(file);
+        EXPECT_EQ(io::inspect_dicom_structure(io::read_file(file), name).problem, "") << name;
+    }
+}
+
+// Found by fuzz_dicom: the sequence delimiter after encapsulated pixel data carried a length,
+// which GDCM read as one more fragment's and allocated (368 MB for a 3 KB file).
+TEST(Dicom, DelimitersOfNonZeroLengthAreRefused) {
+    const auto file = [](std::uint8_t length_high_byte) {
+        // (0028,0010) US 1, then (7FE0,0010) OB of undefined length: an empty offset table,
+        // one 4-byte fragment, the sequence delimiter.
+        const testing::Bytes data_set{
+            0x28, 0x00, 0x10, 0x00, 'U',  'S',  0x02, 0x00, 0x01, 0x00,
+            0xE0, 0x7F, 0x10, 0x00, 'O',  'B',  0x00, 0x00, 0xFF, 0xFF,
+            0xFF, 0xFF, 0xFE, 0xFF, 0x00, 0xE0, 0x00, 0x00, 0x00, 0x00,
+            0xFE, 0xFF, 0x00, 0xE0, 0x04, 0x00, 0x00, 0x00, 1,    2,
+            3,    4,    0xFE, 0xFF, 0xDD, 0xE0, 0x00, 0x00, 0x00, length_high_byte};
+        return dicom_file("1.2.840.10008.1.2.4.91", data_set); // JPEG 2000
+    };
+    EXPECT_EQ(io::inspect_dicom_structure(file(0), "j.dcm").problem, "");
+    const testing::Bytes lying = file(0x17);
+    EXPECT_EQ(io::inspect_dicom_structure(lying, "j.dcm").problem,
+              "j.dcm: not a well-formed DICOM file: the delimiter (FFFE,E0DD) has length 385875968 "
+              "(expected 0) (at byte " +
+                  std::to_string(lying.size() - 8) + ")");
+    testing::TempDir dir;
+    testing::write_bytes(dir / "j.dcm", lying);
+    EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "j.dcm", {}); },
+                                   "the delimiter (FFFE,E0DD) has length 385875968"));
+}
+
+// Found by fuzz_dicom: a meta element whose VR was changed to SQ made GDCM assert (abort).
+TEST(Dicom, ASequenceInTheMetaInformationIsRefused) {
+    testing::Bytes file(128, 0);
+    const testing::Bytes meta{'D', 'I',  'C',  'M',  0x02, 0x00, 0x01, 0x00, 'S',
+                              'Q', 0x00, 0x00, 0x02, 0x00, 0x00, 0x00, 0x00, 0x01};
+    file.insert(file.end(), meta.begin(), meta.end());
+    EXPECT_EQ(io::inspect_dicom_structure(file, "s.dcm").problem,
+              "s.dcm: not a well-formed DICOM file: meta element (0002,0001) is a sequence (SQ); "
+              "group 0002 holds none (at byte 132)");
+    testing::TempDir dir;
+    testing::write_bytes(dir / "s.dcm", file);
+    EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "s.dcm", {}); },
+                                   "is a sequence (SQ)"));
+}
+
+// Found by fuzz_dicom: Columns (0028,0011) written as OB made GDCM's typed attribute reader
+// assert (abort). The image's elements must carry a VR GDCM's dictionary accepts (or UN).
+TEST(Dicom, ImageElementsWithTheWrongVrAreRefused) {
+    const auto file = [](std::uint8_t v, std::uint8_t r) {
+        // (0028,0011) with a long-VR header (OB, UN) and the value 1, explicit VR little endian.
+        return dicom_file("1.2.840.10008.1.2.1",
+                          {0x28, 0x00, 0x11, 0x00, v, r, 0, 0, 2, 0, 0, 0, 1, 0});
+    };
+    EXPECT_EQ(io::inspect_dicom_structure(file('O', 'B'), "c.dcm").problem,
+              "c.dcm: not a well-formed DICOM file: element (0028,0011) has VR OB, the DICOM "
+              "dictionary gives US (at byte 160)");
+    EXPECT_EQ(io::inspect_dicom_structure(file('U', 'N'), "c.dcm").problem, "");
+    testing::TempDir dir;
+    testing::write_bytes(dir / "c.dcm", file('O', 'B'));
+    EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "c.dcm", {}); },
+                                   "element (0028,0011) has VR OB"));
+}
+
+// Found by fuzz_dicom: pixel data written as SQ made GDCM assert (abort); encapsulated pixel
+// data must be explicit-VR OB, OW or UN.
+TEST(Dicom, PixelDataThatGdcmCannotTakeIsRefused) {
+    const auto problem = [](const std::string& syntax, const testing::Bytes& pixel_header) {
+        // (0028,0010) = 1 in the syntax's encoding, the pixel data header, an empty offset
+        // table and the sequence delimiter.
+        testing::Bytes data_set =
+            syntax == "1.2.840.10008.1.2"
+                ? testing::Bytes{0x28, 0x00, 0x10, 0x00, 0x02, 0x00, 0x00, 0x00, 0x01, 0x00}
+                : testing::Bytes{0x28, 0x00, 0x10, 0x00, 'U', 'S', 0x02, 0x00, 0x01, 0x00};
+        data_set.insert(data_set.end(), pixel_header.begin(), pixel_header.end());
+        const testing::Bytes tail{0xFE, 0xFF, 0x00, 0xE0, 0, 0, 0, 0,
+                                  0xFE, 0xFF, 0xDD, 0xE0, 0, 0, 0, 0};
+        data_set.insert(data_set.end(), tail.begin(), tail.end());
+        return io::inspect_dicom_structure(dicom_file(syntax, data_set), "p.dcm").problem;
+    };
+    const std::string jpeg = "1.2.840.10008.1.2.4.80", implicit = "1.2.840.10008.1.2";
+    const auto undefined = [](char v, char r) {
+        return testing::Bytes{0xE0, 0x7F, 0x10, 0x00, std::uint8_t(v), std::uint8_t(r), 0, 0,
+                              0xFF, 0xFF, 0xFF, 0xFF};
+    };
+    EXPECT_EQ(problem(jpeg, undefined('O', 'B')), "");
+    EXPECT_NE(problem(jpeg, undefined('S', 'Q')).find("pixel data (7FE0,0010) with VR SQ"),
+              std::string::npos);
+    EXPECT_NE(problem(jpeg, undefined('U', 'T'))
+                  .find("encapsulated pixel data (7FE0,0010) with VR UT (expected OB, OW or UN)"),
+              std::string::npos);
+    EXPECT_NE(problem(implicit, {0xE0, 0x7F, 0x10, 0x00, 0xFF, 0xFF, 0xFF, 0xFF})
+                  .find("encapsulated pixel data (7FE0,0010) in an implicit VR data set"),
+              std::string::npos);
+}
+
+// A JPEG 2000 codestream start: SOC and SIZ for an image of `columns` x `rows` on tiles of
+// `tile` x `tile`, one 16-bit component.
+testing::Bytes j2k_header(std::uint32_t columns, std::uint32_t rows, std::uint32_t tile) {
+    testing::Bytes b{0xFF, 0x4F, 0xFF, 0x51, 0x00, 41, 0x00, 0x00};
+    for (std::uint32_t v : {columns, rows, 0u, 0u, tile, tile, 0u, 0u})
+        for (int shift : {24, 16, 8, 0})
+            b.push_back(std::uint8_t(v >> shift));
+    const testing::Bytes component{0x00, 0x01, 0x0F, 0x01, 0x01}; // Csiz 1; Ssiz, XRsiz, YRsiz
+    b.insert(b.end(), component.begin(), component.end());
+    return b;
+}
+
+// Found by fuzz_dicom: OpenJPEG sized its buffers from a SIZ marker that said 256 x 16253952
+// where Rows said 1024, and allocated 16 GB for a 3 KB file. Every fragment that starts an
+// image must describe Columns x Rows of one component.
+TEST(Dicom, CodestreamHeadersMustAgreeWithRowsAndColumns) {
+    const std::string j2k = "1.2.840.10008.1.2.4.90";
+    const auto fragment = [](const testing::Bytes& bytes) {
+        return std::vector<io::DicomFragment>{{0, bytes.size()}};
+    };
+    const auto problem = [&](const testing::Bytes& bytes, const std::string& syntax) {
+        return testing::input_error(
+            [&] { io::check_codestreams(bytes, fragment(bytes), syntax, 1024, 256, "f.dcm"); });
+    };
+    EXPECT_NO_THROW(io::check_codestreams(
+        j2k_header(256, 1024, 256), fragment(j2k_header(256, 1024, 256)), j2k, 1024, 256, "f.dcm"));
+    EXPECT_EQ(problem(j2k_header(256, 16253952, 256), j2k),
+              "f.dcm: pixel data fragment 1: its JPEG 2000 header describes 256 x 16253952 pixels "
+              "of 1 component(s); the DICOM header says 256 x 1024 (Columns x Rows) of 1");
+    EXPECT_NE(problem(j2k_header(256, 1024, 1), j2k).find("262144 tiles, more than 65535"),
+              std::string::npos);
+    // The same inside a JP2 file: the signature box, then the codestream box.
+    testing::Bytes jp2{0,    0,    0, 12, 'j', 'P', ' ', ' ', 0x0D, 0x0A,
+                       0x87, 0x0A, 0, 0,  0,   0,   'j', 'p', '2',  'c'};
+    const testing::Bytes wide = j2k_header(512, 1024, 512);
+    jp2.insert(jp2.end(), wide.begin(), wide.end());
+    EXPECT_NE(problem(jp2, j2k).find("describes 512 x 1024"), std::string::npos);
+    // JPEG and JPEG-LS frame headers: SOI, an APP0 segment to skip, SOF0 or SOF55.
+    const auto jpeg = [](std::uint8_t sof, std::uint8_t components) {
+        return testing::Bytes{0xFF, 0xD8, 0xFF, 0xE0, 0x00, 0x04, 'J',  'F',  0xFF,
+                              sof,  0x00, 0x0B, 0x08, 0x04, 0x00, 0x01, 0x00, components};
+    };
+    EXPECT_NO_THROW(io::check_codestreams(jpeg(0xC0, 1), fragment(jpeg(0xC0, 1)),
+                                          "1.2.840.10008.1.2.4.50", 1024, 256, "f.dcm"));
+    EXPECT_NE(problem(jpeg(0xC0, 3), "1.2.840.10008.1.2.4.50")
+                  .find("JPEG header describes "
+                        "256 x 1024 pixels of 3"),
+              std::string::npos);
+    EXPECT_NE(problem(jpeg(0xF7, 3), "1.2.840.10008.1.2.4.80").find("JPEG-LS header"),
+              std::string::npos);
+    // Cut short, and a JPEG syntax whose first fragment holds no header.
+    const testing::Bytes whole = j2k_header(256, 1024, 256);
+    EXPECT_NE(problem(testing::Bytes(whole.begin(), whole.begin() + 20), j2k)
+                  .find("the JPEG 2000 header is cut short"),
+              std::string::npos);
+    EXPECT_NE(problem(testing::Bytes{1, 2, 3, 4}, j2k)
+                  .find("pixel data fragment 1 does not begin with a JPEG, JPEG-LS or JPEG 2000 "
+                        "header, as transfer syntax 1.2.840.10008.1.2.4.90 needs"),
+              std::string::npos);
+
+    // Through the reader, with the reproducer's SIZ.
+    testing::Bytes data_set{0x28, 0x00, 0x10, 0x00, 'U',  'S', 0x02, 0x00, 0x00, 0x04, // Rows
+                            0x28, 0x00, 0x11, 0x00, 'U',  'S', 0x02, 0x00, 0x00, 0x01, // Columns
+                            0x28, 0x00, 0x00, 0x01, 'U',  'S', 0x02, 0x00, 0x10, 0x00, // Bits
+                            0xE0, 0x7F, 0x10, 0x00, 'O',  'B', 0x00, 0x00, 0xFF, 0xFF, 0xFF,
+                            0xFF, 0xFE, 0xFF, 0x00, 0xE0, 0,   0,    0,    0}; // empty offset table
+    const testing::Bytes tall = j2k_header(256, 16253952, 256);
+    const testing::Bytes item{0xFE, 0xFF, 0x00, 0xE0, std::uint8_t(tall.size()), 0, 0, 0};
+    const testing::Bytes end{0xFE, 0xFF, 0xDD, 0xE0, 0, 0, 0, 0};
+    for (const testing::Bytes* part : {&item, &tall, &end})
+        data_set.insert(data_set.end(), part->begin(), part->end());
+    testing::TempDir dir;
+    testing::write_bytes(dir / "tall.dcm", dicom_file(j2k, data_set));
+    EXPECT_TRUE(throws_input_error([&] { io::read_dicom_series(dir / "tall.dcm", {}); },
+                                   "its JPEG 2000 header describes 256 x 16253952 pixels"));
+}
+
+// Appends an explicit VR little endian element: a 16-bit length for `vr` US, DS, UI or CS
+// (`value` padded to an even length with `pad`), a 32-bit one for OW.
+void put_element(testing::Bytes& out, std::uint16_t group, std::uint16_t element,
+                 const std::string& vr, testing::Bytes value, std::uint8_t pad = 0) {
+    if (value.size() % 2)
+        value.push_back(pad);
+    const auto u16 = [&out](std::size_t v) {
+        out.push_back(std::uint8_t(v));
+        out.push_back(std::uint8_t(v >> 8));
+    };
+    u16(group);
+    u16(element);
+    out.insert(out.end(), vr.begin(), vr.end());
+    if (vr == "OW") {
+        u16(0);
+        u16(value.size() & 0xFFFF);
+        u16(value.size() >> 16);
+    } else {
+        u16(value.size());
+    }
+    out.insert(out.end(), value.begin(), value.end());
+}
+
+// Slice `z` of an axial series of `columns` x `rows` 16-bit pixels, with `pixel_bytes` bytes of
+// pixel data (all 1).
+testing::Bytes series_slice(unsigned columns, unsigned rows, int z, std::size_t pixel_bytes) {
+    const auto us = [](unsigned v) {
+        return testing::Bytes{std::uint8_t(v), std::uint8_t(v >> 8)};
+    };
+    testing::Bytes data_set;
+    put_element(data_set, 0x0020, 0x000E, "UI", testing::to_bytes("1.2.3"));
+    put_element(data_set, 0x0020, 0x0032, "DS", testing::to_bytes("0\\0\\" + std::to_string(z)),
+                ' ');
+    put_element(data_set, 0x0020, 0x0037, "DS", testing::to_bytes("1\\0\\0\\0\\1\\0"), ' ');
+    put_element(data_set, 0x0028, 0x0010, "US", us(rows));
+    put_element(data_set, 0x0028, 0x0011, "US", us(columns));
+    put_element(data_set, 0x0028, 0x0100, "US", us(16));
+    testing::Bytes pixels(pixel_bytes, 0);
+    for (std::size_t i = 0; i < pixel_bytes; i += 2)
+        pixels[i] = 1;
+    put_element(data_set, 0x7FE0, 0x0010, "OW", pixels);
+    return dicom_file("1.2.840.10008.1.2.1", data_set);
+}
+
+// Issue 14 item 4: a series whose headers claim more than its files hold is refused from its
+// headers, before the voxels are sized from them: 2000 files of 400 bytes that claim 4096 x
+// 4096 slices (128 GiB as float), and 4 of 2048 x 2048, one of them short, which memory could
+// hold.
+TEST(DicomLimits, ASeriesClaimingMoreThanItsFilesHoldIsRefusedFromTheHeaders) {
+    testing::TempDir sound;
+    for (int z = 0; z < 2; ++z)
+        testing::write_bytes(sound / ("s" + std::to_string(z) + ".dcm"), series_slice(3, 2, z, 12));
+    const Volume volume = io::read_dicom_series(sound.path(), {});
+    EXPECT_EQ(volume.dims, glm::ivec3(3, 2, 2));
+    EXPECT_EQ(volume.max_value, 1.0f);
+
+    testing::TempDir many;
+    for (int z = 0; z < 2000; ++z)
+        testing::write_bytes(many / ("s" + std::to_string(z) + ".dcm"),
+                             series_slice(4096, 4096, z, 8));
+    EXPECT_TRUE(testing::refused_quickly(
+        [&] { io::read_dicom_series(many.path(), {}); },
+        "s0.dcm: PixelData (7FE0,0010) holds 8 bytes; 4096 x 4096 x 1 pixels of 16 bits "
+        "(Columns x Rows x NumberOfFrames, BitsAllocated) need 33554432",
+        5.0)); // the 2000 headers are read first (1.1 s in all here)
+    testing::TempDir few;
+    for (int z = 0; z < 4; ++z)
+        testing::write_bytes(few / ("s" + std::to_string(z) + ".dcm"),
+                             series_slice(2048, 2048, z, z == 2 ? 8 : 2048 * 2048 * 2));
+    EXPECT_TRUE(testing::refused_quickly([&] { io::read_dicom_series(few / "s0.dcm", {}); },
+                                         "s2.dcm: PixelData (7FE0,0010) holds 8 bytes", 5.0));
 }
 
 TEST(DicomGeometry, TiltedStackKeepsItsShearAndUnevenGapsAreNamed) {

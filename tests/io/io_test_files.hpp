@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -42,9 +43,10 @@ void write_bytes(const std::filesystem::path& path, std::span<const std::uint8_t
 void write_text(const std::filesystem::path& path, const std::string& text);
 Bytes to_bytes(const std::string& text);
 Bytes concat(const Bytes& a, const Bytes& b);
-// gzip (RFC 1952) or zlib (RFC 1950) streams of `bytes`.
+// gzip (RFC 1952), zlib (RFC 1950) or raw deflate (RFC 1951) streams of `bytes`.
 Bytes gzip_bytes(std::span<const std::uint8_t> bytes);
 Bytes zlib_bytes(std::span<const std::uint8_t> bytes);
+Bytes raw_deflate_bytes(std::span<const std::uint8_t> bytes);
 
 // Appends `value` in `order`.
 template <class T> void put(Bytes& out, T value, io::Endian order) {
@@ -103,6 +105,40 @@ template <class F>
         return ::testing::AssertionFailure() << "threw a non-InputError: " << e.what();
     }
     return ::testing::AssertionFailure() << "did not throw";
+}
+
+// The process's peak resident memory so far, in MiB (getrusage).
+double peak_rss_mib();
+
+// How much longer refused_quickly() allows in the address-sanitizer build: ASan writes the
+// shadow of each allocation it frees (128 MiB for a GiB reserved and never touched, 2.4 s).
+#ifdef __SANITIZE_ADDRESS__
+inline constexpr double kSanitizerSlowdown = 10.0;
+#else
+inline constexpr double kSanitizerSlowdown = 1.0;
+#endif
+
+// The resource-limit tests' check (README, "Limits"): `load` throws InputError holding
+// `expected` within `seconds` (times kSanitizerSlowdown), and the process's peak resident memory
+// grows by at most 256 MiB meanwhile (the claims tested are of GiBs): the input was refused
+// before anything sized from its claims was filled.
+template <class F>
+::testing::AssertionResult refused_quickly(F&& load, const std::string& expected,
+                                           double seconds = 1.0) {
+    const double rss = peak_rss_mib();
+    const auto start = std::chrono::steady_clock::now();
+    auto result = throws_input_error(load, expected);
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!result)
+        return result;
+    if (elapsed > seconds * kSanitizerSlowdown)
+        return ::testing::AssertionFailure() << "refused after " << elapsed << " s, more than "
+                                             << seconds * kSanitizerSlowdown << " s";
+    if (peak_rss_mib() - rss > 256)
+        return ::testing::AssertionFailure()
+               << "peak memory grew by " << peak_rss_mib() - rss << " MiB before the refusal";
+    return ::testing::AssertionSuccess();
 }
 
 // tests/io/samples/`name`: small files VTK itself wrote (samples/make_vtk_samples.py).
