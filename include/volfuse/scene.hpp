@@ -50,6 +50,11 @@ struct SceneVolume {
     // The volume contributes only where every one of these keeps the point (the scene
     // file's top-level clip planes are folded in here, followed by the volume's own).
     std::vector<ClipPlane> clip_planes;
+    // Where the voxels came from, for save_scene() (scene_writer.hpp): the scene-file entry
+    // this volume was made from as a JSON object, with only the keys the Scene does not hold
+    // (name, file with an absolute path or "procedural", procedural, downsample). Empty for
+    // a volume made in code; such a scene cannot be saved.
+    std::string origin;
 
     glm::dmat4 world_from_index() const { return transform * volume->world_from_index; }
     // s for a raw voxel value under the window.
@@ -69,6 +74,11 @@ struct SceneMesh {
     glm::dvec3 color{1.0};                    // linear rgb in [0, 1]
     double opacity = 1.0;                     // in [0, 1]; 1 is opaque and ends rays
     Shading shading{true};
+    // Where the triangles came from, for save_scene(): {"list": "meshes", "lines",
+    // "molecules" or "isosurfaces", "index": the entry, "part": this mesh among those the
+    // entry made (molecules make one per element), "entry": the keys the Scene does not hold,
+    // file paths absolute}, as JSON text. Empty for a mesh made in code.
+    std::string origin;
 
     // World-space position of vertex v.
     glm::dvec3 world_position(std::uint32_t v) const {

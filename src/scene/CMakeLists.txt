@@ -5,7 +5,9 @@ add_library(volfuse_scene STATIC
     build_scene.cpp
     scene_loader.cpp
     procedural.cpp
-    demo_scene.cpp)
+    demo_scene.cpp
+    scene_origin.cpp
+    scene_writer.cpp)
 target_include_directories(volfuse_scene PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(volfuse_scene
     PUBLIC volfuse_core volfuse_transfer volfuse_io volfuse_geometry

@@ -21,6 +21,7 @@
 #include "geometry/shapes.hpp"
 #include "geometry/tubes.hpp"
 #include "scene_desc.hpp"
+#include "scene_origin.hpp"
 
 namespace volfuse::scene {
 
@@ -398,24 +399,35 @@ Scene build_scene(const SceneDesc& desc, const fs::path& base_dir, const Progres
         v.shading = d.shading;
         v.clip_planes = desc.clip_planes;
         v.clip_planes.insert(v.clip_planes.end(), d.clip_planes.begin(), d.clip_planes.end());
+        v.origin = volume_origin(d, base_dir);
         scene.volumes.push_back(std::move(v));
     }
-    for (const MeshDesc& d : desc.meshes) {
+    for (std::size_t i = 0; i < desc.meshes.size(); ++i) {
+        const MeshDesc& d = desc.meshes[i];
         SceneMesh m;
         m.name = d.name;
         m.mesh = make_mesh(d, base_dir, desc.source);
         if (m.mesh->triangles.empty())
             throw InputError(desc.source, d.path + ": the mesh has no triangles");
         place(m, d.look);
+        m.origin = mesh_origin(d, i, base_dir);
         scene.meshes.push_back(std::move(m));
     }
-    for (const LinesDesc& d : desc.lines)
-        scene.meshes.push_back(make_lines_mesh(d, base_dir, desc.source));
-    for (const MoleculeDesc& d : desc.molecules)
-        for (SceneMesh& m : make_molecule_meshes(d, base_dir, desc.source))
+    for (std::size_t i = 0; i < desc.lines.size(); ++i) {
+        scene.meshes.push_back(make_lines_mesh(desc.lines[i], base_dir, desc.source));
+        scene.meshes.back().origin = lines_origin(desc.lines[i], i, base_dir);
+    }
+    for (std::size_t i = 0; i < desc.molecules.size(); ++i) {
+        std::size_t part = 0;
+        for (SceneMesh& m : make_molecule_meshes(desc.molecules[i], base_dir, desc.source)) {
+            m.origin = molecule_origin(desc.molecules[i], i, part++, base_dir);
             scene.meshes.push_back(std::move(m));
-    for (const IsosurfaceDesc& d : desc.isosurfaces)
-        scene.meshes.push_back(make_isosurface(d, scene, desc.source));
+        }
+    }
+    for (std::size_t i = 0; i < desc.isosurfaces.size(); ++i) {
+        scene.meshes.push_back(make_isosurface(desc.isosurfaces[i], scene, desc.source));
+        scene.meshes.back().origin = isosurface_origin(desc.isosurfaces[i], i);
+    }
     if (progress)
         progress(1.0);
     scene.camera = make_camera(desc.camera, union_box(scene.volumes, scene.meshes), desc.width,
