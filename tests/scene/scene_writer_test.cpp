@@ -1,7 +1,8 @@
 // save_scene() against load_scene(): a scene loaded, saved and loaded again is the same Scene
-// (every value the Scene holds, compared exactly but for clip-plane normals), for procedural volumes, shapes, clip
-// planes, an isosurface, the demo scene, edits made after loading and, with the fetched data,
-// a scene of files (relative paths rewritten for another folder) and one with molecules.
+// (every value the Scene holds, compared exactly but for clip-plane normals), for procedural
+// volumes, shapes, clip planes, an isosurface, the demo scene, edits made after loading and, with
+// the fetched data, a scene of files (relative paths rewritten for another folder) and one with
+// molecules.
 #include <fstream>
 #include <gtest/gtest.h>
 
