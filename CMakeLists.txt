@@ -53,6 +53,27 @@ find_package(GDCM REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
+# The interactive viewer (apps/viewer) needs GLFW 3 and Dear ImGui with its GLFW and OpenGL 3
+# backends (Debian: libglfw3-dev libimgui-dev libstb-dev); it is on by default where they are.
+pkg_check_modules(GLFW QUIET IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
+if(GLFW_FOUND AND IMGUI_FOUND)
+    set(volfuse_viewer_default ON)
+else()
+    set(volfuse_viewer_default OFF)
+endif()
+option(VOLFUSE_BUILD_VIEWER "Build the interactive viewer volfuse-view (GLFW, Dear ImGui)"
+       ${volfuse_viewer_default})
+if(VOLFUSE_BUILD_VIEWER AND NOT (GLFW_FOUND AND IMGUI_FOUND))
+    message(FATAL_ERROR "VOLFUSE_BUILD_VIEWER needs GLFW 3 and Dear ImGui (pkg-config glfw3, "
+                        "imgui): apt-get install libglfw3-dev libimgui-dev libstb-dev, or "
+                        "configure with -DVOLFUSE_BUILD_VIEWER=OFF")
+elseif(NOT VOLFUSE_BUILD_VIEWER)
+    message(STATUS "volfuse-view (the interactive viewer) is not built: "
+                   "GLFW 3 found: ${GLFW_FOUND}, Dear ImGui found: ${IMGUI_FOUND} "
+                   "(apt-get install libglfw3-dev libimgui-dev libstb-dev)")
+endif()
+
 include(cmake/EmbedShaders.cmake)
 
 add_subdirectory(src)

@@ -1,0 +1,54 @@
+// What the UI thread asks the render worker for, and what comes back (render_worker.hpp).
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <volfuse/camera.hpp>
+#include <volfuse/renderer.hpp>
+#include <volfuse/scene.hpp>
+
+namespace volfuse::viewer {
+
+using Clock = std::chrono::steady_clock;
+
+// The pseudo-renderer that draws the BSP fusion cells (render_cell_image(), on the CPU).
+inline constexpr const char* kBspCells = "bsp-cells";
+
+// The time a frame may take while the view moves (the first rung is chosen to fit it).
+inline constexpr double kDragBudgetMs = 30.0;
+
+// One view of the scene for every pane. Only the newest job matters: a job the worker has not
+// started is replaced by the next, and a job under way is abandoned between panes.
+struct RenderJob {
+    std::uint64_t id = 0;               // increasing
+    std::shared_ptr<const Scene> scene; // never null; a new pointer after every edit
+    Camera camera;                      // replaces scene->camera
+    std::vector<std::string> renderers; // per pane: a make_renderer() name, kBspCells or ""
+    // Progressive (progressive_seam.hpp): a job made while the view moves is drawn at the
+    // first rung within kDragBudgetMs; a resting one at `rung` (the UI climbs one a job).
+    bool moving = false;
+    std::size_t rung = 0;
+    Clock::time_point submitted = Clock::now();
+};
+
+// One pane's finished frame (or its error).
+struct PaneFrame {
+    std::uint64_t job = 0;
+    std::size_t pane = 0;
+    std::string renderer;
+    std::shared_ptr<const Scene> scene;
+    Camera camera; // the camera it was rendered with
+    Frame frame;   // image empty when `error` is set
+    std::string error;
+    double set_scene_ms = 0.0; // make_renderer + set_scene before this frame (0: had the scene)
+    std::size_t rung = 0, rungs = 1;
+    bool moving = false; // the job was made during a drag
+    Clock::time_point submitted, started, finished;
+};
+
+} // namespace volfuse::viewer

@@ -1,0 +1,145 @@
+// The render worker's thread (render_worker.hpp).
+#include "render_worker.hpp"
+
+#include <volfuse/error.hpp>
+#include <volfuse/fusion.hpp>
+
+#include "progressive_seam.hpp"
+
+namespace volfuse::viewer {
+
+namespace {
+
+double ms_between(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+} // namespace
+
+RenderWorker::RenderWorker(std::function<void()> wake)
+    : wake_(std::move(wake)), thread_([this] { run(); }) {}
+
+RenderWorker::~RenderWorker() {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stop_ = true;
+        pending_.reset();
+    }
+    changed_.notify_all();
+    thread_.join();
+}
+
+void RenderWorker::submit(RenderJob job) {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        pending_ = std::move(job);
+    }
+    changed_.notify_all();
+}
+
+std::vector<PaneFrame> RenderWorker::take_results() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<PaneFrame> out = std::move(results_);
+    results_.clear();
+    return out;
+}
+
+bool RenderWorker::busy() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return working_ || pending_.has_value();
+}
+
+std::string RenderWorker::device() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return device_;
+}
+
+bool RenderWorker::newer_job_waiting() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return pending_.has_value() || stop_;
+}
+
+void RenderWorker::run() {
+    for (;;) {
+        RenderJob job;
+        {
+            std::unique_lock<std::mutex> lock(mutex_);
+            working_ = false;
+            changed_.wait(lock, [this] { return stop_ || pending_.has_value(); });
+            if (stop_)
+                break;
+            job = std::move(*pending_);
+            pending_.reset();
+            working_ = true;
+        }
+        for (std::size_t pane = 0; pane < job.renderers.size(); ++pane) {
+            if (job.renderers[pane].empty())
+                continue;
+            PaneFrame frame = render_pane(job, pane);
+            {
+                std::lock_guard<std::mutex> lock(mutex_);
+                results_.push_back(std::move(frame));
+            }
+            if (wake_)
+                wake_();
+            if (newer_job_waiting())
+                break; // the newest input abandons the rest of this job
+        }
+    }
+    slots_.clear(); // GL objects go while the context is current on this thread
+}
+
+PaneFrame RenderWorker::render_pane(const RenderJob& job, std::size_t pane) {
+    PaneFrame out;
+    out.job = job.id;
+    out.pane = pane;
+    out.renderer = job.renderers[pane];
+    out.scene = job.scene;
+    out.camera = job.camera;
+    out.submitted = job.submitted;
+    out.moving = job.moving;
+    out.started = Clock::now();
+    try {
+        if (out.renderer == kBspCells) {
+            CellImageOptions options;
+            options.width = job.scene->width;
+            options.height = job.scene->height;
+            out.frame.image =
+                render_cell_image(*job.scene, job.camera, job.scene->render.bsp, options);
+            out.frame.stats.wall_ms = ms_between(out.started, Clock::now());
+        } else {
+            Slot& slot = slots_[out.renderer];
+            if (slot.scene != job.scene) {
+                slot.scene = job.scene;
+                slot.error.clear();
+                try {
+                    if (!slot.renderer) {
+                        slot.renderer = make_renderer(out.renderer);
+                        if (out.renderer != "reference") {
+                            std::lock_guard<std::mutex> lock(mutex_);
+                            if (device_.empty())
+                                device_ = gl_device();
+                        }
+                    }
+                    slot.renderer->set_scene(*job.scene);
+                } catch (const std::exception& e) {
+                    slot.error = e.what();
+                }
+                out.set_scene_ms = ms_between(out.started, Clock::now());
+            }
+            if (!slot.error.empty())
+                throw InputError("", slot.error);
+            out.rungs = rung_count(*slot.renderer);
+            out.rung = job.moving ? first_rung(*slot.renderer, kDragBudgetMs)
+                                  : std::min(job.rung, out.rungs - 1);
+            out.frame = render_rung(*slot.renderer, job.camera, out.rung);
+        }
+    } catch (const std::exception& e) {
+        out.error = e.what();
+        out.frame = Frame{};
+    }
+    out.finished = Clock::now();
+    return out;
+}
+
+} // namespace volfuse::viewer
