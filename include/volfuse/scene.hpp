@@ -54,7 +54,7 @@ struct SceneVolume {
     // this volume was made from as a JSON object, with only the keys the Scene does not hold
     // (name, file with an absolute path or "procedural", procedural, downsample). Empty for
     // a volume made in code; such a scene cannot be saved.
-    std::string origin;
+    std::string origin{}; // (a default, so aggregate initialisers may leave it out)
 
     glm::dmat4 world_from_index() const { return transform * volume->world_from_index; }
     // s for a raw voxel value under the window.
@@ -78,7 +78,7 @@ struct SceneMesh {
     // "molecules" or "isosurfaces", "index": the entry, "part": this mesh among those the
     // entry made (molecules make one per element), "entry": the keys the Scene does not hold,
     // file paths absolute}, as JSON text. Empty for a mesh made in code.
-    std::string origin;
+    std::string origin{}; // (a default, so aggregate initialisers may leave it out)
 
     // World-space position of vertex v.
     glm::dvec3 world_position(std::uint32_t v) const {
