@@ -22,12 +22,12 @@ double FrameLog::now_ms() const {
     return ms_between(start_, Clock::now());
 }
 
-void FrameLog::frame_shown(const PaneFrame& f) {
+void FrameLog::frame_shown(const PaneFrame& f, double upload_ms) {
     const double t = now_ms();
     shown_.push_back({f.job, f.pane, f.renderer, f.moving, f.rung, f.rungs, t,
                       ms_between(f.submitted, f.started), ms_between(f.started, f.finished),
                       f.frame.stats.gpu_ms, f.set_scene_ms, ms_between(f.submitted, Clock::now()),
-                      f.error});
+                      upload_ms, f.error});
     if (!drags_.empty() && f.pane == 0 && f.job >= drags_.back().first_job && f.error.empty()) {
         Drag& d = drags_.back();
         if (d.first_render_ms < 0)

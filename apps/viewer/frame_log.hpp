@@ -17,8 +17,9 @@ class FrameLog {
 public:
     FrameLog();
 
-    // A pane frame reached the screen.
-    void frame_shown(const PaneFrame& frame);
+    // A pane frame reached the screen; its conversion to 8 bits and texture upload took
+    // `upload_ms` on the UI thread.
+    void frame_shown(const PaneFrame& frame, double upload_ms);
     // One window frame was drawn.
     void ui_frame();
     // The camera changed by a drag (the first call of a drag starts it).
@@ -40,7 +41,7 @@ private:
         std::string renderer;
         bool moving;
         std::size_t rung, rungs;
-        double t_ms, queue_ms, render_ms, gpu_ms, set_scene_ms, latency_ms;
+        double t_ms, queue_ms, render_ms, gpu_ms, set_scene_ms, latency_ms, upload_ms;
         std::string error;
     };
     struct Drag {

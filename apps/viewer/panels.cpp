@@ -303,7 +303,11 @@ void Viewer::file_dialog() {
 }
 
 void Viewer::dch_window() {
-    ImGui::SetNextWindowSize(ImVec2(420, 520), ImGuiCond_Appearing);
+    const PixelRect area = pane_area();
+    ImGui::SetNextWindowSize(ImVec2(400, 480), ImGuiCond_Appearing);
+    ImGui::SetNextWindowPos(
+        ImVec2(float(area.x + area.width - 10), float(area.y + area.height - 10)),
+        ImGuiCond_Appearing, ImVec2(1.0f, 1.0f));
     ImGui::Begin("Depth complexity (abuffer)", &show_dch_);
     const Pane* source = nullptr;
     for (int p = 0; p < split_; ++p) {

@@ -46,7 +46,7 @@ std::vector<PaneFrame> RenderWorker::take_results() {
 
 bool RenderWorker::busy() const {
     std::lock_guard<std::mutex> lock(mutex_);
-    return working_ || pending_.has_value();
+    return working_ || pending_.has_value() || !results_.empty();
 }
 
 std::string RenderWorker::device() const {

@@ -31,7 +31,7 @@ public:
 
     void submit(RenderJob job);
     std::vector<PaneFrame> take_results();
-    // A job is waiting or being rendered.
+    // A job is waiting or being rendered, or frames wait for take_results().
     bool busy() const;
     // The OpenGL device of the worker's context ("" until the first GL renderer was made, or
     // the GlError message when none could be made).

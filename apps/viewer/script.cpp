@@ -30,7 +30,7 @@ ScriptEvent parse_event(const Json& e, const std::string& where) {
     if (!e.is_object() || e.size() != 1)
         throw InputError(where, "expected an object with one key: drag, scroll, key, "
                                 "wait_until_refined, renderer, split, wait_ms, load, "
-                                "screenshot, window_screenshot or save_scene");
+                                "screenshot, window_screenshot, save_scene or show");
     const std::string name = e.begin().key();
     const Json& v = e.begin().value();
     const std::string at = where + "." + name;
@@ -88,6 +88,11 @@ ScriptEvent parse_event(const Json& e, const std::string& where) {
                    : name == "window_screenshot" ? ScriptEvent::Kind::WindowScreenshot
                                                  : ScriptEvent::Kind::SaveScene;
         out.text = v.get<std::string>();
+    } else if (name == "show") {
+        out.kind = ScriptEvent::Kind::Show;
+        out.text = v.get<std::string>();
+        if (out.text != "dch" && out.text != "help" && out.text != "stats" && out.text != "files")
+            throw InputError(at, "expected dch, help, stats or files");
     } else {
         throw InputError(where, "unknown event \"" + name + "\"");
     }

@@ -13,6 +13,7 @@
 //   {"wait_ms": 500}
 //   {"load": "scene.json"}   {"screenshot": "out.png"}   {"save_scene": "out.json"}
 //   {"window_screenshot": "window.png"}          the whole window, panels included
+//   {"show": "dch"}                              toggles a window: dch, help, stats, files
 #pragma once
 
 #include <filesystem>
@@ -34,7 +35,8 @@ struct ScriptEvent {
         Load,
         Screenshot,
         WindowScreenshot,
-        SaveScene
+        SaveScene,
+        Show
     };
     Kind kind = Kind::Wait;
     std::string where;             // "events.json: [3]" for messages

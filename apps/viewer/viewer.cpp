@@ -278,9 +278,12 @@ void Viewer::collect_results() {
         Pane& pane = panes_[frame.pane];
         if (frame.renderer != pane.renderer || (pane.has_frame && frame.job < pane.last.job))
             continue; // the pane has moved on
+        const Clock::time_point start = Clock::now();
         if (frame.error.empty())
             pane.texture->set(frame.frame.image, frame.camera);
-        log_.frame_shown(frame);
+        glFinish(); // the upload's cost, not its deferral, in the log
+        log_.frame_shown(frame,
+                         std::chrono::duration<double, std::milli>(Clock::now() - start).count());
         pane.last = std::move(frame);
         pane.has_frame = true;
     }
@@ -301,14 +304,21 @@ void Viewer::update_difference() {
         frame.renderer = kDifference;
         if (sources.size() < 2) {
             frame.error = "the difference needs two other panes";
+            frame.scene = scene_ ? scene_->edited() : nullptr;
+            frame.camera = camera_;
         } else {
             const Pane& a = panes_[std::size_t(sources[0])];
             const Pane& b = panes_[std::size_t(sources[1])];
-            if (!a.has_frame || !b.has_frame || a.last.job != b.last.job)
-                continue; // wait for a pair of one view
-            if (pane.has_frame && pane.last.job == a.last.job && pane.last.error.empty())
+            // A pair of one view (the panes may come from different jobs: a job skips the
+            // panes that already show its view).
+            if (!a.has_frame || !b.has_frame || a.last.scene != b.last.scene ||
+                !same_camera(a.last.camera, b.last.camera))
+                continue;
+            const std::uint64_t job = std::max(a.last.job, b.last.job);
+            if (pane.has_frame && pane.last.job == job && pane.last.scene == a.last.scene &&
+                same_camera(pane.last.camera, a.last.camera))
                 continue; // made already
-            frame.job = a.last.job;
+            frame.job = job;
             frame.scene = a.last.scene;
             frame.camera = a.last.camera;
             frame.rung = std::min(a.last.rung, b.last.rung);
@@ -477,6 +487,12 @@ bool Viewer::step_script() {
         break;
     case ScriptEvent::Kind::SaveScene:
         save_scene(e.text);
+        break;
+    case ScriptEvent::Kind::Show:
+        (e.text == "dch"     ? show_dch_
+         : e.text == "help"  ? show_help_
+         : e.text == "files" ? show_files_
+                             : show_stats_) ^= true;
         break;
     }
     if (done) {

@@ -144,7 +144,8 @@ TEST_F(Viewer, FirstFrameAfterADragIsInBudget) {
     EXPECT_LT(drag["first_ui_frame_ms"].get<double>(), 250.0);
     EXPECT_GE(drag["first_render_ms"].get<double>(), 0.0);
     EXPECT_LT(drag["first_render_ms"].get<double>(), 2.5 * resting_ms + 250.0);
-    EXPECT_GT(drag["ui_fps"].get<double>(), 10.0) << "the window stalled during the drag";
+    // About 60 when the machine is quiet; 20 measured with three builds beside it.
+    EXPECT_GT(drag["ui_fps"].get<double>(), 5.0) << "the window stalled during the drag";
 }
 
 // (c) A scene file naming a missing volume: the window shows the loader's message (the file,
@@ -182,12 +183,15 @@ TEST_F(Viewer, BadSceneIsShownNotFatal) {
 }
 
 // (d) Four panes of the demo scene at 128x128: raycast | cell-slice | their difference x100 |
-// the BSP cells. Every pane renders without an error, the screenshot is the 2x2 composite,
-// and each quadrant holds a picture (not only the background).
+// the BSP cells. Every pane renders without an error, also after a drag (whose jobs leave
+// some panes to later ones: the difference pairs its panes by view, not by job), the
+// screenshot is the 2x2 composite, and each quadrant holds a picture (not the background).
 TEST_F(Viewer, FourPanesRender) {
     const fs::path dir = scratch("split");
     write(dir / "events.json", R"([
       {"split": 4},
+      {"wait_until_refined": {"timeout_ms": 90000}},
+      {"drag": {"from": [300, 300], "to": [340, 300], "frames": 4}},
       {"wait_until_refined": {"timeout_ms": 90000}}
     ])");
     const RunResult r =
