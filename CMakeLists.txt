@@ -68,10 +68,19 @@ if(VOLFUSE_BUILD_VIEWER AND NOT (GLFW_FOUND AND IMGUI_FOUND))
     message(FATAL_ERROR "VOLFUSE_BUILD_VIEWER needs GLFW 3 and Dear ImGui (pkg-config glfw3, "
                         "imgui): apt-get install libglfw3-dev libimgui-dev libstb-dev, or "
                         "configure with -DVOLFUSE_BUILD_VIEWER=OFF")
+elseif(NOT VOLFUSE_BUILD_VIEWER AND GLFW_FOUND AND IMGUI_FOUND)
+    message(STATUS "volfuse-view (the interactive viewer) is not built: VOLFUSE_BUILD_VIEWER=OFF")
 elseif(NOT VOLFUSE_BUILD_VIEWER)
-    message(STATUS "volfuse-view (the interactive viewer) is not built: "
-                   "GLFW 3 found: ${GLFW_FOUND}, Dear ImGui found: ${IMGUI_FOUND} "
-                   "(apt-get install libglfw3-dev libimgui-dev libstb-dev)")
+    set(missing "")
+    if(NOT GLFW_FOUND)
+        string(APPEND missing " GLFW 3 (pkg-config glfw3)")
+    endif()
+    if(NOT IMGUI_FOUND)
+        string(APPEND missing " Dear ImGui (pkg-config imgui)")
+    endif()
+    message(STATUS "volfuse-view (the interactive viewer) is not built: missing${missing}; "
+                   "apt-get install libglfw3-dev libimgui-dev libstb-dev, then configure "
+                   "with -DVOLFUSE_BUILD_VIEWER=ON")
 endif()
 
 include(cmake/EmbedShaders.cmake)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -193,40 +194,57 @@ void Viewer::pane_labels() {
         draw->AddRectFilled(at, ImVec2(at.x + ImGui::CalcTextSize(text).x + 8, at.y + 18),
                             IM_COL32(0, 0, 0, 160));
         draw->AddText(ImVec2(at.x + 4, at.y + 2), IM_COL32(255, 255, 255, 255), text);
-        if (pane.has_frame && !pane.last.error.empty())
+        if (pane.has_frame && !pane.last.error.empty() && pane.last.renderer == pane.renderer)
             draw->AddText(nullptr, 0.0f, ImVec2(at.x + 4, at.y + 24), IM_COL32(255, 110, 90, 255),
                           pane.last.error.c_str(), nullptr, float(cell.width - 20));
     }
 }
 
+// Under each pane's label: its frame's figures (RenderStats), and the window's rate.
 void Viewer::stats_overlay() {
     if (!scene_)
         return;
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
     const PixelRect area = pane_area();
-    ImGui::SetNextWindowPos(ImVec2(float(area.x + area.width - 10), 10.0f), ImGuiCond_Always,
-                            ImVec2(1.0f, 0.0f));
-    ImGui::SetNextWindowBgAlpha(0.6f);
-    ImGui::Begin("stats", &show_stats_,
-                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                     ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
-    ImGui::Text("window %.0f fps%s", ImGui::GetIO().Framerate, moving_ ? "  (dragging)" : "");
     for (int p = 0; p < split_; ++p) {
         const Pane& pane = panes_[std::size_t(p)];
-        if (!pane.has_frame || !pane.last.error.empty() || pane.renderer == kDifference)
+        if (!pane.has_frame || !pane.last.error.empty() || pane.renderer == kDifference ||
+            pane.renderer == kBspCells || pane.last.renderer != pane.renderer)
             continue;
         const RenderStats& st = pane.last.frame.stats;
-        ImGui::Separator();
-        ImGui::Text("%d %s: %.1f ms (GPU %.1f), rung %zu/%zu", p + 1, pane.renderer.c_str(),
-                    st.wall_ms, st.gpu_ms, pane.last.rung + 1, pane.last.rungs);
-        ImGui::Text("  samples %.2f M, fragments %.2f M", double(st.samples) / 1e6,
-                    double(st.fragments) / 1e6);
-        if (st.volume_bytes > 0)
-            ImGui::Text("  GPU memory %s in %llu bricks", megabytes(st.volume_bytes).c_str(),
-                        static_cast<unsigned long long>(st.bricks));
-        if (pane.last.set_scene_ms > 0)
-            ImGui::Text("  set_scene %.0f ms", pane.last.set_scene_ms);
+        char lines[3][128];
+        std::snprintf(lines[0], sizeof lines[0], "GPU %.1f ms, rung %zu/%zu", st.gpu_ms,
+                      pane.last.rung + 1, pane.last.rungs);
+        if (pane.last.set_scene_ms > 0) {
+            char more[48];
+            std::snprintf(more, sizeof more, ", set_scene %.0f ms", pane.last.set_scene_ms);
+            std::strncat(lines[0], more, sizeof lines[0] - std::strlen(lines[0]) - 1);
+        }
+        std::snprintf(lines[1], sizeof lines[1], "samples %.2f M, fragments %.2f M",
+                      double(st.samples) / 1e6, double(st.fragments) / 1e6);
+        std::snprintf(lines[2], sizeof lines[2], "GPU memory %s, %llu bricks",
+                      megabytes(st.volume_bytes).c_str(),
+                      static_cast<unsigned long long>(st.bricks));
+        const PixelRect cell = pane_cell(p, area);
+        const float line = ImGui::GetTextLineHeight();
+        const int count = st.volume_bytes > 0 ? 3 : 2;
+        float width = 0.0f;
+        for (int i = 0; i < count; ++i)
+            width = std::max(width, ImGui::CalcTextSize(lines[i]).x);
+        const ImVec2 at(float(cell.x + 6), float(cell.y + 24));
+        draw->AddRectFilled(at, ImVec2(at.x + width + 8, at.y + line * float(count) + 4),
+                            IM_COL32(0, 0, 0, 130));
+        for (int i = 0; i < count; ++i)
+            draw->AddText(ImVec2(at.x + 4, at.y + 2 + line * float(i)),
+                          IM_COL32(210, 210, 210, 255), lines[i]);
     }
-    ImGui::End();
+    char rate[64];
+    std::snprintf(rate, sizeof rate, "window %.0f fps%s", ImGui::GetIO().Framerate,
+                  moving_ ? ", dragging" : "");
+    const ImVec2 size = ImGui::CalcTextSize(rate);
+    const ImVec2 at(float(area.x + area.width) - size.x - 12, float(area.y + 4));
+    draw->AddRectFilled(at, ImVec2(at.x + size.x + 8, at.y + 18), IM_COL32(0, 0, 0, 160));
+    draw->AddText(ImVec2(at.x + 4, at.y + 2), IM_COL32(255, 255, 255, 255), rate);
 }
 
 void Viewer::help_window() {
