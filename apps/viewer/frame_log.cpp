@@ -25,7 +25,7 @@ double FrameLog::now_ms() const {
 void FrameLog::frame_shown(const PaneFrame& f, double upload_ms) {
     const double t = now_ms();
     shown_.push_back({f.job, f.pane, f.renderer, f.moving, f.rung, f.rungs, t,
-                      ms_between(f.submitted, f.started), ms_between(f.started, f.finished),
+                      ms_between(f.submitted, f.started), f.frame.stats.wall_ms,
                       f.frame.stats.gpu_ms, f.set_scene_ms, ms_between(f.submitted, Clock::now()),
                       upload_ms, f.error});
     if (!drags_.empty() && f.pane == 0 && f.job >= drags_.back().first_job && f.error.empty()) {
@@ -101,7 +101,8 @@ void FrameLog::write(const std::filesystem::path& path) const {
                {"render_ms", s.render_ms},
                {"gpu_ms", s.gpu_ms},
                {"set_scene_ms", s.set_scene_ms},
-               {"latency_ms", s.latency_ms}};
+               {"latency_ms", s.latency_ms},
+               {"upload_ms", s.upload_ms}};
         if (!s.error.empty())
             f["error"] = s.error;
         frames.push_back(std::move(f));

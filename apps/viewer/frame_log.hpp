@@ -1,8 +1,10 @@
-// The viewer's timing log (--log FILE.json): every pane frame shown, with its queue, render
-// and latency times; every drag, with the UI's and the renderer's frames per second during it
-// and the time to the first frame shown after it began (the reprojected billboard: first
-// window frame; a new image: first rendered frame); every renderer switch, with the time from
-// the switch to the new renderer's first image; and every error the window showed.
+// The viewer's timing log (--log FILE.json): every pane frame shown, with its times (queue:
+// submitted to started; set_scene: make_renderer and set_scene before it; render: render()'s
+// wall ms; latency: submitted to shown; upload: to 8 bits and into the window's texture); every
+// drag, with the UI's and the renderer's frames per second during it and the time to the first
+// frame shown after it began (the reprojected billboard: first window frame; a new image: first
+// rendered frame); every renderer switch, with the time from the switch to the new renderer's first
+// image; and every error the window showed.
 #pragma once
 
 #include <filesystem>

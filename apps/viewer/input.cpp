@@ -42,9 +42,10 @@ void Viewer::on_mouse_button(int button, bool pressed, bool shift, double x, dou
         return;
     drag_ = DragMode::None;
     if (moving_) {
+        // The view rests: nothing to ask for when the drag's last job draws it at its last
+        // rung; otherwise (progressive) submit_if_changed() climbs once the worker is idle.
         moving_ = false;
         log_.drag_ended();
-        view_changed_ = true; // the resting view: from the first rung up
     }
 }
 

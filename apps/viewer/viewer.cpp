@@ -252,7 +252,6 @@ void Viewer::submit_if_changed() {
         return;
     view_changed_ = false;
     RenderJob job;
-    job.id = next_job_++;
     job.scene = scene_->edited();
     job.camera = camera_;
     job.moving = moving_;
@@ -269,6 +268,7 @@ void Viewer::submit_if_changed() {
     if (std::all_of(job.renderers.begin(), job.renderers.end(),
                     [](const std::string& r) { return r.empty(); }))
         return;
+    job.id = next_job_++;
     submitted_job_ = job.id;
     worker_->submit(std::move(job));
 }
