@@ -8,11 +8,13 @@ add_executable(volfuse-view
     tf_editor.cpp
     pane_view.cpp
     render_worker.cpp
+    progressive_seam.cpp
     scene_state.cpp
     orbit.cpp
     script.cpp
     frame_log.cpp)
 target_link_libraries(volfuse-view PRIVATE volfuse_scene volfuse_render volfuse_fusion
+    volfuse_progressive
     PkgConfig::GLFW PkgConfig::IMGUI PkgConfig::EPOXY CLI11::CLI11 nlohmann_json::nlohmann_json
     Threads::Threads)
 target_include_directories(volfuse-view PRIVATE /usr/include/imgui/backends)

@@ -341,6 +341,12 @@ void Viewer::dch_window() {
         return;
     }
     const std::vector<std::uint32_t>& depth = source->last.frame.depth_complexity;
+    if (depth.size() != source->last.frame.image.pixels.size()) {
+        ImGui::TextWrapped("The depth complexity comes with the pane's last rung (a coarser rung "
+                           "counts at its own, smaller size).");
+        ImGui::End();
+        return;
+    }
     const std::uint32_t deepest = *std::max_element(depth.begin(), depth.end());
     std::vector<float> histogram(std::size_t(deepest) + 1, 0.0f);
     for (std::uint32_t d : depth)

@@ -1,30 +1,39 @@
-// The one place where progressive refinement plugs into the viewer.
-//
-// Until the library's ProgressiveRenderer (include/volfuse/progressive.hpp) lands, a ladder
-// has one rung, full quality, drawn by Renderer::render(camera). With it: rung_count() is
-// ladder().size(), first_rung() is ProgressiveRenderer::first_rung(budget_ms) during a drag,
-// render_rung() is ProgressiveRenderer::render(camera, rung), and the UI climbs a rung each
-// job while the view rests (viewer.cpp, next_rung()).
+// The one place where progressive refinement (include/volfuse/progressive.hpp) meets the
+// viewer: each pane's GL renderer is a ProgressiveRenderer over the pane's scene; a job for a
+// new view (a drag's step, an edit) draws the first rung predicted within kDragBudgetMs, and
+// each later job while the view rests draws the next rung, up to the last (the scene as it
+// is). The CPU renderers (reference) have one rung.
 #pragma once
 
 #include <cstddef>
+#include <memory>
+#include <string>
 
+#include <volfuse/progressive.hpp>
 #include <volfuse/renderer.hpp>
 
 namespace volfuse::viewer {
 
-// Rungs of the quality ladder for a renderer; the last is full quality.
-inline std::size_t rung_count(const Renderer&) {
-    return 1;
-}
+// A pane's renderer for one scene: progressive for the GL renderers, plain for the CPU one.
+class PaneRenderer {
+public:
+    // `scene` must stay alive while this is used. Throws what make_renderer and set_scene
+    // throw.
+    PaneRenderer(const std::string& name, const Scene& scene, double budget_ms);
 
-// The coarsest rung expected to finish within `budget_ms` (during a drag).
-inline std::size_t first_rung(const Renderer&, double /*budget_ms*/) {
-    return 0;
-}
+    std::size_t rungs() const { return progressive_ ? progressive_->ladder().size() : 1; }
+    // The finest rung predicted to take at most the budget (a new view starts there).
+    std::size_t first_rung() const;
+    // Draws `rung` (clamped to the last) at the scene's image size.
+    Frame render(const Camera& camera, std::size_t rung);
+    // Set-up time (level copies, uploads, the cost model's measurements).
+    double setup_ms() const { return setup_ms_; }
 
-inline Frame render_rung(Renderer& renderer, const Camera& camera, std::size_t /*rung*/) {
-    return renderer.render(camera);
-}
+private:
+    std::unique_ptr<ProgressiveRenderer> progressive_;
+    std::unique_ptr<Renderer> plain_;
+    double budget_ms_;
+    double setup_ms_ = 0.0;
+};
 
 } // namespace volfuse::viewer

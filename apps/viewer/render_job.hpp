@@ -19,8 +19,9 @@ using Clock = std::chrono::steady_clock;
 // The pseudo-renderer that draws the BSP fusion cells (render_cell_image(), on the CPU).
 inline constexpr const char* kBspCells = "bsp-cells";
 
-// The time a frame may take while the view moves (the first rung is chosen to fit it).
+// The time a frame of a new view may take (its first rung is chosen to fit it).
 inline constexpr double kDragBudgetMs = 30.0;
+inline constexpr long kFirstRung = -1;
 
 // One view of the scene for every pane. Only the newest job matters: a job the worker has not
 // started is replaced by the next, and a job under way is abandoned between panes.
@@ -29,10 +30,11 @@ struct RenderJob {
     std::shared_ptr<const Scene> scene; // never null; a new pointer after every edit
     Camera camera;                      // replaces scene->camera
     std::vector<std::string> renderers; // per pane: a make_renderer() name, kBspCells or ""
-    // Progressive (progressive_seam.hpp): a job made while the view moves is drawn at the
-    // first rung within kDragBudgetMs; a resting one at `rung` (the UI climbs one a job).
-    bool moving = false;
-    std::size_t rung = 0;
+    bool moving = false;                // made during a drag (for the log)
+    // Progressive (progressive_seam.hpp), per pane: the rung to draw, or kFirstRung for a new
+    // view (the first rung predicted within kDragBudgetMs); the UI climbs one rung a job
+    // while the view rests.
+    std::vector<long> rungs;
     Clock::time_point submitted = Clock::now();
 };
 

@@ -4,8 +4,6 @@
 #include <volfuse/error.hpp>
 #include <volfuse/fusion.hpp>
 
-#include "progressive_seam.hpp"
-
 namespace volfuse::viewer {
 
 namespace {
@@ -110,29 +108,30 @@ PaneFrame RenderWorker::render_pane(const RenderJob& job, std::size_t pane) {
         } else {
             Slot& slot = slots_[out.renderer];
             if (slot.scene != job.scene) {
+                slot.renderer.reset(); // its GL objects go before the new one's are made
                 slot.scene = job.scene;
                 slot.error.clear();
                 try {
-                    if (!slot.renderer) {
-                        slot.renderer = make_renderer(out.renderer);
-                        if (out.renderer != "reference") {
-                            std::lock_guard<std::mutex> lock(mutex_);
-                            if (device_.empty())
-                                device_ = gl_device();
-                        }
+                    slot.renderer =
+                        std::make_unique<PaneRenderer>(out.renderer, *job.scene, kDragBudgetMs);
+                    if (out.renderer != "reference") {
+                        std::lock_guard<std::mutex> lock(mutex_);
+                        if (device_.empty())
+                            device_ = gl_device();
                     }
-                    slot.renderer->set_scene(*job.scene);
                 } catch (const std::exception& e) {
+                    slot.renderer.reset();
                     slot.error = e.what();
                 }
                 out.set_scene_ms = ms_between(out.started, Clock::now());
             }
             if (!slot.error.empty())
                 throw InputError("", slot.error);
-            out.rungs = rung_count(*slot.renderer);
-            out.rung = job.moving ? first_rung(*slot.renderer, kDragBudgetMs)
-                                  : std::min(job.rung, out.rungs - 1);
-            out.frame = render_rung(*slot.renderer, job.camera, out.rung);
+            out.rungs = slot.renderer->rungs();
+            const long asked = pane < job.rungs.size() ? job.rungs[pane] : kFirstRung;
+            out.rung = asked == kFirstRung ? slot.renderer->first_rung()
+                                           : std::min(std::size_t(asked), out.rungs - 1);
+            out.frame = slot.renderer->render(job.camera, out.rung);
         }
     } catch (const std::exception& e) {
         out.error = e.what();

@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "progressive_seam.hpp"
 #include "render_job.hpp"
 
 namespace volfuse::viewer {
@@ -39,9 +40,9 @@ public:
 
 private:
     struct Slot {
-        std::unique_ptr<Renderer> renderer;
-        std::shared_ptr<const Scene> scene; // the scene set last (kept alive for the renderer)
-        std::string error;                  // make_renderer or set_scene failed for `scene`
+        std::unique_ptr<PaneRenderer> renderer;
+        std::shared_ptr<const Scene> scene; // the scene it was made for (kept alive for it)
+        std::string error;                  // making it failed for `scene`
     };
     void run();
     PaneFrame render_pane(const RenderJob& job, std::size_t pane);

@@ -198,6 +198,7 @@ void Viewer::reset_panes() {
                             : defaults[std::size_t(p)];
         pane.texture = std::make_unique<PaneTexture>();
         pane.last = PaneFrame{};
+        pane.sources = {0, 0};
         pane.has_frame = false;
     }
     view_changed_ = true;
@@ -257,13 +258,15 @@ void Viewer::submit_if_changed() {
     job.moving = moving_;
     job.submitted = Clock::now();
     job.renderers.assign(std::size_t(split_), "");
-    const Pane& first = panes_[0];
-    if (first.has_frame && first.last.scene == job.scene && same_camera(first.last.camera, camera_))
-        job.rung = first.last.rung + 1; // resting: the next rung of the ladder
+    job.rungs.assign(std::size_t(split_), kFirstRung);
     for (int p = 0; p < split_; ++p) {
         const Pane& pane = panes_[std::size_t(p)];
-        if (pane.renderer != kDifference && !up_to_date(p))
-            job.renderers[std::size_t(p)] = pane.renderer;
+        if (pane.renderer == kDifference || up_to_date(p))
+            continue;
+        job.renderers[std::size_t(p)] = pane.renderer;
+        if (pane.has_frame && pane.last.error.empty() && pane.last.renderer == pane.renderer &&
+            pane.last.scene == job.scene && same_camera(pane.last.camera, camera_))
+            job.rungs[std::size_t(p)] = long(pane.last.rung) + 1; // resting: climb a rung
     }
     if (std::all_of(job.renderers.begin(), job.renderers.end(),
                     [](const std::string& r) { return r.empty(); }))
@@ -314,15 +317,17 @@ void Viewer::update_difference() {
             if (!a.has_frame || !b.has_frame || a.last.scene != b.last.scene ||
                 !same_camera(a.last.camera, b.last.camera))
                 continue;
-            const std::uint64_t job = std::max(a.last.job, b.last.job);
-            if (pane.has_frame && pane.last.job == job && pane.last.scene == a.last.scene &&
-                same_camera(pane.last.camera, a.last.camera))
+            const std::pair<std::uint64_t, std::uint64_t> made_from{a.last.job, b.last.job};
+            if (pane.has_frame && pane.sources == made_from)
                 continue; // made already
-            frame.job = job;
+            pane.sources = made_from;
+            frame.job = std::max(a.last.job, b.last.job);
             frame.scene = a.last.scene;
             frame.camera = a.last.camera;
-            frame.rung = std::min(a.last.rung, b.last.rung);
-            frame.rungs = a.last.rungs;
+            // Final once both sources are at their last rungs.
+            const bool final = a.last.rung + 1 >= a.last.rungs && b.last.rung + 1 >= b.last.rungs;
+            frame.rung = 0;
+            frame.rungs = final ? 1 : 2;
             if (!a.last.error.empty() || !b.last.error.empty()) {
                 frame.error = "a source pane has no image";
             } else {

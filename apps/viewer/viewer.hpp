@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "frame_log.hpp"
@@ -62,6 +63,8 @@ private:
         std::unique_ptr<PaneTexture> texture;
         PaneFrame last; // the last frame shown (its image and depth complexity kept)
         bool has_frame = false;
+        // A difference pane: the jobs of the two frames it was made from.
+        std::pair<std::uint64_t, std::uint64_t> sources{0, 0};
     };
     enum class DragMode { None, Orbit, Pan, Zoom };
 

@@ -106,12 +106,15 @@ TEST_F(Viewer, OrbitMatchesTheCli) {
         volfuse::testing::images_match("viewer_orbit", shown, expected, {40.0, 0.01, 4.0 / 255.0}));
 }
 
-// (b) The demo scene at 256x256. While a drag of 60 window frames runs, the window keeps
-// drawing (the billboard of the last image, turned to each new camera): its first frame after
-// the drag began comes within 250 ms (a window frame is a few ms; the margin is for llvmpipe
-// sharing two cores with the render worker). The first rendered image of a dragged camera
-// comes within the frame already under way plus one more: 2.5 resting frame times + 250 ms
-// (llvmpipe cannot stop a frame; with progressive refinement the second is the first rung).
+// (b) The demo scene at 256x256, refined, then a drag of 60 window frames. The window keeps
+// drawing while it runs (the last image as a billboard turned to each camera): its first frame
+// after the drag began comes within 250 ms (a window frame takes a few ms; the margin is for
+// llvmpipe sharing two cores with the render worker and other work). Every camera of the drag
+// is a new view, drawn at the first rung predicted within the 30 ms budget (progressive.hpp),
+// and no frame is under way when the drag begins (the view was refined): the first rendered
+// image comes within 250 ms too (30 ms and the same margin; the full-quality frame takes
+// about 0.5 s here), and the drag gets more than three times as many rendered frames a second
+// as full quality would give.
 TEST_F(Viewer, FirstFrameAfterADragIsInBudget) {
     const fs::path dir = scratch("latency");
     write(dir / "events.json", R"([
@@ -128,22 +131,21 @@ TEST_F(Viewer, FirstFrameAfterADragIsInBudget) {
     double resting_ms = 0.0;
     int moving = 0;
     for (const Json& f : log["frames"]) {
-        if (!f["moving"].get<bool>())
+        if (f["rung"].get<int>() + 1 == f["rungs"].get<int>()) // full quality
             resting_ms = std::max(resting_ms, f["render_ms"].get<double>());
-        else
-            ++moving;
+        moving += f["moving"].get<bool>();
     }
     ASSERT_GT(resting_ms, 0.0) << log.dump(2);
     EXPECT_GT(moving, 0) << "no frame was rendered during the drag";
-    std::printf("drag: first window frame %.1f ms, first render %.1f ms (budget %.1f), window "
-                "%.1f fps, renders %.2f fps; resting frame %.1f ms\n",
+    std::printf("drag: first window frame %.1f ms, first render %.1f ms, window %.1f fps, "
+                "renders %.2f fps; resting (full-quality) frame %.1f ms\n",
                 drag["first_ui_frame_ms"].get<double>(), drag["first_render_ms"].get<double>(),
-                2.5 * resting_ms + 250.0, drag["ui_fps"].get<double>(),
-                drag["render_fps"].get<double>(), resting_ms);
+                drag["ui_fps"].get<double>(), drag["render_fps"].get<double>(), resting_ms);
     EXPECT_GE(drag["first_ui_frame_ms"].get<double>(), 0.0);
     EXPECT_LT(drag["first_ui_frame_ms"].get<double>(), 250.0);
     EXPECT_GE(drag["first_render_ms"].get<double>(), 0.0);
-    EXPECT_LT(drag["first_render_ms"].get<double>(), 2.5 * resting_ms + 250.0);
+    EXPECT_LT(drag["first_render_ms"].get<double>(), 250.0);
+    EXPECT_GT(drag["render_fps"].get<double>(), 3.0 * 1000.0 / resting_ms);
     // About 60 when the machine is quiet; 20 measured with three builds beside it.
     EXPECT_GT(drag["ui_fps"].get<double>(), 5.0) << "the window stalled during the drag";
 }
