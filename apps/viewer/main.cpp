@@ -1,7 +1,8 @@
 // volfuse-view: the interactive viewer. Exit codes: 0 ok (a scene that did not load is shown
 // in the window, not an exit code), 1 a file the viewer writes at the end could not be
 // written, 2 usage (the command line, or a script that does not parse), 3 no display or no
-// OpenGL context for the window, 4 a script's wait_until_refined timed out.
+// OpenGL context for the window, 5 a script's wait_until_refined timed out (4 is left to
+// internal errors, as in the CLI).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 

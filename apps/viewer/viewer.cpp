@@ -549,7 +549,7 @@ int Viewer::run() {
         if (!options_.save_scene.empty())
             save_scene(options_.save_scene);
         if (script_timed_out_)
-            code = 4;
+            code = 5; // not 4: the CLI's internal errors
     }
     if (!options_.log.empty()) {
         log_.set_info(scene_ ? scene_->path() : options_.scene, worker_->device());
