@@ -14,7 +14,8 @@
 namespace volfuse {
 
 // The scene file's JSON text for a file in `dir` (file paths are written relative to it).
-// Throws InputError when a part has no origin (made in code, not loaded) or an isosurface
+// Throws InputError when a part has no origin (made in code or given in memory, not loaded
+// from a file) or an isosurface
 // names a volume the scene no longer has.
 std::string scene_json(const Scene& scene, const std::filesystem::path& dir);
 

@@ -408,7 +408,8 @@ Scene build_scene(const SceneDesc& desc, const fs::path& base_dir, const Progres
         v.shading = d.shading;
         v.clip_planes = desc.clip_planes;
         v.clip_planes.insert(v.clip_planes.end(), d.clip_planes.begin(), d.clip_planes.end());
-        v.origin = volume_origin(d, base_dir);
+        if (!overrides.volumes.count(d.file)) // in memory: nothing to write back
+            v.origin = volume_origin(d, base_dir);
         scene.volumes.push_back(std::move(v));
     }
     for (std::size_t i = 0; i < desc.meshes.size(); ++i) {
@@ -419,7 +420,8 @@ Scene build_scene(const SceneDesc& desc, const fs::path& base_dir, const Progres
         if (m.mesh->triangles.empty())
             throw InputError(desc.source, d.path + ": the mesh has no triangles");
         place(m, d.look);
-        m.origin = mesh_origin(d, i, base_dir);
+        if (!d.file || !overrides.meshes.count(*d.file))
+            m.origin = mesh_origin(d, i, base_dir);
         scene.meshes.push_back(std::move(m));
     }
     for (std::size_t i = 0; i < desc.lines.size(); ++i) {

@@ -55,7 +55,7 @@ std::string relative_file(const std::string& file, const fs::path& dir) {
 Json parse_origin(const std::string& origin, const std::string& name, const char* kind) {
     if (origin.empty())
         throw InputError("", std::string("cannot save the scene: ") + kind + " \"" + name +
-                                 "\" was made in code, not loaded from a scene file");
+                                 "\" was made in code or given in memory, not loaded from a file");
     return Json::parse(origin);
 }
 

@@ -179,6 +179,15 @@ TEST(SceneWriter, IsosurfaceWithoutItsVolumeIsAnError) {
     }
 }
 
+TEST(SceneWriter, VolumesGivenInMemoryAreAnError) {
+    volfuse::SceneOverrides overrides;
+    overrides.volumes["given"] = volfuse::demo_scene().volumes[0].volume;
+    const Scene scene =
+        volfuse::parse_scene(R"({"volumes": [{"file": "given"}]})", {}, "t.json", {}, overrides);
+    EXPECT_TRUE(scene.volumes[0].origin.empty());
+    EXPECT_THROW(volfuse::scene_json(scene, {}), volfuse::InputError);
+}
+
 TEST(SceneWriter, MadeInCodeIsAnError) {
     Scene scene = volfuse::demo_scene();
     scene.volumes[0].origin.clear();
