@@ -36,7 +36,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const nlohmann::json document = volfuse::scene::parse_json_text(text, source);
         const volfuse::scene::SceneDesc desc = volfuse::scene::parse_scene_desc(document, source);
         if (small_enough_to_build(desc))
-            volfuse::scene::build_scene(desc, volfuse::fuzz::scratch_dir(), {});
+            volfuse::scene::build_scene(desc, volfuse::fuzz::scratch_dir(), {}, {});
     });
     return 0;
 }

@@ -6,14 +6,16 @@
 
 namespace volfuse::viewer {
 
-PaneRenderer::PaneRenderer(const std::string& name, const Scene& scene, double budget_ms)
+PaneRenderer::PaneRenderer(const std::string& name, const Scene& scene, double budget_ms,
+                           std::shared_ptr<SceneResources> shared)
     : budget_ms_(budget_ms) {
     const auto start = std::chrono::steady_clock::now();
     if (name == "reference") { // CPU, minutes a frame: no ladder to measure
         plain_ = make_renderer(name);
         plain_->set_scene(scene);
     } else {
-        progressive_ = std::make_unique<ProgressiveRenderer>(scene, name, budget_ms_);
+        progressive_ = std::make_unique<ProgressiveRenderer>(
+            scene, name, budget_ms_, std::vector<Rung>{}, Progress{}, std::move(shared));
     }
     setup_ms_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

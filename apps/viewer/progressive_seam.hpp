@@ -17,9 +17,11 @@ namespace volfuse::viewer {
 // A pane's renderer for one scene: progressive for the GL renderers, plain for the CPU one.
 class PaneRenderer {
 public:
-    // `scene` must stay alive while this is used. Throws what make_renderer and set_scene
-    // throw.
-    PaneRenderer(const std::string& name, const Scene& scene, double budget_ms);
+    // `scene` must stay alive while this is used; its full-resolution uploads come from
+    // `shared` (another pane's, or this pane's before an edit) where it can serve the scene.
+    // Throws what make_renderer and set_scene throw.
+    PaneRenderer(const std::string& name, const Scene& scene, double budget_ms,
+                 std::shared_ptr<SceneResources> shared);
 
     std::size_t rungs() const { return progressive_ ? progressive_->ladder().size() : 1; }
     // The finest rung predicted to take at most the budget (a new view starts there).
@@ -28,6 +30,10 @@ public:
     Frame render(const Camera& camera, std::size_t rung);
     // Set-up time (level copies, uploads, the cost model's measurements).
     double setup_ms() const { return setup_ms_; }
+    // Its uploads, for the next renderer of this scene (null for the CPU reference).
+    std::shared_ptr<SceneResources> resources() const {
+        return progressive_ ? progressive_->resources() : nullptr;
+    }
 
 private:
     std::unique_ptr<ProgressiveRenderer> progressive_;

@@ -108,12 +108,21 @@ PaneFrame RenderWorker::render_pane(const RenderJob& job, std::size_t pane) {
         } else {
             Slot& slot = slots_[out.renderer];
             if (slot.scene != job.scene) {
-                slot.renderer.reset(); // its GL objects go before the new one's are made
+                // The uploads of this pane's last renderer, else of another pane's: the new
+                // renderer draws from them where its scene allows (a renderer switch, a
+                // transfer-function edit), so they are kept while it is made. The rest of
+                // the old renderer's GL objects go first.
+                std::shared_ptr<SceneResources> shared =
+                    slot.renderer ? slot.renderer->resources() : nullptr;
+                for (const auto& entry : slots_)
+                    if (!shared && entry.second.renderer)
+                        shared = entry.second.renderer->resources();
+                slot.renderer.reset();
                 slot.scene = job.scene;
                 slot.error.clear();
                 try {
-                    slot.renderer =
-                        std::make_unique<PaneRenderer>(out.renderer, *job.scene, kDragBudgetMs);
+                    slot.renderer = std::make_unique<PaneRenderer>(
+                        out.renderer, *job.scene, kDragBudgetMs, std::move(shared));
                     if (out.renderer != "reference") {
                         std::lock_guard<std::mutex> lock(mutex_);
                         if (device_.empty())

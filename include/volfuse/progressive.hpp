@@ -103,9 +103,12 @@ public:
     // Makes the level copies and the renderers (named `renderer`, "" for the scene's
     // default) and measures the cost model: each rung from the coarsest is drawn from
     // scene.camera once to compile its programs, then timed, until one takes more than
-    // `budget_ms`. Throws what make_renderer and set_scene throw.
+    // `budget_ms`. The full-resolution rungs draw from `shared` (another renderer's
+    // resources()) where it can serve `scene` (resources_mismatch), else from their own
+    // upload. Throws what make_renderer and set_scene throw.
     ProgressiveRenderer(const Scene& scene, std::string renderer, double budget_ms = 30.0,
-                        std::vector<Rung> ladder = {}, const Progress& progress = {});
+                        std::vector<Rung> ladder = {}, const Progress& progress = {},
+                        std::shared_ptr<SceneResources> shared = {});
     ~ProgressiveRenderer();
 
     const std::vector<Rung>& ladder() const { return ladder_; }
@@ -113,6 +116,8 @@ public:
     const std::string& renderer_name() const { return renderer_; }
     double budget_ms() const { return budget_ms_; }
     double setup_ms() const { return setup_ms_; } // level copies, uploads, measuring
+    // The full-resolution rungs' uploads, for other renderers of the scene to share.
+    std::shared_ptr<SceneResources> resources() const { return renderers_.back()->resources(); }
     // Draws `rung` through `camera`, the image at the scene's size; its stats are the
     // rung's renderer's (wall_ms includes the magnification). Corrects the cost model.
     Frame render(const Camera& camera, std::size_t rung);

@@ -87,6 +87,9 @@ std::vector<std::string> renderer_names();
 // The OpenGL device the GL renderers draw on: GL_RENDERER, GL_VERSION and the EGL platform.
 // Makes the process's context if there is none yet; throws GlError when that fails.
 std::string gl_device();
+// Empty when renderers of `scene` can draw from `resources` (Renderer::set_scene), else the
+// first thing that differs ("volumes[1]: transform", "render.brick_size", ...).
+std::string resources_mismatch(const SceneResources& resources, const Scene& scene);
 // The fastest renderer that draws everything in `scene`: raycast for volumes alone,
 // cell-raycast where every mesh is closed and convex and there are volumes, else abuffer.
 std::string default_renderer(const Scene& scene);

@@ -29,7 +29,8 @@ coarser(const std::vector<std::shared_ptr<const Volume>>& finer) {
 } // namespace
 
 ProgressiveRenderer::ProgressiveRenderer(const Scene& scene, std::string renderer, double budget_ms,
-                                         std::vector<Rung> ladder, const Progress& progress)
+                                         std::vector<Rung> ladder, const Progress& progress,
+                                         std::shared_ptr<SceneResources> given)
     : scene_(scene), renderer_(renderer.empty() ? default_renderer(scene) : std::move(renderer)),
       budget_ms_(budget_ms), ladder_(ladder.empty() ? default_ladder(scene) : std::move(ladder)),
       costs_(ladder_, scene.width, scene.height) {
@@ -41,6 +42,8 @@ ProgressiveRenderer::ProgressiveRenderer(const Scene& scene, std::string rendere
     for (const SceneVolume& sv : scene.volumes)
         volumes[0].push_back(sv.volume);
     std::map<int, std::shared_ptr<SceneResources>> shared;
+    if (given && resources_mismatch(*given, scene).empty())
+        shared[0] = std::move(given);
     for (std::size_t r = 0; r < ladder_.size(); ++r) {
         const Rung& rung = ladder_[r];
         for (int l = 1; l <= rung.level; ++l)

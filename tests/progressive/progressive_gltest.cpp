@@ -84,6 +84,28 @@ TEST(SharedResources, ASceneWithOtherVolumeDataOrPlacementIsRefused) {
     EXPECT_THROW(second->set_scene(bricked, first->resources()), std::logic_error);
 }
 
+TEST(Progressive, ARendererSwitchDrawsFromTheUploadsItIsGivenWhereTheyServe) {
+    const Scene scene = blob_scene();
+    ProgressiveRenderer first(scene, "raycast", 30.0);
+    ASSERT_TRUE(first.resources());
+    // Another renderer and transfer function over the same volume: the same uploads, and
+    // the same last image as a progressive renderer with its own.
+    Scene recoloured = scene;
+    recoloured.volumes[0].tf = TransferFunction::preset("grayscale");
+    ProgressiveRenderer shared(recoloured, "cell-raycast", 30.0, {}, {}, first.resources());
+    EXPECT_EQ(shared.resources(), first.resources());
+    ProgressiveRenderer alone(recoloured, "cell-raycast", 30.0);
+    EXPECT_NE(alone.resources(), first.resources());
+    const std::size_t last = shared.ladder().size() - 1;
+    expect_identical("progressive-shared", shared.render(scene.camera, last).image,
+                     alone.render(scene.camera, last).image);
+    // A moved volume cannot be served: it gets its own.
+    Scene moved = scene;
+    moved.volumes[0].transform[3][1] += 2.0;
+    ProgressiveRenderer own(moved, "raycast", 30.0, {}, {}, first.resources());
+    EXPECT_NE(own.resources(), first.resources());
+}
+
 TEST(Progressive, TheLastRungIsTheScenesImageAndTheRungsApproachIt) {
     const Scene scene = blob_scene();
     for (const char* name : {"raycast", "cell-raycast", "cell-slice", "abuffer", "adaptive"}) {

@@ -97,6 +97,10 @@ SceneResources::occupancy_boundary(const Scene& scene, const char* who) {
     return boundary_;
 }
 
+std::string resources_mismatch(const SceneResources& resources, const Scene& scene) {
+    return resources.mismatch(scene);
+}
+
 namespace render {
 
 std::shared_ptr<SceneResources>
