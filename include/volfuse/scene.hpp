@@ -125,7 +125,7 @@ enum class GradientMode {
     CentralDifferences, // six fetches of the value brick
 };
 
-enum class OracleMode { None, Minimum, Data };
+enum class OracleMode { None, Minimum, Data, Depth };
 
 struct RenderSettings {
     // A name make_renderer() knows; empty: the scene names none, and the CLI takes
@@ -146,8 +146,10 @@ struct RenderSettings {
     // that do not fit are drawn from coarser levels of their 2x2x2 box-average pyramids.
     std::uint64_t gpu_memory = 0;
     // The sampling-distance oracle (sampling/oracle.hpp) for renderers that can vary their
-    // step: none (every step), minimum (the oracle that always answers one step) or data,
-    // with its opacity-gradient threshold per voxel.
+    // step: none (every step), minimum (the oracle that always answers one step), data, with
+    // its opacity-gradient threshold per voxel, or depth: steps growing with the distance from
+    // the eye, from 1 at the front of the volume's box to 2^kOracleLmax at its back (seed
+    // 001 §4.2.1, cut planes denser near the eye; no set-up, nothing computed from the data).
     OracleMode oracle = OracleMode::None;
     double oracle_threshold = 0.01;
     // The adaptive renderer (seed 000): its longest sampling distance, 2^adaptive_lmax base

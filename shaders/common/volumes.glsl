@@ -240,11 +240,17 @@ int brick_segment(int i, vec3 q, vec3 dq, out BrickEntry entry) {
     const ivec3 b = min(ivec3(qc * u_volumes[i].brick_scale.xyz), grid - 1);
     entry = brick_entry[u_volumes[i].bricks.w + b.x + grid.x * (b.y + grid.y * b.z)];
     const vec3 core = 1.0 / u_volumes[i].brick_scale.xyz;
-    const vec3 lo = mix(vec3(b) * core, vec3(-1e30), equal(b, ivec3(0)));
-    const vec3 hi = mix(vec3(b + 1) * core, vec3(1e30), equal(b, grid - 1));
-    const vec3 bound = mix(lo, hi, greaterThan(dq, vec3(0.0)));
-    const vec3 steps = mix((bound - q) / dq, vec3(1e30), equal(dq, vec3(0.0)));
-    return max(int(floor(min(min(steps.x, steps.y), steps.z))) + 1, 1);
+    // Never a division by zero: llvmpipe compiles with fast math, under which the infinity
+    // of x / 0 (even one that mix() then discards) made min() below return garbage, and an
+    // axis-aligned orthographic view marched bricks in segments of one or two steps. An
+    // axis the ray does not move along gets a tiny positive step instead (its bound on the
+    // far side, a count beyond any ray), and the count is capped before the int conversion.
+    const vec3 lo = mix(vec3(b) * core, vec3(-1e6), equal(b, ivec3(0)));
+    const vec3 hi = mix(vec3(b + 1) * core, vec3(1e6), equal(b, grid - 1));
+    const vec3 safe = mix(dq, vec3(1e-20), equal(dq, vec3(0.0)));
+    const vec3 bound = mix(lo, hi, greaterThan(safe, vec3(0.0)));
+    const vec3 steps = (bound - q) / safe;
+    return max(int(floor(min(min(min(steps.x, steps.y), steps.z), 1e9))) + 1, 1);
 }
 
 // The sample for one whole step at index position q of bricked volume i, at atlas
@@ -282,16 +288,18 @@ vec4 lengthen_step(vec4 s, float m) {
 int g_steps_skipped = 0;
 
 #if ORACLE
-layout(binding = VF_UNIT_ORACLE) uniform usampler3D u_oracle; // volume 0: base steps per cell
-uniform vec3 u_oracle_scale;  // volume coordinates -> cell coordinates: c * scale + offset
-uniform vec3 u_oracle_offset;
-
 // The step table's layer for m base steps of volume 0, the oracle's lone volume: its own for
 // one step, then (render/common/gpu_volume.hpp) one a length of 2 … 2^lmax steps after the
 // scene's volumes, opacity-corrected for it (no exponential a sample).
 float oracle_step_layer(int m) {
     return m == 1 ? 0.0 : float(NUM_VOLUMES + m - 2);
 }
+#endif
+
+#if ORACLE == 1
+layout(binding = VF_UNIT_ORACLE) uniform usampler3D u_oracle; // volume 0: base steps per cell
+uniform vec3 u_oracle_scale;  // volume coordinates -> cell coordinates: c * scale + offset
+uniform vec3 u_oracle_offset;
 
 // The base steps the oracle allows from volume coordinates c of volume 0.
 int oracle_steps(vec3 c) {
@@ -300,7 +308,16 @@ int oracle_steps(vec3 c) {
                              cells - 1);
     return int(texelFetch(u_oracle, cell, 0).r);
 }
+#elif ORACLE == 2
+// The depth oracle (render/common/oracle_texture.cpp): dot(xyz, c) + w ramps from 0 at the
+// front of volume 0's box to u_oracle_longest (2^lmax) at its back along the view direction.
+uniform vec4 u_oracle_depth;
+uniform int u_oracle_longest;
 
+int oracle_steps(vec3 c) {
+    return clamp(1 + int(floor(dot(u_oracle_depth.xyz, c) + u_oracle_depth.w)), 1,
+                 u_oracle_longest);
+}
 #endif
 
 #if PREINTEGRATED

@@ -472,8 +472,10 @@ RenderSettings parse_render(const JsonValue& v) {
             r.oracle = OracleMode::Minimum;
         else if (s == "data")
             r.oracle = OracleMode::Data;
+        else if (s == "depth")
+            r.oracle = OracleMode::Depth;
         else
-            p->fail("expected \"none\", \"minimum\" or \"data\", got \"" + s + "\"");
+            p->fail("expected \"none\", \"minimum\", \"data\" or \"depth\", got \"" + s + "\"");
     }
     if (auto p = o.get("oracle_threshold"))
         r.oracle_threshold = p->number_in(0.0, 1.0, true);

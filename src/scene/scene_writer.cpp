@@ -128,7 +128,8 @@ Json render(const RenderSettings& r) {
         o["gpu_memory"] = double(r.gpu_memory) / double(1 << 20);
     o["oracle"] = r.oracle == OracleMode::None      ? "none"
                   : r.oracle == OracleMode::Minimum ? "minimum"
-                                                    : "data";
+                  : r.oracle == OracleMode::Data    ? "data"
+                                                    : "depth";
     o["oracle_threshold"] = r.oracle_threshold;
     o["adaptive"] = Json{{"lmax", r.adaptive_lmax}};
     return o;

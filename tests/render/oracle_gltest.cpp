@@ -80,6 +80,58 @@ TEST_P(Oracle, PreintegrationBeatsPointSamplesAtACoarseStep) {
     EXPECT_GT(segments_db, points_db + 3.0);
 }
 
+// A 40^3 cube of one value (a constant opacity), seen orthographically straight along z, so
+// that every ray crosses the whole depth range of the box.
+Scene constant_cube_scene(int brick_size) {
+    auto v = std::make_shared<Volume>();
+    v->dims = {40, 40, 40};
+    v->values = std::vector<float>(40 * 40 * 40, 0.8f);
+    v->compute_range();
+    v->source = "procedural:constant";
+    Scene scene = test_scene({centred_volume(v, {0, 1, 0}, 0.0, {0.8, 0.5, 0.2}, 0.05)},
+                             Projection::Orthographic);
+    scene.camera.eye = {0.0, 0.0, 100.0};
+    scene.camera.height = 60.0;
+    scene.width = scene.height = 64;
+    scene.render.brick_size = brick_size;
+    return scene;
+}
+
+TEST_P(Oracle, DepthStepsGrowFromTheFrontAndKeepAConstantMedium) {
+    // The box's depth ramps from one base step in its front eighth to eight in its back
+    // eighth. Each ray crosses the 40 voxels in 80 steps of 0.5; step j (from the front)
+    // starts a group of m = 1 + floor((j + 0.5) / 10) steps: 10 groups of 1, 5 of 2, 4 of 3,
+    // 2 each of 4, 5, 6 and 7, and one of 8 cut to 4 at the back: 28 samples a ray, 0.35 of
+    // the steps (the continuous ramp: (1/8) sum_{m=1..8} 1/m = 0.340). One sample a ray
+    // more or less for float rounding where a group ends on an eighth's edge. In a medium
+    // of one opacity an m-step sample (its step table opacity-corrected for m steps) is
+    // exactly m single steps, so the image is the same.
+    Scene scene = constant_cube_scene(GetParam());
+    const Frame none = render("raycast", scene);
+    scene.render.oracle = OracleMode::Depth;
+    const Frame depth = render("raycast", scene);
+    const double ratio = double(depth.stats.samples) / double(none.stats.samples);
+    std::cout << "[oracle] depth, bricks " << GetParam() << ": " << depth.stats.samples
+              << " samples of " << none.stats.samples << " (" << ratio << ")\n";
+    EXPECT_NEAR(ratio, 28.0 / 80.0, 1.01 / 80.0);
+    EXPECT_EQ(depth.stats.oracle_ms, 0.0); // nothing computed from the data
+    EXPECT_TRUE(
+        images_match("oracle-depth-" + std::to_string(GetParam()), depth.image, none.image, kSame));
+}
+
+TEST_P(Oracle, DepthStepsMatchTheReferenceWhereTheyCrossARamp) {
+    // The plateau ball's 3-voxel ramp is stepped over by up to 8 steps (4 mm) at its back,
+    // where the front of the ball has already taken most of the light: kReference still holds.
+    Scene scene = plateau_scene(GetParam());
+    const Frame none = render("raycast", scene);
+    scene.render.oracle = OracleMode::Depth;
+    const Frame depth = render("raycast", scene);
+    const Frame reference = render("reference", scene);
+    EXPECT_LT(depth.stats.samples, none.stats.samples / 2);
+    EXPECT_TRUE(images_match("oracle-depth-plateau-" + std::to_string(GetParam()), depth.image,
+                             reference.image, kReference));
+}
+
 // 0: the volume whole; 16: bricks of 16, marched by per-brick segments.
 INSTANTIATE_TEST_SUITE_P(, Oracle, ::testing::Values(0, 16));
 

@@ -195,7 +195,7 @@ Frame AdaptiveRenderer::render(const Camera& camera) {
     glUniform1i(loc("u_last_slice"), int(last));
     glUniform1f(loc("u_lateral"), float(pixel / step));
     bind_preintegration(preintegration_);
-    bind_oracle(program, oracle_);
+    bind_oracle(program, oracle_, camera);
     resources_->atlas().bind();
     stats_.bind();
     glBindImageTexture(VF_IMAGE_OUTPUT, color_.texture(), 0, GL_FALSE, 0, GL_WRITE_ONLY,

@@ -1,15 +1,39 @@
 // The oracle as a texture (see oracle_texture.hpp).
 #include "render/common/oracle_texture.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "render/common/bindings.hpp"
 
 namespace volfuse::render {
 
+namespace {
+
+// The depth oracle needs only where the volume's coordinates lie in the world.
+OracleTexture depth_oracle(const SceneVolume& sv, const VolumeBricks& bricks, int lmax) {
+    OracleTexture t;
+    t.depth = true;
+    t.longest = 1 << lmax;
+    const glm::dmat4 index_from_coords = glm::translate(glm::dmat4(1.0), bricks.index_offset) *
+                                         glm::scale(glm::dmat4(1.0), bricks.index_scale);
+    t.world_from_coords = sv.world_from_index() * index_from_coords;
+    const glm::dvec3 hi = glm::dvec3(sv.volume->dims) - 0.5;
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 q(c & 1 ? hi.x : -0.5, c & 2 ? hi.y : -0.5, c & 4 ? hi.z : -0.5);
+        t.corners[c] = glm::dvec3(sv.world_from_index() * glm::dvec4(q, 1.0));
+    }
+    return t;
+}
+
+} // namespace
+
 OracleTexture make_oracle_texture(const SceneVolume& sv, const VolumeBricks& bricks,
                                   const RenderSettings& settings, int lmax) {
+    if (settings.oracle == OracleMode::Depth)
+        return depth_oracle(sv, bricks, lmax);
     const auto start = std::chrono::steady_clock::now();
     sampling::OracleOptions options;
     options.kind = settings.oracle == OracleMode::Minimum ? sampling::OracleKind::Minimum
@@ -41,10 +65,35 @@ OracleTexture make_oracle_texture(const SceneVolume& sv, const VolumeBricks& bri
 }
 
 std::string oracle_define(const OracleTexture& oracle, bool uses) {
-    return std::string("ORACLE ") + (uses && oracle.texture ? "1" : "0");
+    return std::string("ORACLE ") + (!uses ? "0" : oracle.depth ? "2" : oracle.texture ? "1" : "0");
 }
 
-void bind_oracle(GLuint program, const OracleTexture& oracle) {
+void bind_oracle(GLuint program, const OracleTexture& oracle, const Camera& camera) {
+    if (oracle.depth) {
+        // Depth along the view direction (the cut planes' normal, seed 001 §4.2.1), ramped
+        // over the box from 0 at its nearest corner in front of the eye to 2^lmax at its
+        // farthest: the march takes 1 + floor(ramp) base steps, clamped to [1, 2^lmax].
+        const glm::dvec3 forward = camera_basis(camera).forward;
+        double nearest = 1e300, farthest = -1e300;
+        for (const glm::dvec3& c : oracle.corners) {
+            const double d = glm::dot(c - camera.eye, forward);
+            nearest = std::min(nearest, d);
+            farthest = std::max(farthest, d);
+        }
+        nearest = std::max(nearest, 0.0);
+        const double rate = double(oracle.longest) / std::max(farthest - nearest, 1e-12);
+        // ramp(c) = rate * (dot(forward, W c + w) - dot(forward, eye) - nearest)
+        const glm::dmat3 linear(oracle.world_from_coords);
+        const glm::dvec3 axis = glm::transpose(linear) * forward * rate;
+        const double offset =
+            rate *
+            (glm::dot(forward, glm::dvec3(oracle.world_from_coords[3]) - camera.eye) - nearest);
+        const glm::vec4 ramp{glm::vec3(axis), float(offset)};
+        glProgramUniform4fv(program, glGetUniformLocation(program, "u_oracle_depth"), 1, &ramp.x);
+        glProgramUniform1i(program, glGetUniformLocation(program, "u_oracle_longest"),
+                           oracle.longest);
+        return;
+    }
     if (!oracle.texture)
         return;
     glBindTextureUnit(VF_UNIT_ORACLE, oracle.texture.id());

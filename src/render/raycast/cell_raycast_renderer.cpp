@@ -142,7 +142,7 @@ void CellRaycastRenderer::set_scene(const Scene& scene, std::shared_ptr<SceneRes
     if (scene.volumes.size() == 1 && scene.volumes[0].preintegrated)
         preintegration_ = make_preintegration_texture(
             scene.volumes[0],
-            doubling_lengths(scene.render.step, oracle_.texture ? kOracleLmax : 0));
+            doubling_lengths(scene.render.step, oracle_.active() ? kOracleLmax : 0));
 }
 
 Frame CellRaycastRenderer::render(const Camera& camera) {
@@ -229,7 +229,7 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
             glProgramUniform1i(program, glGetUniformLocation(program, "u_trim_start"),
                                trim_start ? 1 : 0);
             if (draw.lone_volume)
-                bind_oracle(program, oracle_);
+                bind_oracle(program, oracle_, camera);
         }
         cs.set_cell_uniforms(program, cell);
         glProgramUniform1f(program, glGetUniformLocation(program, "u_cell_id"), cell_id);

@@ -66,7 +66,7 @@ public:
         if (scene.volumes.size() == 1 && scene.volumes[0].preintegrated)
             preintegration_ = make_preintegration_texture(
                 scene.volumes[0],
-                doubling_lengths(scene.render.step, oracle_.texture ? kOracleLmax : 0));
+                doubling_lengths(scene.render.step, oracle_.active() ? kOracleLmax : 0));
     }
 
     std::shared_ptr<SceneResources> resources() const override { return resources_; }
@@ -123,7 +123,7 @@ Frame RaycastRenderer::render(const Camera& camera) {
     glBindTextureUnit(VF_UNIT_TF_STEP, tf_step_.id());
     glBindTextureUnit(VF_UNIT_BOUNDS, bounds_.texture());
     bind_preintegration(preintegration_);
-    bind_oracle(program, oracle_);
+    bind_oracle(program, oracle_, camera);
     resources_->atlas().bind();
     stats_.bind();
     glBindVertexArray(empty_vao_.id());
