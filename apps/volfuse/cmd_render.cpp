@@ -3,6 +3,7 @@
 // target first, the PNG is written atomically, then the statistics are renamed into place.
 #include <algorithm>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -23,6 +24,7 @@ struct RenderOptions {
     std::string stats;
     std::string progressive;
     double budget_ms = 30.0;
+    Spacing spacing = Spacing::Uniform;
     bool demo = false;
 };
 
@@ -32,7 +34,8 @@ int run_render(const RenderOptions& o) {
             throw UsageError("--stats: not with --progressive (its table has the statistics)");
         double load_ms = 0.0;
         const Scene scene = load_cli_scene(o.scene, o.demo, o.renderer, o.size, load_ms);
-        return run_progressive(scene, scene.render.renderer, o.progressive, o.budget_ms, o.output);
+        return run_progressive(scene, scene.render.renderer, o.progressive, o.budget_ms, o.spacing,
+                               o.output);
     }
     if (o.output.empty())
         throw UsageError("-o,--output: required (or --progressive DIR)");
@@ -125,10 +128,17 @@ Command add_render_command(CLI::App& app) {
                     "Frame budget of --progressive in ms: its first rung after a view change")
         ->check(CLI::PositiveNumber)
         ->default_val(30.0);
+    sub->add_option("--spacing", o->spacing,
+                    "Sample spacing of --progressive's rungs below the last: uniform, or near "
+                    "(denser near the eye, render.oracle \"depth\")")
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, Spacing>{{"uniform", Spacing::Uniform}, {"near", Spacing::Near}}))
+        ->default_str("uniform");
     sub->add_flag("--demo", o->demo, "Render the built-in demo scene (no SCENE)");
-    sub->footer(example("volfuse render scenes/two-heads.json -o out.png --renderer raycast "
-                        "--size 512x512 --stats stats.json\n"
-                        "volfuse render scenes/two-heads.json --progressive rungs/ --budget 30"));
+    sub->footer(example(
+        "volfuse render scenes/two-heads.json -o out.png --renderer raycast "
+        "--size 512x512 --stats stats.json\n"
+        "volfuse render scenes/two-heads.json --progressive rungs/ --budget 30 --spacing near"));
     return {sub, [o] { return run_render(*o); }};
 }
 

@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include <volfuse/progressive.hpp>
 #include <volfuse/renderer.hpp>
 #include <volfuse/scene.hpp>
 
@@ -68,10 +69,10 @@ struct PreparedScene {
 PreparedScene prepare_scene(const std::string& scene_path, bool demo, const std::string& renderer,
                             const std::string& size);
 
-// render --progressive: the ladder's rungs into `dir` (progressive_run.cpp); `final_png`, when
-// not empty, gets the last rung.
+// render --progressive: the default ladder's rungs, spaced by `spacing` below the last, into
+// `dir` (progressive_run.cpp); `final_png`, when not empty, gets the last rung.
 int run_progressive(const Scene& scene, const std::string& renderer, const std::string& dir,
-                    double budget_ms, const std::string& final_png);
+                    double budget_ms, Spacing spacing, const std::string& final_png);
 
 // The GL device `renderer` draws on (gl_device()), or "" for the CPU reference.
 std::string gl_device_of(const Renderer& renderer);

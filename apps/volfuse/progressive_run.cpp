@@ -14,12 +14,12 @@
 namespace volfuse::cli {
 
 int run_progressive(const Scene& scene, const std::string& renderer, const std::string& dir,
-                    double budget_ms, const std::string& final_png) {
+                    double budget_ms, Spacing spacing, const std::string& final_png) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec)
         throw InputError(dir, "--progressive: cannot make the directory: " + ec.message());
-    ProgressiveRenderer progressive(scene, renderer, budget_ms, {},
+    ProgressiveRenderer progressive(scene, renderer, budget_ms, default_ladder(scene, spacing),
                                     terminal_progress("measuring the ladder"));
     const std::vector<Rung>& ladder = progressive.ladder();
     RefinementScheduler scheduler(ladder.size(), budget_ms);
@@ -38,8 +38,8 @@ int run_progressive(const Scene& scene, const std::string& renderer, const std::
     const Image& final_image = frames.back().image;
 
     std::ostringstream csv, table;
-    csv << "rung,level,step_scale,image_divisor,predicted_ms,wall_ms,since_rest_ms,samples,"
-           "psnr_db,file\n";
+    csv << "rung,level,step_scale,spacing,image_divisor,predicted_ms,wall_ms,since_rest_ms,"
+           "samples,psnr_db,file\n";
     table << "| rung | level | step | image | predicted ms | wall ms | since rest ms | samples "
              "| PSNR vs final (dB) |\n|---|---|---|---|---|---|---|---|---|\n";
     double since_rest = 0.0;
@@ -52,17 +52,18 @@ int run_progressive(const Scene& scene, const std::string& renderer, const std::
         const std::string file = "rung-" + std::to_string(r) + ".png";
         write_png(std::filesystem::path(dir) / file, frames[r].image);
         char line[512];
-        std::snprintf(line, sizeof(line), "%zu,%d,%g,%d,%.2f,%.2f,%.2f,%llu,%.2f,%s\n", r,
-                      rung.level, rung.step_scale, rung.image_divisor, predicted[r], st.wall_ms,
-                      r >= first ? since_rest : 0.0, (unsigned long long)st.samples, psnr,
-                      file.c_str());
+        const char* spaced = rung.spacing == Spacing::Near ? "near" : "uniform";
+        std::snprintf(line, sizeof(line), "%zu,%d,%g,%s,%d,%.2f,%.2f,%.2f,%llu,%.2f,%s\n", r,
+                      rung.level, rung.step_scale, spaced, rung.image_divisor, predicted[r],
+                      st.wall_ms, r >= first ? since_rest : 0.0, (unsigned long long)st.samples,
+                      psnr, file.c_str());
         csv << line;
-        std::snprintf(line, sizeof(line),
-                      "| %zu%s | %d | x%g | 1/%d | %.1f | %.1f | %s | %llu | %.2f |\n", r,
-                      r == first ? " (first)" : "", rung.level, rung.step_scale, rung.image_divisor,
-                      predicted[r], st.wall_ms,
-                      r >= first ? std::to_string(int(since_rest + 0.5)).c_str() : "-",
-                      (unsigned long long)st.samples, psnr);
+        std::snprintf(
+            line, sizeof(line), "| %zu%s | %d | x%g%s | 1/%d | %.1f | %.1f | %s | %llu | %.2f |\n",
+            r, r == first ? " (first)" : "", rung.level, rung.step_scale,
+            rung.spacing == Spacing::Near ? " near" : "", rung.image_divisor, predicted[r],
+            st.wall_ms, r >= first ? std::to_string(int(since_rest + 0.5)).c_str() : "-",
+            (unsigned long long)st.samples, psnr);
         table << line;
     }
     PendingTextFile(std::filesystem::path(dir) / "progressive.csv", csv.str()).commit();

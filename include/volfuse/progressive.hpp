@@ -3,7 +3,8 @@
 //
 // A ladder of rungs trades quality for time along the paper's three axes: the volume's
 // resolution (§4.1, levels of its 2x2x2 box-average pyramid, built once before rendering),
-// the distance between samples or cut planes (§4.2.1, periodic) and the sampling within
+// the distance between samples or cut planes (§4.2.1: periodic, or denser near the eye)
+// and the sampling within
 // the image plane (§4.3, an image rendered smaller and magnified). Every rung is at least
 // as fine as the one before on every axis, and the last is the scene as it is. A cost
 // model, measured when the ladder is made and corrected by every frame, picks the finest
@@ -26,25 +27,39 @@
 
 namespace volfuse {
 
+// How a rung spaces its samples (or slices) along the view direction (§4.2.1, Figure 5).
+enum class Spacing {
+    Uniform, // one distance, render.step times the rung's step scale
+    // That distance in the front eighth of the volume's box, growing by one more in each
+    // eighth behind it (render.oracle "depth"): the part nearest the eye, which shows most,
+    // sampled finest, about 0.35 of the samples. Where the renderer or a scene of several
+    // volumes ignores the oracle, uniform; the adaptive renderer's rungs follow the depth
+    // oracle instead of the data one.
+    Near,
+};
+
 struct Rung {
     int level = 0;         // volumes drawn from pyramid level `level`, 2^level times coarser
     double step_scale = 1; // render.step times this between samples (or slices)
     int image_divisor = 1; // rendered at width / d x height / d (rounded up), magnified
+    Spacing spacing = Spacing::Uniform;
     bool operator==(const Rung&) const = default;
 };
 
-// "L1 s2 /2" for messages and tables.
+// "L1 s2 /2" for messages and tables ("L1 s2 near /2" for near spacing).
 std::string rung_label(const Rung& rung);
 
 // The default ladder for `scene`: (level, step scale, image divisor) = (2, 4, 4), (1, 2, 4),
 // (1, 2, 2), (0, 1, 2), (0, 1, 1), with levels capped where a volume axis would fall below
 // 16 voxels and divisors where the image would fall below 16 pixels (rungs that become
-// equal are merged). Without volumes only the image divisor is left.
-std::vector<Rung> default_ladder(const Scene& scene);
+// equal are merged), every rung but the last spaced by `spacing`. Without volumes only the
+// image divisor is left.
+std::vector<Rung> default_ladder(const Scene& scene, Spacing spacing = Spacing::Uniform);
 
 // The scene a rung draws: `scene` with step and image size scaled and, for level > 0, its
-// volumes replaced by `coarse` (their level-`level` copies, one per scene volume). Its
-// oracle is none below the last rung (the oracle's set-up would cost more than the rung).
+// volumes replaced by `coarse` (their level-`level` copies, one per scene volume). Below
+// the last rung its oracle is none (the data oracle's set-up would cost more than the
+// rung), or depth for near spacing.
 Scene rung_scene(const Scene& scene, const Rung& rung,
                  const std::vector<std::shared_ptr<const Volume>>& coarse);
 

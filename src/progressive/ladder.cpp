@@ -38,12 +38,12 @@ int largest_divisor(const Scene& scene) {
 
 std::string rung_label(const Rung& rung) {
     char text[64];
-    std::snprintf(text, sizeof(text), "L%d s%g /%d", rung.level, rung.step_scale,
-                  rung.image_divisor);
+    std::snprintf(text, sizeof(text), "L%d s%g%s /%d", rung.level, rung.step_scale,
+                  rung.spacing == Spacing::Near ? " near" : "", rung.image_divisor);
     return text;
 }
 
-std::vector<Rung> default_ladder(const Scene& scene) {
+std::vector<Rung> default_ladder(const Scene& scene, Spacing spacing) {
     const int level = deepest_level(scene), divisor = largest_divisor(scene);
     std::vector<Rung> ladder;
     for (Rung r : {Rung{2, 4, 4}, Rung{1, 2, 4}, Rung{1, 2, 2}, Rung{0, 1, 2}, Rung{0, 1, 1}}) {
@@ -51,6 +51,8 @@ std::vector<Rung> default_ladder(const Scene& scene) {
         r.image_divisor = std::min(r.image_divisor, divisor);
         if (scene.volumes.empty())
             r.step_scale = 1.0;
+        else if (r != Rung{})
+            r.spacing = spacing;
         if (ladder.empty() || !(ladder.back() == r))
             ladder.push_back(r);
     }
@@ -69,9 +71,8 @@ Scene rung_scene(const Scene& scene, const Rung& rung,
     if (rung.level > 0)
         for (std::size_t i = 0; i < s.volumes.size(); ++i)
             s.volumes[i].volume = coarse.at(i);
-    const bool last = rung.level == 0 && rung.step_scale == 1.0 && rung.image_divisor == 1;
-    if (!last)
-        s.render.oracle = OracleMode::None;
+    if (rung != Rung{})
+        s.render.oracle = rung.spacing == Spacing::Near ? OracleMode::Depth : OracleMode::None;
     return s;
 }
 

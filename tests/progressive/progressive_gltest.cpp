@@ -147,5 +147,31 @@ TEST(Progressive, TheLastRungIsTheScenesImageAndTheRungsApproachIt) {
     }
 }
 
+TEST(Progressive, NearSpacingTakesFewerSamplesOnTheRungsBelowTheLast) {
+    // The raycasters (cell-slice and abuffer draw near rungs uniform; the adaptive renderer's
+    // rungs trade its data oracle for the depth one, which skips less of the empty space
+    // around these blobs: more samples on some rungs).
+    const Scene scene = blob_scene();
+    for (const char* name : {"raycast", "cell-raycast"}) {
+        SCOPED_TRACE(name);
+        ProgressiveRenderer uniform(scene, name, 30.0);
+        ProgressiveRenderer near(scene, name, 30.0, default_ladder(scene, Spacing::Near));
+        const std::size_t last = near.ladder().size() - 1;
+        const Frame plain = near.render(scene.camera, last);
+        expect_identical(std::string("progressive-near-top-") + name, plain.image,
+                         uniform.render(scene.camera, last).image);
+        for (std::size_t r = 0; r < last; ++r) {
+            const Frame a = uniform.render(scene.camera, r), b = near.render(scene.camera, r);
+            const double psnr = compare_images(b.image, plain.image).psnr_db;
+            std::printf("%s rung %zu: uniform %llu samples %.2f dB, near %llu samples %.2f dB\n",
+                        name, r, (unsigned long long)a.stats.samples,
+                        compare_images(a.image, plain.image).psnr_db,
+                        (unsigned long long)b.stats.samples, psnr);
+            EXPECT_LT(b.stats.samples, a.stats.samples) << rung_label(near.ladder()[r]);
+            EXPECT_GT(psnr, 30.0) << rung_label(near.ladder()[r]);
+        }
+    }
+}
+
 } // namespace
 } // namespace volfuse::testing

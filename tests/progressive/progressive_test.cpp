@@ -66,6 +66,26 @@ TEST(Ladder, RungScenesScaleStepAndSizeAndDropTheOracleBelowTheTop) {
     EXPECT_EQ(rung_scene(scene, Rung{0, 1, 3}, {}).width, 167); // rounded up
 }
 
+TEST(Ladder, NearSpacingTakesTheDepthOracleBelowTheLastRung) {
+    const Scene scene = scene_of({181, 217, 181}, 512, 512);
+    const std::vector<Rung> near = default_ladder(scene, Spacing::Near);
+    const std::vector<Rung> uniform = default_ladder(scene);
+    ASSERT_EQ(near.size(), uniform.size());
+    for (std::size_t r = 0; r + 1 < near.size(); ++r) {
+        EXPECT_EQ(near[r].spacing, Spacing::Near) << r;
+        Rung same = near[r];
+        same.spacing = Spacing::Uniform;
+        EXPECT_EQ(same, uniform[r]) << r; // only the spacing differs
+        EXPECT_EQ(rung_scene(scene, near[r], {std::make_shared<const Volume>()}).render.oracle,
+                  OracleMode::Depth);
+    }
+    EXPECT_EQ(near.back(), Rung{}); // the scene itself, its own oracle
+    EXPECT_EQ(rung_label(near[1]), "L1 s2 near /4");
+    // Without volumes there is nothing to space.
+    for (const Rung& r : default_ladder(Scene{}, Spacing::Near))
+        EXPECT_EQ(r.spacing, Spacing::Uniform);
+}
+
 TEST(CostModel, FitsALineThroughTheMeasuredRungs) {
     const std::vector<Rung> ladder{{0, 4, 4}, {0, 2, 2}, {0, 1, 2}, {0, 1, 1}};
     CostModel costs(ladder, 256, 256);
