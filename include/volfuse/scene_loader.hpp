@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include <volfuse/lines.hpp>
 #include <volfuse/progress.hpp>
 #include <volfuse/scene.hpp>
 
@@ -21,10 +22,11 @@ namespace volfuse {
 struct SceneOverrides {
     int width = 0; // image.size when both are > 0 (each at most 16384), else the file's
     int height = 0;
-    // Data given in memory (the Python bindings): a volume's or mesh's "file" equal to a key
-    // takes that value instead of reading a file.
+    // Data given in memory (the Python bindings): a volume's, mesh's or lines entry's "file"
+    // equal to a key takes that value instead of reading a file.
     std::map<std::string, std::shared_ptr<const Volume>> volumes;
     std::map<std::string, std::shared_ptr<const TriangleMesh>> meshes;
+    std::map<std::string, std::shared_ptr<const LineSet>> lines;
 };
 
 Scene load_scene(const std::filesystem::path& path, const Progress& progress = {},

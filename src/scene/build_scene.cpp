@@ -214,24 +214,36 @@ void place(SceneMesh& m, const Appearance& look) {
     m.shading = look.shading;
 }
 
-SceneMesh make_lines_mesh(const LinesDesc& d, const fs::path& base_dir, const std::string& source) {
-    LineSet set;
-    try {
-        set = load_lines(resolve(d.file, base_dir, source, d.path + ".file"));
-    } catch (const InputError& e) {
-        throw InputError(source, d.path + ".file: " + e.what());
+// Every k-th line of `set`, k chosen so that at most `max_lines` (> 0) remain.
+std::vector<std::vector<glm::dvec3>> every_kth(const LineSet& set, std::size_t max_lines) {
+    const std::size_t every = (set.lines.size() + max_lines - 1) / max_lines;
+    std::vector<std::vector<glm::dvec3>> kept;
+    for (std::size_t i = 0; i < set.lines.size(); i += every)
+        kept.push_back(set.lines[i]);
+    return kept;
+}
+
+SceneMesh make_lines_mesh(const LinesDesc& d, const fs::path& base_dir, const std::string& source,
+                          const SceneOverrides& overrides) {
+    LineSet read;
+    const LineSet* set = &read;
+    if (const auto given = overrides.lines.find(d.file); given != overrides.lines.end()) {
+        set = given->second.get(); // in memory: drawn from as given, never copied whole
+    } else {
+        try {
+            read = load_lines(resolve(d.file, base_dir, source, d.path + ".file"));
+        } catch (const InputError& e) {
+            throw InputError(source, d.path + ".file: " + e.what());
+        }
     }
-    if (d.max_lines > 0 && set.lines.size() > d.max_lines) {
-        const std::size_t every = (set.lines.size() + d.max_lines - 1) / d.max_lines;
-        std::vector<std::vector<glm::dvec3>> kept;
-        for (std::size_t i = 0; i < set.lines.size(); i += every)
-            kept.push_back(std::move(set.lines[i]));
-        set.lines = std::move(kept);
-    }
+    const bool thin = d.max_lines > 0 && set->lines.size() > d.max_lines;
+    std::vector<std::vector<glm::dvec3>> kept;
+    if (thin)
+        kept = every_kth(*set, d.max_lines);
     SceneMesh m;
     m.name = d.name;
-    m.mesh =
-        std::make_shared<const TriangleMesh>(geometry::make_tubes(set.lines, d.radius, d.sides));
+    m.mesh = std::make_shared<const TriangleMesh>(
+        geometry::make_tubes(thin ? kept : set->lines, d.radius, d.sides));
     if (m.mesh->triangles.empty())
         throw InputError(source, d.path + ": no streamline has two distinct points");
     place(m, d.look);
@@ -425,8 +437,9 @@ Scene build_scene(const SceneDesc& desc, const fs::path& base_dir, const Progres
         scene.meshes.push_back(std::move(m));
     }
     for (std::size_t i = 0; i < desc.lines.size(); ++i) {
-        scene.meshes.push_back(make_lines_mesh(desc.lines[i], base_dir, desc.source));
-        scene.meshes.back().origin = lines_origin(desc.lines[i], i, base_dir);
+        scene.meshes.push_back(make_lines_mesh(desc.lines[i], base_dir, desc.source, overrides));
+        if (!overrides.lines.count(desc.lines[i].file)) // in memory: nothing to write back
+            scene.meshes.back().origin = lines_origin(desc.lines[i], i, base_dir);
     }
     for (std::size_t i = 0; i < desc.molecules.size(); ++i) {
         std::size_t part = 0;

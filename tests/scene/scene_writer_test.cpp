@@ -188,6 +188,27 @@ TEST(SceneWriter, VolumesGivenInMemoryAreAnError) {
     EXPECT_THROW(volfuse::scene_json(scene, {}), volfuse::InputError);
 }
 
+TEST(SceneWriter, LinesGivenInMemoryAreRefusedByName) {
+    volfuse::SceneOverrides overrides;
+    overrides.lines["given"] = std::make_shared<const volfuse::LineSet>(
+        volfuse::LineSet{{{{0, 0, 0}, {10, 0, 0}}, {{0, 5, 0}, {10, 5, 2}, {20, 5, 0}}}});
+    const Scene scene =
+        volfuse::parse_scene(R"({"lines": [{"file": "given", "name": "arcuate", "max_lines": 1}]})",
+                             {}, "t.json", {}, overrides);
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    EXPECT_FALSE(scene.meshes[0].mesh->triangles.empty());
+    EXPECT_TRUE(scene.meshes[0].origin.empty());
+    try {
+        volfuse::scene_json(scene, {});
+        FAIL() << "saved a scene whose lines exist only in memory";
+    } catch (const volfuse::InputError& e) {
+        EXPECT_NE(
+            std::string(e.what()).find("mesh \"arcuate\" was made in code or given in memory"),
+            std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(SceneWriter, MadeInCodeIsAnError) {
     Scene scene = volfuse::demo_scene();
     scene.volumes[0].origin.clear();
