@@ -12,7 +12,7 @@ namespace volfuse::python {
 namespace py = pybind11;
 
 void bind_errors(py::module_& m);     // module.cpp
-void bind_numpy_data(py::module_& m); // numpy_data.cpp: Volume, Mesh
+void bind_numpy_data(py::module_& m); // numpy_data.cpp: Volume, Mesh, Lines
 void bind_scene(py::module_& m);      // scene_binding.cpp: Scene
 void bind_render(py::module_& m);     // render_binding.cpp: render, Renderer, bsp, dch
 

@@ -1,5 +1,7 @@
-// Volumes and meshes from numpy arrays (volfuse.Volume, volfuse.Mesh).
+// Volumes, meshes and streamlines from numpy arrays (volfuse.Volume, volfuse.Mesh,
+// volfuse.Lines).
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <pybind11/numpy.h>
@@ -119,6 +121,68 @@ template <class T, int N> std::vector<T> rows_of(const py::object& object, const
     return rows;
 }
 
+// numpy's spelling of an array's shape: "(3,)", "(4, 2)".
+std::string shape_text(const py::array& a) {
+    std::string text = "(";
+    for (py::ssize_t d = 0; d < a.ndim(); ++d)
+        text += (d ? ", " : "") + std::to_string(a.shape(d));
+    return text + (a.ndim() == 1 ? ",)" : ")");
+}
+
+// One streamline: an n x 3 array of finite numbers (world mm), n >= 2, as its points.
+std::vector<glm::dvec3> streamline_of(const py::handle& item, std::size_t index) {
+    const std::string where = "streamlines[" + std::to_string(index) + "]";
+    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(item);
+    if (!a)
+        throw InputError("volfuse.Lines", where + ": expected an n x 3 array of numbers, got " +
+                                              Py_TYPE(item.ptr())->tp_name);
+    if (a.ndim() != 2 || a.shape(1) != 3)
+        throw InputError("volfuse.Lines", where +
+                                              ": expected an n x 3 array (a row x, y, z per "
+                                              "point), got shape " +
+                                              shape_text(a));
+    if (a.shape(0) < 2)
+        throw InputError("volfuse.Lines", where + ": " + std::to_string(a.shape(0)) +
+                                              (a.shape(0) == 1 ? " point" : " points") +
+                                              "; a streamline needs at least 2");
+    std::vector<glm::dvec3> points(std::size_t(a.shape(0)));
+    const auto r = a.unchecked<2>();
+    for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+        points[std::size_t(i)] = {r(i, 0), r(i, 1), r(i, 2)};
+        if (!std::isfinite(r(i, 0)) || !std::isfinite(r(i, 1)) || !std::isfinite(r(i, 2)))
+            throw InputError("volfuse.Lines", where + ": point " + std::to_string(i) +
+                                                  " is not finite (NaN or infinity)");
+    }
+    return points;
+}
+
+// Streamlines from any sequence of n x 3 arrays: a list, a tuple, or nibabel's and dipy's
+// ArraySequence (tractogram.streamlines); one array alone is refused, not read row by row.
+LineSet lines_of(const py::object& streamlines) {
+    if (py::isinstance<py::array>(streamlines))
+        throw InputError("volfuse.Lines", "expected a list of n x 3 arrays (one per streamline), "
+                                          "got a single array; a lone streamline goes in a list: "
+                                          "volfuse.Lines([points])");
+    if (py::isinstance<py::str>(streamlines) || py::isinstance<py::dict>(streamlines) ||
+        !py::isinstance<py::iterable>(streamlines))
+        throw InputError("volfuse.Lines",
+                         std::string("expected a list of n x 3 arrays (one per streamline), got ") +
+                             Py_TYPE(streamlines.ptr())->tp_name);
+    LineSet set;
+    for (py::handle item : streamlines)
+        set.lines.push_back(streamline_of(item, set.lines.size()));
+    if (set.lines.empty())
+        throw InputError("volfuse.Lines", "no streamlines: the list is empty");
+    return set;
+}
+
+std::size_t point_count(const LineSet& set) {
+    std::size_t n = 0;
+    for (const auto& line : set.lines)
+        n += line.size();
+    return n;
+}
+
 } // namespace
 
 std::shared_ptr<const Volume> volume_from_array(const py::array& array, const py::object& affine) {
@@ -198,6 +262,29 @@ void bind_numpy_data(py::module_& m) {
                                [](const PyMesh& mesh) { return mesh.mesh->positions.size(); })
         .def_property_readonly("triangle_count",
                                [](const PyMesh& mesh) { return mesh.mesh->triangles.size(); });
+
+    py::class_<PyLines>(m, "Lines",
+                        "Streamlines (polylines in world mm), drawn as tubes where a scene's "
+                        "lines[i].file names them.")
+        .def(py::init([](const py::object& streamlines) {
+                 return PyLines{std::make_shared<const LineSet>(lines_of(streamlines))};
+             }),
+             py::arg("streamlines"),
+             "From a list of n x 3 arrays of world mm, n >= 2 (nibabel's or dipy's "
+             "streamlines).")
+        .def_static(
+            "load",
+            [](const std::string& path) {
+                return PyLines{std::make_shared<const LineSet>(load_lines(path))};
+            },
+            py::arg("path"), "Reads a TrackVis .trk or MRtrix .tck file.")
+        .def("__len__", [](const PyLines& l) { return l.lines->lines.size(); })
+        .def_property_readonly("point_count",
+                               [](const PyLines& l) { return point_count(*l.lines); })
+        .def("__repr__", [](const PyLines& l) {
+            return "volfuse.Lines(" + std::to_string(l.lines->lines.size()) + " streamlines, " +
+                   std::to_string(point_count(*l.lines)) + " points)";
+        });
 }
 
 } // namespace volfuse::python

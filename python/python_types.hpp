@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include <volfuse/lines.hpp>
 #include <volfuse/mesh.hpp>
 #include <volfuse/scene.hpp>
 #include <volfuse/volume.hpp>
@@ -15,6 +16,10 @@ struct PyVolume {
 
 struct PyMesh {
     std::shared_ptr<const TriangleMesh> mesh;
+};
+
+struct PyLines {
+    std::shared_ptr<const LineSet> lines;
 };
 
 // A loaded scene; renderers keep it alive (they read it while they draw).

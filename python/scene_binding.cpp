@@ -1,5 +1,5 @@
-// volfuse.Scene (from a JSON file or a dict whose "file" values may be in-memory volumes and
-// meshes) and volfuse.Camera.
+// volfuse.Scene (from a JSON file or a dict whose "file" values may be in-memory volumes,
+// meshes and lines) and volfuse.Camera.
 #include <pybind11/stl.h>
 
 #include <volfuse/error.hpp>
@@ -11,11 +11,11 @@
 namespace volfuse::python {
 namespace {
 
-// Replaces the volfuse.Volume and volfuse.Mesh objects given as "file" of the dict's
-// volumes and meshes by names the loader takes from `overrides`.
+// Replaces the volfuse.Volume, volfuse.Mesh and volfuse.Lines objects given as "file" of the
+// dict's volumes, meshes and lines by names the loader takes from `overrides`.
 py::dict with_memory_files(const py::dict& given, SceneOverrides& overrides) {
     py::dict copy = py::module_::import("copy").attr("copy")(given);
-    for (const char* list : {"volumes", "meshes"}) {
+    for (const char* list : {"volumes", "meshes", "lines"}) {
         if (!copy.contains(list) || !py::isinstance<py::list>(copy[list]))
             continue; // the loader reports what is wrong with it
         py::list entries;
@@ -32,6 +32,9 @@ py::dict with_memory_files(const py::dict& given, SceneOverrides& overrides) {
                         e["file"] = name;
                     } else if (py::isinstance<PyMesh>(file)) {
                         overrides.meshes[name] = file.cast<const PyMesh&>().mesh;
+                        e["file"] = name;
+                    } else if (py::isinstance<PyLines>(file)) {
+                        overrides.lines[name] = file.cast<const PyLines&>().lines;
                         e["file"] = name;
                     }
                 }
@@ -114,8 +117,9 @@ void bind_scene(py::module_& m) {
                      std::make_shared<Scene>(parse_scene(text, base_dir, "<dict>", {}, overrides))};
              }),
              py::arg("description"), py::arg("base_dir") = ".", py::arg("size") = py::none(),
-             "From a dict in the JSON scene format; a volume's or mesh's \"file\" may be a "
-             "volfuse.Volume or volfuse.Mesh; other files are relative to base_dir.")
+             "From a dict in the JSON scene format; a volume's, mesh's or lines entry's \"file\" "
+             "may be a volfuse.Volume, volfuse.Mesh or volfuse.Lines; other files are relative "
+             "to base_dir.")
         .def_static(
             "load",
             [](const std::string& path, const std::optional<std::pair<int, int>>& size) {
