@@ -13,7 +13,7 @@ namespace py = pybind11;
 
 void bind_errors(py::module_& m);     // module.cpp
 void bind_numpy_data(py::module_& m); // numpy_data.cpp: Volume, Mesh, Lines
-void bind_scene(py::module_& m);      // scene_binding.cpp: Scene
+void bind_scene(py::module_& m);      // scene_binding.cpp: Scene, Camera, presets
 void bind_render(py::module_& m);     // render_binding.cpp: render, Renderer, bsp, dch
 
 // A volume over `array` (3D, any voxel type of the readers, index (i, j, k)) with

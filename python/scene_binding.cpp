@@ -1,6 +1,8 @@
 // volfuse.Scene (from a JSON file or a dict whose "file" values may be in-memory volumes,
-// meshes and lines) and volfuse.Camera.
+// meshes and lines), volfuse.Camera and the transfer function presets.
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+#include <stdexcept>
 
 #include <volfuse/error.hpp>
 #include <volfuse/scene_loader.hpp>
@@ -67,9 +69,34 @@ std::array<double, 3> array_of(const glm::dvec3& v) {
     return {v.x, v.y, v.z};
 }
 
+// A preset's control points as an n x 5 array of [s, r, g, b, a], the rows a scene's
+// "points" and Renderer.set_transfer_function take (to plot it, or edit it into another).
+py::array_t<double> preset_points(const std::string& name) {
+    TransferFunction tf;
+    try {
+        tf = TransferFunction::preset(name);
+    } catch (const std::invalid_argument& e) {
+        throw InputError("preset_points", e.what());
+    }
+    py::array_t<double> rows({py::ssize_t(tf.points().size()), py::ssize_t(5)});
+    auto w = rows.mutable_unchecked<2>();
+    for (py::ssize_t i = 0; i < rows.shape(0); ++i) {
+        const ControlPoint& p = tf.points()[std::size_t(i)];
+        w(i, 0) = p.s;
+        for (int c = 0; c < 4; ++c)
+            w(i, c + 1) = p.rgba[c];
+    }
+    return rows;
+}
+
 } // namespace
 
 void bind_scene(py::module_& m) {
+    m.def("presets", &TransferFunction::preset_names,
+          "The names of the transfer function presets (a scene's transfer_function.preset).");
+    m.def("preset_points", &preset_points, py::arg("name"),
+          "A preset's control points: an n x 5 array of [s, r, g, b, a], s in [0, 1] across "
+          "the volume's window, a the opacity per opacity_unit.");
     py::class_<Camera>(m, "Camera", "A perspective or orthographic camera (world units).")
         .def(py::init<>())
         .def_property(

@@ -184,3 +184,111 @@ def test_no_leak_over_200_render_calls():
     # A leak of one frame's image (16 KiB) or one volume upload (64 KiB) per call would
     # grow 3 or 12 MiB; allocator noise stays under 2.
     assert grown < 2.0, "RSS grew %.1f MiB over 200 render calls" % grown
+
+
+def helices(count=12, points=40):
+    """Helical streamlines in world mm whose coordinates are exact in float32 (multiples of
+    1/64), so a .trk file stores them without rounding."""
+    t = np.linspace(0, 4 * np.pi, points)
+    lines = []
+    for i in range(count):
+        phase = 2 * np.pi * i / count
+        line = np.stack([20 * np.cos(t + phase), 20 * np.sin(t + phase), 6 * t - 30 + i], 1)
+        lines.append(np.round(line * 64) / 64)
+    return lines
+
+
+def lines_scene(file, **keys):
+    entry = {"file": file, "radius": 1.2, "sides": 5, "color": [1, 0.7, 0.2], "opacity": 0.6}
+    entry.update(keys)
+    return {"image": {"size": [64, 64]}, "lines": [entry],
+            "camera": {"eye": [150, -150, 60], "target": [0, 0, 8], "up": [0, 0, 1]},
+            "render": {"renderer": "abuffer"}}
+
+
+def test_lines_from_arrays_render_as_the_same_trk_file(tmp_path):
+    nib = pytest.importorskip("nibabel")
+    streamlines = helices()
+    tractogram = nib.streamlines.Tractogram(streamlines, affine_to_rasmm=np.eye(4))
+    nib.streamlines.save(tractogram, str(tmp_path / "helices.trk"))
+    lines = volfuse.Lines(streamlines)
+    assert len(lines) == 12 and lines.point_count == 12 * 40
+    for keys in ({}, {"max_lines": 5, "radius": 2.5, "sides": 8}):
+        from_file = volfuse.render(volfuse.Scene(lines_scene("helices.trk", **keys),
+                                                 base_dir=str(tmp_path)))
+        from_arrays = volfuse.render(volfuse.Scene(lines_scene(lines, **keys)))
+        assert from_file[..., 3].max() > 0.3  # the tubes are in view
+        np.testing.assert_array_equal(from_arrays, from_file)
+    thinned = volfuse.render(volfuse.Scene(lines_scene(lines, max_lines=3)))
+    assert np.abs(thinned - from_arrays).max() > 0.05  # max_lines applies to arrays too
+
+
+def test_dipy_bundle_streamlines_render_as_their_file(data_dir):
+    nib = pytest.importorskip("nibabel")
+    path = data_dir / "dipy_bundles" / "sub_1" / "AF_L.trk"
+    if not path.exists():
+        pytest.skip("missing %s: run scripts/fetch-data" % path)
+    streamlines = nib.streamlines.load(str(path)).streamlines  # an ArraySequence, float32
+    description = lines_scene(volfuse.Lines(streamlines), radius=0.8)
+    description.pop("camera")  # framed around the bundle
+    from_arrays = volfuse.render(volfuse.Scene(description))
+    description["lines"][0]["file"] = str(path)
+    from_file = volfuse.render(volfuse.Scene(description))
+    assert from_file[..., 3].max() > 0.3
+    # nibabel shifts the voxel-mm points in float32, the reader in double.
+    np.testing.assert_allclose(from_arrays, from_file, atol=1e-3)
+
+
+def test_lines_from_arrays_join_a_numpy_volume():
+    description = lines_scene(volfuse.Lines(helices(4)))
+    description["volumes"] = [{"file": volfuse.Volume(blob((32, 32, 32)),
+                                                      np.diag([2.0, 2.0, 2.0, 1.0])),
+                               "window": [0, 255],
+                               "transfer_function": {"preset": "mri-brain"}}]
+    scene = volfuse.Scene(description)
+    assert len(scene.volumes) == 1 and len(scene.meshes) == 1
+    with_lines = volfuse.render(scene)
+    description.pop("lines")
+    without = volfuse.render(volfuse.Scene(description))
+    assert np.abs(with_lines - without).max() > 0.05  # the tubes are seen in the volume
+
+
+def test_bad_streamlines_raise_input_error():
+    good = np.zeros((3, 3)) + np.arange(3)[:, None]
+    with pytest.raises(volfuse.InputError, match=r"expected a list of n x 3 arrays.*got int"):
+        volfuse.Lines(3)
+    with pytest.raises(volfuse.InputError, match=r"got a single array"):
+        volfuse.Lines(good)
+    with pytest.raises(volfuse.InputError, match=r"expected a list.*got str"):
+        volfuse.Lines("AF_L.trk")
+    with pytest.raises(volfuse.InputError, match=r"no streamlines: the list is empty"):
+        volfuse.Lines([])
+    with pytest.raises(volfuse.InputError,
+                       match=r"streamlines\[1\]: expected an n x 3 array .*got shape \(5, 2\)"):
+        volfuse.Lines([good, np.zeros((5, 2))])
+    with pytest.raises(volfuse.InputError, match=r"streamlines\[0\]: .*got shape \(3,\)"):
+        volfuse.Lines([np.zeros(3)])
+    with pytest.raises(volfuse.InputError, match=r"streamlines\[0\]: .*array of numbers"):
+        volfuse.Lines([[["a", "b", "c"], ["d", "e", "f"]]])
+    with pytest.raises(volfuse.InputError, match=r"streamlines\[2\]: 1 point; .*at least 2"):
+        volfuse.Lines([good, good, np.zeros((1, 3))])
+    for bad in (np.nan, np.inf, -np.inf):
+        points = good.copy()
+        points[2, 1] = bad
+        with pytest.raises(volfuse.InputError,
+                           match=r"streamlines\[1\]: point 2 is not finite"):
+            volfuse.Lines([good, points])
+
+
+def test_preset_points_are_the_preset():
+    assert "mri-brain" in volfuse.presets() and "viridis" in volfuse.presets()
+    points = volfuse.preset_points("mri-brain")
+    assert points.ndim == 2 and points.shape[1] == 5 and len(points) >= 2
+    assert np.all((points >= 0) & (points <= 1)) and np.all(np.diff(points[:, 0]) >= 0)
+    volume = volfuse.Volume(blob((32, 32, 32)))
+    by_name = volfuse.render(volfuse.Scene(scene_dict(volume)))
+    description = scene_dict(volume)
+    description["volumes"][0]["transfer_function"] = {"points": points.tolist()}
+    np.testing.assert_array_equal(volfuse.render(volfuse.Scene(description)), by_name)
+    with pytest.raises(volfuse.InputError, match=r"mri-brain"):  # names the known ones
+        volfuse.preset_points("no-such-preset")
