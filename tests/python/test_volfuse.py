@@ -213,6 +213,8 @@ def test_lines_from_arrays_render_as_the_same_trk_file(tmp_path):
     nib.streamlines.save(tractogram, str(tmp_path / "helices.trk"))
     lines = volfuse.Lines(streamlines)
     assert len(lines) == 12 and lines.point_count == 12 * 40
+    read = volfuse.Lines.load(str(tmp_path / "helices.trk"))
+    assert (len(read), read.point_count) == (12, 12 * 40)
     for keys in ({}, {"max_lines": 5, "radius": 2.5, "sides": 8}):
         from_file = volfuse.render(volfuse.Scene(lines_scene("helices.trk", **keys),
                                                  base_dir=str(tmp_path)))
