@@ -311,7 +311,8 @@ TEST(SceneLoader, WrongTypesAndRangesNameTheirPath) {
          "t.json: render.gradients: expected \"precomputed\" or \"central-differences\", got "
          "\"sobel\""},
         {one_volume("", R"(, "render": {"oracle": "maximum"})"),
-         "t.json: render.oracle: expected \"none\", \"minimum\" or \"data\", got \"maximum\""},
+         "t.json: render.oracle: expected \"none\", \"minimum\", \"data\" or \"depth\", got "
+         "\"maximum\""},
         {one_volume("", R"(, "render": {"oracle_threshold": 0})"),
          "t.json: render.oracle_threshold: expected a number in (0, 1], got 0"},
         {one_volume("", R"(, "render": {"bsp": "slow"})"),
