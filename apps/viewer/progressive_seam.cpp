@@ -25,10 +25,11 @@ std::size_t PaneRenderer::first_rung() const {
     return progressive_ ? progressive_->costs().first_within(budget_ms_) : 0;
 }
 
-Frame PaneRenderer::render(const Camera& camera, std::size_t rung) {
+std::optional<Frame> PaneRenderer::render(const Camera& camera, std::size_t rung,
+                                          const Interrupt& interrupted) {
     if (!progressive_)
         return plain_->render(camera);
-    return progressive_->render(camera, std::min(rung, rungs() - 1));
+    return progressive_->render(camera, std::min(rung, rungs() - 1), interrupted);
 }
 
 } // namespace volfuse::viewer

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <volfuse/progressive.hpp>
@@ -26,8 +27,10 @@ public:
     std::size_t rungs() const { return progressive_ ? progressive_->ladder().size() : 1; }
     // The finest rung predicted to take at most the budget (a new view starts there).
     std::size_t first_rung() const;
-    // Draws `rung` (clamped to the last) at the scene's image size.
-    Frame render(const Camera& camera, std::size_t rung);
+    // Draws `rung` (clamped to the last) at the scene's image size; nullopt when
+    // `interrupted` abandoned it mid-rung.
+    std::optional<Frame> render(const Camera& camera, std::size_t rung,
+                                const Interrupt& interrupted);
     // Set-up time (level copies, uploads, the cost model's measurements).
     double setup_ms() const { return setup_ms_; }
     // Its uploads, for the next renderer of this scene (null for the CPU reference).

@@ -49,7 +49,8 @@ struct PaneFrame {
     std::string error;
     double set_scene_ms = 0.0; // make_renderer + set_scene before this frame (0: had the scene)
     std::size_t rung = 0, rungs = 1;
-    bool moving = false; // the job was made during a drag
+    bool moving = false;    // the job was made during a drag
+    bool abandoned = false; // newer input arrived mid-rung: no image, the newer job redraws
     Clock::time_point submitted, started, finished;
 };
 

@@ -74,6 +74,8 @@ void RenderWorker::run() {
             if (job.renderers[pane].empty())
                 continue;
             PaneFrame frame = render_pane(job, pane);
+            if (frame.abandoned)
+                break; // the newest input came mid-rung; its job draws this pane again
             {
                 std::lock_guard<std::mutex> lock(mutex_);
                 results_.push_back(std::move(frame));
@@ -140,7 +142,16 @@ PaneFrame RenderWorker::render_pane(const RenderJob& job, std::size_t pane) {
             const long asked = pane < job.rungs.size() ? job.rungs[pane] : kFirstRung;
             out.rung = asked == kFirstRung ? slot.renderer->first_rung()
                                            : std::min(std::size_t(asked), out.rungs - 1);
-            out.frame = slot.renderer->render(job.camera, out.rung);
+            // A rung climbed while the view rests gives way to new input mid-rung; the first
+            // rung of a new view does not, or a drag whose steps come faster than that rung
+            // would never see an image.
+            Interrupt interrupted;
+            if (asked != kFirstRung)
+                interrupted = [this] { return newer_job_waiting(); };
+            std::optional<Frame> drawn = slot.renderer->render(job.camera, out.rung, interrupted);
+            out.abandoned = !drawn;
+            if (drawn)
+                out.frame = std::move(*drawn);
         }
     } catch (const std::exception& e) {
         out.error = e.what();

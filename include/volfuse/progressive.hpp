@@ -136,9 +136,16 @@ public:
     // Draws `rung` through `camera`, the image at the scene's size; its stats are the
     // rung's renderer's (wall_ms includes the magnification). Corrects the cost model.
     Frame render(const Camera& camera, std::size_t rung);
+    // The same, abandoned (nullopt, the cost model left as it was) when `interrupted` says so
+    // between the parts of the rung's frame (Renderer::render_interruptible): new input
+    // arriving mid-rung.
+    std::optional<Frame> render(const Camera& camera, std::size_t rung,
+                                const Interrupt& interrupted);
 
 private:
-    Frame timed_render(const Camera& camera, std::size_t rung); // not counted in the model
+    // Not counted in the model.
+    std::optional<Frame> timed_render(const Camera& camera, std::size_t rung,
+                                      const Interrupt& interrupted);
 
     const Scene& scene_;
     std::string renderer_;

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -61,6 +63,10 @@ struct Frame {
 // them instead of each uploading and building its own (render/common/scene_resources.hpp).
 class SceneResources;
 
+// Asked between the parts of an interruptible frame (Renderer::render_interruptible); true
+// abandons the frame, as new input does a progressive rung that no longer matters.
+using Interrupt = std::function<bool()>;
+
 class Renderer {
 public:
     virtual ~Renderer() = default;
@@ -80,6 +86,15 @@ public:
     virtual std::shared_ptr<SceneResources> resources() const { return nullptr; }
     // Renders the scene set last through `camera` at the scene's image size.
     virtual Frame render(const Camera& camera) = 0;
+    // render(camera), asking `interrupted` (when set) between the parts of the frame where
+    // the renderer can split it, each part drawn to the end first: raycast by bands of rows,
+    // cell-raycast and cell-slice by cells. nullopt when it abandoned the frame. The other
+    // renderers draw the whole frame. The same pixels as render() when it is not abandoned.
+    virtual std::optional<Frame> render_interruptible(const Camera& camera,
+                                                      const Interrupt& interrupted) {
+        (void)interrupted;
+        return render(camera);
+    }
 };
 
 // Renderer names the CLI accepts.

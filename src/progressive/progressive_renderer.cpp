@@ -63,7 +63,7 @@ ProgressiveRenderer::ProgressiveRenderer(const Scene& scene, std::string rendere
         renderers_[r]->render(scene.camera);
         double fastest = std::numeric_limits<double>::infinity();
         for (int i = 0; i < kMeasureFrames; ++i)
-            fastest = std::min(fastest, timed_render(scene.camera, r).stats.wall_ms);
+            fastest = std::min(fastest, timed_render(scene.camera, r, {})->stats.wall_ms);
         costs_.measured(r, fastest);
         if (progress)
             progress(0.5 + 0.5 * double(r + 1) / double(ladder_.size()));
@@ -78,16 +78,25 @@ ProgressiveRenderer::ProgressiveRenderer(const Scene& scene, std::string rendere
 ProgressiveRenderer::~ProgressiveRenderer() = default;
 
 Frame ProgressiveRenderer::render(const Camera& camera, std::size_t rung) {
-    Frame frame = timed_render(camera, rung);
-    costs_.measured(rung, frame.stats.wall_ms);
+    return *render(camera, rung, {});
+}
+
+std::optional<Frame> ProgressiveRenderer::render(const Camera& camera, std::size_t rung,
+                                                 const Interrupt& interrupted) {
+    std::optional<Frame> frame = timed_render(camera, rung, interrupted);
+    if (frame) // an abandoned rung's time says nothing of the whole rung's
+        costs_.measured(rung, frame->stats.wall_ms);
     return frame;
 }
 
-Frame ProgressiveRenderer::timed_render(const Camera& camera, std::size_t rung) {
+std::optional<Frame> ProgressiveRenderer::timed_render(const Camera& camera, std::size_t rung,
+                                                       const Interrupt& interrupted) {
     const auto start = std::chrono::steady_clock::now();
-    Frame frame = renderers_.at(rung)->render(camera);
-    frame.image = resample_image(frame.image, scene_.width, scene_.height);
-    frame.stats.wall_ms = ms_since(start);
+    std::optional<Frame> frame = renderers_.at(rung)->render_interruptible(camera, interrupted);
+    if (!frame)
+        return frame;
+    frame->image = resample_image(frame->image, scene_.width, scene_.height);
+    frame->stats.wall_ms = ms_since(start);
     return frame;
 }
 

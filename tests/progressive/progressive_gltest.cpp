@@ -173,5 +173,42 @@ TEST(Progressive, NearSpacingTakesFewerSamplesOnTheRungsBelowTheLast) {
     }
 }
 
+TEST(Progressive, AnInterruptAbandonsARungBetweenItsParts) {
+    // Two overlapping volumes: several BSP cells, the parts of the cell renderers' frames.
+    Scene scene = blob_scene();
+    scene.volumes.push_back(centred_volume(blob_volume({40, 32, 36}, {1.2, 1.0, 1.1}, 3), {1, 0, 0},
+                                           35.0, {0.3, 0.6, 1.0}, 0.3));
+    for (const char* name : {"raycast", "cell-raycast", "cell-slice", "abuffer"}) {
+        SCOPED_TRACE(name);
+        ProgressiveRenderer progressive(scene, name, 30.0);
+        const std::size_t last = progressive.ladder().size() - 1;
+        const Frame whole = progressive.render(scene.camera, last);
+        int asked = 0;
+        const std::optional<Frame> kept =
+            progressive.render(scene.camera, last, [&] { return ++asked, false; });
+        ASSERT_TRUE(kept);
+        expect_identical(std::string("interruptible-") + name, kept->image, whole.image);
+        const double predicted = progressive.costs().predicted(last);
+        int asked_again = 0;
+        const std::optional<Frame> abandoned =
+            progressive.render(scene.camera, last, [&] { return ++asked_again, true; });
+        if (std::string(name) == "abuffer") { // one pass over every fragment: never asked
+            EXPECT_EQ(asked, 0);
+            EXPECT_TRUE(abandoned);
+            continue;
+        }
+        const int parts = std::string(name) == "raycast" ? 8 : int(whole.stats.cells);
+        std::printf("%s: %d parts\n", name, parts);
+        EXPECT_GE(parts, 2);
+        EXPECT_EQ(asked, parts - 1); // between every two parts
+        EXPECT_FALSE(abandoned);
+        EXPECT_EQ(asked_again, 1);                                 // at the first question
+        EXPECT_EQ(progressive.costs().predicted(last), predicted); // not measured
+        // The renderer draws on as before after an abandoned frame.
+        expect_identical(std::string("after-abandoned-") + name,
+                         progressive.render(scene.camera, last).image, whole.image);
+    }
+}
+
 } // namespace
 } // namespace volfuse::testing

@@ -20,6 +20,7 @@
 #include "render/common/cell_programs.hpp"
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
+#include "render/common/interrupt.hpp"
 #include "render/common/oracle_texture.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/preintegration_texture.hpp"
@@ -58,7 +59,9 @@ public:
     std::shared_ptr<SceneResources> resources() const override {
         return cells_ ? cells_->resources() : nullptr;
     }
-    Frame render(const Camera& camera) override;
+    Frame render(const Camera& camera) override { return *render_interruptible(camera, {}); }
+    std::optional<Frame> render_interruptible(const Camera& camera,
+                                              const Interrupt& interrupted) override;
 
 private:
     // First member: the context must exist before any GL object below is made.
@@ -145,7 +148,8 @@ void CellRaycastRenderer::set_scene(const Scene& scene, std::shared_ptr<SceneRes
             doubling_lengths(scene.render.step, oracle_.active() ? kOracleLmax : 0));
 }
 
-Frame CellRaycastRenderer::render(const Camera& camera) {
+std::optional<Frame> CellRaycastRenderer::render_interruptible(const Camera& camera,
+                                                               const Interrupt& interrupted) {
     const auto start = std::chrono::steady_clock::now();
     CellScene& cs = *cells_;
     const Scene& scene = cs.scene();
@@ -196,6 +200,11 @@ Frame CellRaycastRenderer::render(const Camera& camera) {
         perspective ? fusion::render_queue_perspective(sc.tree, camera.eye)
                     : fusion::render_queue_orthographic(sc.tree, basis.forward);
     for (const fusion::QueueEntry& entry : queue) {
+        if (&entry != &queue.front() && abandoned(interrupted)) {
+            glDisable(GL_BLEND);
+            glDisable(GL_CULL_FACE);
+            return std::nullopt;
+        }
         const int c = sc.cell_of[std::size_t(entry.node)];
         const fusion::Cell& cell = sc.cells[std::size_t(c)];
         const CellDraw& draw = draws_[std::size_t(c)];

@@ -19,6 +19,7 @@
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
 #include "render/common/gpu_volume.hpp"
+#include "render/common/interrupt.hpp"
 #include "render/common/oracle_texture.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/preintegration_texture.hpp"
@@ -70,7 +71,9 @@ public:
     }
 
     std::shared_ptr<SceneResources> resources() const override { return resources_; }
-    Frame render(const Camera& camera) override;
+    Frame render(const Camera& camera) override { return *render_interruptible(camera, {}); }
+    std::optional<Frame> render_interruptible(const Camera& camera,
+                                              const Interrupt& interrupted) override;
 
 private:
     // First member: the context must exist before any GL object below is made.
@@ -90,7 +93,11 @@ private:
     gl::GpuTimer timer_;
 };
 
-Frame RaycastRenderer::render(const Camera& camera) {
+// An interruptible frame is drawn in this many bands of rows.
+constexpr int kBands = 8;
+
+std::optional<Frame> RaycastRenderer::render_interruptible(const Camera& camera,
+                                                           const Interrupt& interrupted) {
     const auto start = std::chrono::steady_clock::now();
     const Scene& scene = *scene_;
     const std::uint64_t uploaded = resources_->follow_camera(camera);
@@ -127,7 +134,20 @@ Frame RaycastRenderer::render(const Camera& camera) {
     resources_->atlas().bind();
     stats_.bind();
     glBindVertexArray(empty_vao_.id());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    const int bands = interrupted ? kBands : 1;
+    for (int b = 0; b < bands; ++b) {
+        if (b > 0 && abandoned(interrupted)) {
+            glDisable(GL_SCISSOR_TEST);
+            return std::nullopt;
+        }
+        if (bands > 1) { // rows [y0, y1) of the window
+            const int y0 = height * b / bands, y1 = height * (b + 1) / bands;
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(0, y0, width, y1 - y0);
+        }
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    glDisable(GL_SCISSOR_TEST);
     timer_.end();
 
     Frame frame;

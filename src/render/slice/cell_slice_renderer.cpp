@@ -19,6 +19,7 @@
 #include "render/common/cell_programs.hpp"
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
+#include "render/common/interrupt.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/preintegration_texture.hpp"
 #include "render/common/stat_counters.hpp"
@@ -79,7 +80,9 @@ public:
     std::shared_ptr<SceneResources> resources() const override {
         return cells_ ? cells_->resources() : nullptr;
     }
-    Frame render(const Camera& camera) override;
+    Frame render(const Camera& camera) override { return *render_interruptible(camera, {}); }
+    std::optional<Frame> render_interruptible(const Camera& camera,
+                                              const Interrupt& interrupted) override;
 
 private:
     // The polygon of the rays crossing `hull` at depths [z0, z1], on the plane z_plane.
@@ -241,7 +244,8 @@ CellFrame CellSliceRenderer::build_cell(int c, std::vector<Vertex>& vertices) co
     return f;
 }
 
-Frame CellSliceRenderer::render(const Camera& camera) {
+std::optional<Frame> CellSliceRenderer::render_interruptible(const Camera& camera,
+                                                             const Interrupt& interrupted) {
     const auto start = std::chrono::steady_clock::now();
     CellScene& cs = *cells_;
     const Scene& scene = cs.scene();
@@ -354,6 +358,11 @@ Frame CellSliceRenderer::render(const Camera& camera) {
         glDrawArrays(GL_TRIANGLES, r.first, r.count);
     };
     for (const CellFrame& f : draws) {
+        if (&f != &draws.front() && abandoned(interrupted)) {
+            glDisable(GL_BLEND);
+            glDisable(GL_STENCIL_TEST);
+            return std::nullopt;
+        }
         const fusion::Cell& cell = sc.cells[std::size_t(f.cell)];
         const CellGeometry& g = geometry_[std::size_t(f.cell)];
         if (!f.masks.empty())
