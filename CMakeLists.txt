@@ -55,6 +55,9 @@ if(VOLFUSE_FUZZ)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Install layout (bin/, include/volfuse/, lib/, lib/cmake/volfuse/): cmake/Packaging.cmake.
+include(GNUInstallDirs)
+
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -108,6 +111,11 @@ if(VOLFUSE_BUILD_PYTHON)
     set(PYBIND11_FINDPYTHON ON)
     find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
     find_package(pybind11 CONFIG REQUIRED)
+    # Where `cmake --install` and the .deb put the module: Debian's python3 finds it in
+    # /usr/lib/python3/dist-packages (its modules carry their ABI tag, so one folder serves all
+    # versions); under /usr/local it looks in lib/python3.X/dist-packages instead.
+    set(VOLFUSE_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+        "Install folder of the Python module, relative to the install prefix")
     add_subdirectory(python)
 endif()
 if(VOLFUSE_BUILD_TESTS)
@@ -122,3 +130,5 @@ endif()
 if(VOLFUSE_FUZZ)
     add_subdirectory(fuzz)
 endif()
+
+include(cmake/Packaging.cmake)

@@ -2,7 +2,8 @@
 # and the allocation check, timers.
 # Knows no scene and no renderer.
 add_library(volfuse_gl STATIC context.cpp errors.cpp shader_source.cpp program.cpp)
-target_include_directories(volfuse_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(volfuse_gl PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
 target_link_libraries(volfuse_gl PUBLIC volfuse_core PkgConfig::EPOXY)
 volfuse_embed_shaders(volfuse_gl ${PROJECT_SOURCE_DIR}/shaders
     common/bindings.h

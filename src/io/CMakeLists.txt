@@ -41,7 +41,8 @@ add_library(volfuse_io STATIC
     molecule/cif_tokens.cpp
     molecule/mmcif.cpp
 )
-target_include_directories(volfuse_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(volfuse_io PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
 target_link_libraries(volfuse_io PUBLIC volfuse_core ZLIB::ZLIB nlohmann_json::nlohmann_json)
 # DICOM decoding (every transfer syntax GDCM supports) for dicom*.cpp.
 target_link_libraries(volfuse_io PRIVATE gdcmMSFF)

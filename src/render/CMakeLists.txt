@@ -6,8 +6,8 @@ add_library(volfuse_render_common STATIC common/occupancy.cpp common/gpu_volume.
     common/resident_scene.cpp common/view_projection.cpp common/oracle_texture.cpp
     common/preintegration_texture.cpp common/scene_resources.cpp)
 # The project root too: render/common/bindings.hpp includes shaders/common/bindings.h.
-target_include_directories(volfuse_render_common PUBLIC ${PROJECT_SOURCE_DIR}/src
-    ${PROJECT_SOURCE_DIR})
+target_include_directories(volfuse_render_common PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(volfuse_render_common PUBLIC volfuse_core volfuse_transfer volfuse_gl
     volfuse_fusion volfuse_sampling)
 

@@ -1,0 +1,46 @@
+# Run by CTest as cmake -P (tests/install/CMakeLists.txt): installs BUILD_DIR into
+# WORK_DIR/prefix, configures and builds CONSUMER_DIR against it with the build's generator and
+# compiler, runs it (it writes OUTPUT_DIR/install_consumer.png) and the installed CLI. Each step
+# that fails stops the test with what it printed.
+cmake_minimum_required(VERSION 3.25)
+set(prefix "${WORK_DIR}/prefix")
+set(consumer_build "${WORK_DIR}/consumer-build")
+# A fresh prefix every run: files left by an earlier run must not hide a missing install rule.
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}" "${OUTPUT_DIR}")
+
+# step(WHAT COMMAND...): runs COMMAND in WORK_DIR (outside the source tree); fails naming WHAT.
+function(step what)
+    execute_process(COMMAND ${ARGN} WORKING_DIRECTORY "${WORK_DIR}"
+        RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE out)
+    if(NOT result EQUAL 0)
+        message(FATAL_ERROR "install_consumer_test: ${what} failed (${result}):\n${out}")
+    endif()
+    message(STATUS "${what}: ok")
+    set(step_output "${out}" PARENT_SCOPE)
+endfunction()
+
+step("cmake --install ${BUILD_DIR} --prefix ${prefix} (is everything built?)"
+    "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}" --config "${BUILD_TYPE}")
+# The flags the project builds with: the installed headers must compile cleanly for users too.
+step("configuring the consumer (find_package(volfuse) from ${prefix})"
+    "${CMAKE_COMMAND}" -S "${CONSUMER_DIR}" -B "${consumer_build}" -G "${GENERATOR}"
+    "-DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM}" "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}"
+    "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}" "-DCMAKE_PREFIX_PATH=${prefix}"
+    "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Wshadow -Werror")
+# Another volfuse on the machine (a .deb in /usr) must not have been taken instead.
+file(STRINGS "${consumer_build}/CMakeCache.txt" found REGEX "^volfuse_DIR:")
+string(FIND "${found}" "volfuse_DIR:PATH=${prefix}/" at)
+if(NOT at EQUAL 0)
+    message(FATAL_ERROR "install_consumer_test: the consumer found '${found}', not the package "
+                        "installed in ${prefix}")
+endif()
+step("building the consumer" "${CMAKE_COMMAND}" --build "${consumer_build}")
+step("running the consumer" "${consumer_build}/volfuse_consumer"
+    "${OUTPUT_DIR}/install_consumer.png")
+message(STATUS "${step_output}")
+step("running the installed CLI" "${prefix}/bin/volfuse" render --demo --size 32x32
+    -o "${WORK_DIR}/cli.png")
+if(NOT EXISTS "${WORK_DIR}/cli.png")
+    message(FATAL_ERROR "install_consumer_test: the installed CLI wrote no ${WORK_DIR}/cli.png")
+endif()
