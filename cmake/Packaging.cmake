@@ -26,17 +26,19 @@ set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME volfuse)
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
     "fused rendering of many volumes and translucent geometry on OpenGL 4.5")
+# Lines of the control file's extended description (CPack indents them).
 string(CONCAT CPACK_PACKAGE_DESCRIPTION
-    "Renders scenes in which many volumes (CT, MRI, simulation grids) overlap, composited in "
-    "exact depth order with translucent meshes, headless through EGL on any OpenGL 4.5 driver. "
-    "The CLI volfuse, the viewer volfuse-view, the Python module and the C++ library "
-    "(find_package(volfuse)).")
+    "Renders scenes in which many volumes (CT, MRI, simulation grids) overlap,\n"
+    "composited in exact depth order with translucent meshes, headless through EGL\n"
+    "on any OpenGL 4.5 driver. The CLI volfuse, the viewer volfuse-view, the Python\n"
+    "module and the C++ library (find_package(volfuse)).")
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${VOLFUSE_PACKAGE_MAINTAINER}")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl1, libopengl0")
+# Debian's epoxy takes desktop GL's entry points from libGL.so.1 under EGL too (LD_DEBUG=libs).
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl1, libgl1")
 # Mesa's drivers (llvmpipe without a GPU); numpy for the Python module's arrays.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri, python3-numpy")
 string(CONCAT CPACK_DEBIAN_PACKAGE_SUGGESTS "cmake, pkg-config, libglm-dev, nlohmann-json3-dev, "
