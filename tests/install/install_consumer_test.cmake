@@ -22,7 +22,7 @@ endfunction()
 
 step("cmake --install ${BUILD_DIR} --prefix ${prefix} (is everything built?)"
     "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}" --config "${BUILD_TYPE}")
-# The flags the project builds with: the installed headers must compile cleanly for users too.
+# The project's warnings, as errors: the installed headers must compile cleanly for users too.
 step("configuring the consumer (find_package(volfuse) from ${prefix})"
     "${CMAKE_COMMAND}" -S "${CONSUMER_DIR}" -B "${consumer_build}" -G "${GENERATOR}"
     "-DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM}" "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}"
