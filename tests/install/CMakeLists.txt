@@ -5,6 +5,12 @@
 if(VOLFUSE_SANITIZE OR VOLFUSE_FUZZ)
     return()
 endif()
+# With the Python module, the test imports the installed one too (from the scratch prefix: not
+# where an absolute VOLFUSE_PYTHON_INSTALL_DIR puts it).
+set(python_args "")
+if(VOLFUSE_BUILD_PYTHON AND NOT IS_ABSOLUTE "${VOLFUSE_PYTHON_INSTALL_DIR}")
+    set(python_args -DPYTHON=${Python_EXECUTABLE} -DPYTHON_DIR=${VOLFUSE_PYTHON_INSTALL_DIR})
+endif()
 add_test(NAME install_consumer_test
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
@@ -12,5 +18,6 @@ add_test(NAME install_consumer_test
             -DOUTPUT_DIR=${VOLFUSE_TEST_OUTPUT}
             "-DGENERATOR=${CMAKE_GENERATOR}" -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
             -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DBUILD_TYPE=$<CONFIG>
+            ${python_args}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer_test.cmake)
 set_tests_properties(install_consumer_test PROPERTIES LABELS gl TIMEOUT 300)

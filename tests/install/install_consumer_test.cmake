@@ -1,7 +1,8 @@
 # Run by CTest as cmake -P (tests/install/CMakeLists.txt): installs BUILD_DIR into
 # WORK_DIR/prefix, configures and builds CONSUMER_DIR against it with the build's generator and
-# compiler, runs it (it writes OUTPUT_DIR/install_consumer.png) and the installed CLI. Each step
-# that fails stops the test with what it printed.
+# compiler, runs it (it writes OUTPUT_DIR/install_consumer.png) and the installed CLI, and, given
+# PYTHON, imports the module installed in PREFIX/PYTHON_DIR. Each step that fails stops the test
+# with what it printed.
 cmake_minimum_required(VERSION 3.25)
 set(prefix "${WORK_DIR}/prefix")
 set(consumer_build "${WORK_DIR}/consumer-build")
@@ -43,4 +44,13 @@ step("running the installed CLI" "${prefix}/bin/volfuse" render --demo --size 32
     -o "${WORK_DIR}/cli.png")
 if(NOT EXISTS "${WORK_DIR}/cli.png")
     message(FATAL_ERROR "install_consumer_test: the installed CLI wrote no ${WORK_DIR}/cli.png")
+endif()
+if(PYTHON)
+    # The installed module, not build/python's: its path must be the prefix's.
+    set(module_dir "${prefix}/${PYTHON_DIR}")
+    step("importing the installed Python module from ${module_dir}"
+        "${CMAKE_COMMAND}" -E env "PYTHONPATH=${module_dir}" "${PYTHON}" -c
+        "import sys, volfuse; assert volfuse.__file__.startswith(sys.argv[1]), volfuse.__file__; \
+assert volfuse.render(volfuse.Scene.demo(), size=(16, 16)).shape == (16, 16, 4)"
+        "${module_dir}/")
 endif()
