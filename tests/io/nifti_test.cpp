@@ -2,7 +2,6 @@
 // synthetic ones (both byte orders, both versions, each orientation rule, damage). Expected
 // affines and voxel values of the real files were obtained with nibabel 5.0
 // (img.affine, header.get_qform(), np.asanyarray(img.dataobj)[i, j, k]) and are hard-coded here.
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <gtest/gtest.h>
@@ -297,7 +296,7 @@ TEST(NiftiErrors, EmptyFile) {
 
 TEST(NiftiErrors, HugeDimensionsAreRefusedWithoutAllocating) {
     testing::TempDir dir;
-    const auto start = std::chrono::steady_clock::now();
+    const double rss = testing::peak_rss_mib();
     NiftiSpec spec;
     spec.version = 2;
     spec.dim = {3, 100000, 100000, 100000, 1, 1, 1, 1};
@@ -313,7 +312,9 @@ TEST(NiftiErrors, HugeDimensionsAreRefusedWithoutAllocating) {
                          testing::gzip_bytes(testing::nifti_file(spec, Bytes(16, 0))));
     message = input_error([&] { read_nifti(dir / "lying.nii.gz", {}); });
     EXPECT_NE(message.find("can hold"), std::string::npos) << message;
-    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+    // Nothing sized from the claims was filled (memory, not time: a loaded machine made a 1 s
+    // bound flaky).
+    EXPECT_LT(testing::peak_rss_mib() - rss, 256.0);
 }
 
 TEST(NiftiErrors, GarbageAndUnsupportedHeaders) {

@@ -1,6 +1,5 @@
 // Tests of the readers' byte helpers: voxel-count limits, conversion with byte order and
 // scaling, bounded reading, inflation with caps, truncation and corruption.
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <gtest/gtest.h>
@@ -185,7 +184,7 @@ TEST(ReadPayload, RefusesLyingHeadersBeforeAllocating) {
     testing::TempDir dir;
     testing::write_bytes(dir / "small.gz", testing::gzip_bytes(Bytes(1000, 7)));
     testing::write_bytes(dir / "small.raw", Bytes(1000, 7));
-    const auto start = std::chrono::steady_clock::now();
+    const double rss = testing::peak_rss_mib();
     // 2^31 float voxels would be 8 GiB of input and 8 GiB of output: refused from the sizes.
     Payload gz{dir / "small.gz", 0, PayloadEncoding::Compressed, 0, false};
     auto message = input_error(
@@ -195,9 +194,8 @@ TEST(ReadPayload, RefusesLyingHeadersBeforeAllocating) {
     message = input_error(
         [&] { read_payload(raw, std::size_t(1) << 31, VoxelType::U8, Endian::Little, {}); });
     EXPECT_NE(message.find("but the file is only 1000 bytes"), std::string::npos) << message;
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_LT(seconds, 1.0); // nothing near 8 GiB was touched
+    // Nothing near 8 GiB was filled (memory, not time: a loaded machine made a 1 s bound flaky).
+    EXPECT_LT(testing::peak_rss_mib() - rss, 256.0);
     // What is there reads fine, from the end too.
     Payload tail{dir / "small.raw", 0, PayloadEncoding::Raw, 0, true};
     EXPECT_EQ(read_payload(tail, 10, VoxelType::U8, Endian::Little, {})[9], 7.0f);
