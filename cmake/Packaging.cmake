@@ -39,6 +39,14 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Debian's epoxy takes desktop GL's entry points from libGL.so.1 under EGL too (LD_DEBUG=libs).
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl1, libgl1")
+if(VOLFUSE_BUILD_PYTHON)
+    # The module is built for one Python ABI (volfuse.cpython-3XY-...so), which only that
+    # version loads.
+    math(EXPR python_next_minor "${Python_VERSION_MINOR} + 1")
+    string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS
+           ", python3 (>= ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}~)"
+           ", python3 (<< ${Python_VERSION_MAJOR}.${python_next_minor})")
+endif()
 # Mesa's drivers (llvmpipe without a GPU); numpy for the Python module's arrays.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri, python3-numpy")
 string(CONCAT CPACK_DEBIAN_PACKAGE_SUGGESTS "cmake, pkg-config, libglm-dev, nlohmann-json3-dev, "
