@@ -10,4 +10,4 @@ target_link_libraries(volfuse_bsp_bench PRIVATE volfuse_fusion CLI11::CLI11)
 
 # The cost of a renderer switch with and without shared uploads (bench/README.md, "Viewer").
 add_executable(volfuse_switch_bench switch_bench.cpp)
-target_link_libraries(volfuse_switch_bench PRIVATE volfuse_render volfuse_scene)
+target_link_libraries(volfuse_switch_bench PRIVATE volfuse_progressive volfuse_render volfuse_scene)

@@ -7,7 +7,7 @@
 namespace volfuse::viewer {
 
 PaneRenderer::PaneRenderer(const std::string& name, const Scene& scene, double budget_ms,
-                           std::shared_ptr<SceneResources> shared)
+                           LevelResources shared)
     : budget_ms_(budget_ms) {
     const auto start = std::chrono::steady_clock::now();
     if (name == "reference") { // CPU, minutes a frame: no ladder to measure

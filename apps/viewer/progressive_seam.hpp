@@ -18,11 +18,11 @@ namespace volfuse::viewer {
 // A pane's renderer for one scene: progressive for the GL renderers, plain for the CPU one.
 class PaneRenderer {
 public:
-    // `scene` must stay alive while this is used; its full-resolution uploads come from
-    // `shared` (another pane's, or this pane's before an edit) where it can serve the scene.
+    // `scene` must stay alive while this is used; its level copies and uploads come from
+    // `shared` (another pane's, or this pane's before an edit) where they serve the scene.
     // Throws what make_renderer and set_scene throw.
     PaneRenderer(const std::string& name, const Scene& scene, double budget_ms,
-                 std::shared_ptr<SceneResources> shared);
+                 LevelResources shared);
 
     std::size_t rungs() const { return progressive_ ? progressive_->ladder().size() : 1; }
     // The finest rung predicted to take at most the budget (a new view starts there).
@@ -33,9 +33,10 @@ public:
                                 const Interrupt& interrupted);
     // Set-up time (level copies, uploads, the cost model's measurements).
     double setup_ms() const { return setup_ms_; }
-    // Its uploads, for the next renderer of this scene (null for the CPU reference).
-    std::shared_ptr<SceneResources> resources() const {
-        return progressive_ ? progressive_->resources() : nullptr;
+    // Its level copies and uploads, for the next renderer of this scene (none for the CPU
+    // reference).
+    LevelResources levels() const {
+        return progressive_ ? progressive_->levels() : LevelResources{};
     }
 
 private:

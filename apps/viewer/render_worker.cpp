@@ -114,11 +114,10 @@ PaneFrame RenderWorker::render_pane(const RenderJob& job, std::size_t pane) {
                 // renderer draws from them where its scene allows (a renderer switch, a
                 // transfer-function edit), so they are kept while it is made. The rest of
                 // the old renderer's GL objects go first.
-                std::shared_ptr<SceneResources> shared =
-                    slot.renderer ? slot.renderer->resources() : nullptr;
+                LevelResources shared = slot.renderer ? slot.renderer->levels() : LevelResources{};
                 for (const auto& entry : slots_)
-                    if (!shared && entry.second.renderer)
-                        shared = entry.second.renderer->resources();
+                    if (shared.uploads.empty() && entry.second.renderer)
+                        shared = entry.second.renderer->levels();
                 slot.renderer.reset();
                 slot.scene = job.scene;
                 slot.error.clear();

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -111,6 +112,14 @@ private:
     std::optional<std::size_t> next_;
 };
 
+// The level copies of a scene's volumes and the uploads each level's rungs draw from. A
+// ProgressiveRenderer over the same volumes (a renderer switch, a transfer-function edit)
+// takes them instead of downsampling and uploading again.
+struct LevelResources {
+    std::map<int, std::vector<std::shared_ptr<const Volume>>> volumes; // level 0: the scene's
+    std::map<int, std::shared_ptr<SceneResources>> uploads;
+};
+
 // One renderer per rung over the rung's scene, all of a level sharing one upload of that
 // level's volumes (SceneResources); frames are magnified to the scene's size.
 class ProgressiveRenderer {
@@ -118,12 +127,13 @@ public:
     // Makes the level copies and the renderers (named `renderer`, "" for the scene's
     // default) and measures the cost model: each rung from the coarsest is drawn from
     // scene.camera once to compile its programs, then timed, until one takes more than
-    // `budget_ms`. The full-resolution rungs draw from `shared` (another renderer's
-    // resources()) where it can serve `scene` (resources_mismatch), else from their own
-    // upload. Throws what make_renderer and set_scene throw.
+    // `budget_ms`. The level copies come from `given` (another's levels()) where its level
+    // 0 is the scene's volumes, and each level's rungs draw from its uploads where they can
+    // serve the rung's scene (resources_mismatch), else from their own. Throws what
+    // make_renderer and set_scene throw.
     ProgressiveRenderer(const Scene& scene, std::string renderer, double budget_ms = 30.0,
                         std::vector<Rung> ladder = {}, const Progress& progress = {},
-                        std::shared_ptr<SceneResources> shared = {});
+                        LevelResources given = {});
     ~ProgressiveRenderer();
 
     const std::vector<Rung>& ladder() const { return ladder_; }
@@ -133,6 +143,8 @@ public:
     double setup_ms() const { return setup_ms_; } // level copies, uploads, measuring
     // The full-resolution rungs' uploads, for other renderers of the scene to share.
     std::shared_ptr<SceneResources> resources() const { return renderers_.back()->resources(); }
+    // Every level's copies and uploads, for the next ProgressiveRenderer of these volumes.
+    const LevelResources& levels() const { return levels_; }
     // Draws `rung` through `camera`, the image at the scene's size; its stats are the
     // rung's renderer's (wall_ms includes the magnification). Corrects the cost model.
     Frame render(const Camera& camera, std::size_t rung);
@@ -154,6 +166,7 @@ private:
     std::vector<std::unique_ptr<Scene>> scenes_; // per rung; stable for its renderer
     std::vector<std::unique_ptr<Renderer>> renderers_;
     CostModel costs_;
+    LevelResources levels_;
     double setup_ms_ = 0.0;
 };
 

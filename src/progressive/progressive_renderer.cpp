@@ -30,28 +30,35 @@ coarser(const std::vector<std::shared_ptr<const Volume>>& finer) {
 
 ProgressiveRenderer::ProgressiveRenderer(const Scene& scene, std::string renderer, double budget_ms,
                                          std::vector<Rung> ladder, const Progress& progress,
-                                         std::shared_ptr<SceneResources> given)
+                                         LevelResources given)
     : scene_(scene), renderer_(renderer.empty() ? default_renderer(scene) : std::move(renderer)),
       budget_ms_(budget_ms), ladder_(ladder.empty() ? default_ladder(scene) : std::move(ladder)),
       costs_(ladder_, scene.width, scene.height) {
     const auto start = std::chrono::steady_clock::now();
     if (ladder_.empty())
         throw InputError(scene.source, "progressive: the ladder has no rungs");
-    // Per level, the volumes (level 0: the scene's) and the uploads its rungs share.
-    std::map<int, std::vector<std::shared_ptr<const Volume>>> volumes;
+    // Per level, the volumes (level 0: the scene's; the others `given`'s when they are
+    // copies of these) and the uploads its rungs share.
+    std::vector<std::shared_ptr<const Volume>> own;
     for (const SceneVolume& sv : scene.volumes)
-        volumes[0].push_back(sv.volume);
-    std::map<int, std::shared_ptr<SceneResources>> shared;
-    if (given && resources_mismatch(*given, scene).empty())
-        shared[0] = std::move(given);
+        own.push_back(sv.volume);
+    auto& volumes = levels_.volumes;
+    if (given.volumes.count(0) && given.volumes[0] == own)
+        volumes = std::move(given.volumes);
+    volumes[0] = own;
+    auto& shared = levels_.uploads;
     for (std::size_t r = 0; r < ladder_.size(); ++r) {
         const Rung& rung = ladder_[r];
         for (int l = 1; l <= rung.level; ++l)
             if (!volumes.count(l))
                 volumes[l] = coarser(volumes[l - 1]);
         scenes_.push_back(std::make_unique<Scene>(rung_scene(scene, rung, volumes[rung.level])));
+        const Scene& s = *scenes_.back();
+        if (!shared.count(rung.level) && given.uploads.count(rung.level) &&
+            resources_mismatch(*given.uploads[rung.level], s).empty())
+            shared[rung.level] = given.uploads[rung.level];
         renderers_.push_back(make_renderer(renderer_));
-        renderers_.back()->set_scene(*scenes_.back(), shared[rung.level]);
+        renderers_.back()->set_scene(s, shared[rung.level]);
         shared[rung.level] = renderers_.back()->resources();
         if (progress)
             progress(double(r + 1) / double(2 * ladder_.size()));

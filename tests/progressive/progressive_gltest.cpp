@@ -84,26 +84,39 @@ TEST(SharedResources, ASceneWithOtherVolumeDataOrPlacementIsRefused) {
     EXPECT_THROW(second->set_scene(bricked, first->resources()), std::logic_error);
 }
 
-TEST(Progressive, ARendererSwitchDrawsFromTheUploadsItIsGivenWhereTheyServe) {
+TEST(Progressive, ARendererSwitchDrawsFromTheLevelsAndUploadsItIsGivenWhereTheyServe) {
     const Scene scene = blob_scene();
     ProgressiveRenderer first(scene, "raycast", 30.0);
     ASSERT_TRUE(first.resources());
-    // Another renderer and transfer function over the same volume: the same uploads, and
-    // the same last image as a progressive renderer with its own.
+    ASSERT_EQ(first.levels().uploads.size(), 2u); // levels 0 and 1 (48 voxels: no level 2)
+    // Another renderer and transfer function over the same volume: the same level copies and
+    // uploads at every level, and the same images as a progressive renderer with its own.
     Scene recoloured = scene;
     recoloured.volumes[0].tf = TransferFunction::preset("grayscale");
-    ProgressiveRenderer shared(recoloured, "cell-raycast", 30.0, {}, {}, first.resources());
+    ProgressiveRenderer shared(recoloured, "cell-raycast", 30.0, {}, {}, first.levels());
     EXPECT_EQ(shared.resources(), first.resources());
+    EXPECT_EQ(shared.levels().volumes, first.levels().volumes);
+    EXPECT_EQ(shared.levels().uploads, first.levels().uploads);
     ProgressiveRenderer alone(recoloured, "cell-raycast", 30.0);
     EXPECT_NE(alone.resources(), first.resources());
-    const std::size_t last = shared.ladder().size() - 1;
-    expect_identical("progressive-shared", shared.render(scene.camera, last).image,
-                     alone.render(scene.camera, last).image);
-    // A moved volume cannot be served: it gets its own.
+    EXPECT_NE(alone.levels().volumes.at(1), first.levels().volumes.at(1));
+    for (std::size_t r = 0; r < shared.ladder().size(); ++r)
+        expect_identical("progressive-shared-" + std::to_string(r),
+                         shared.render(scene.camera, r).image, alone.render(scene.camera, r).image);
+    // A moved volume keeps the level copies (the same voxels) but cannot be served by the
+    // uploads (placed for the old transform): it gets its own.
     Scene moved = scene;
     moved.volumes[0].transform[3][1] += 2.0;
-    ProgressiveRenderer own(moved, "raycast", 30.0, {}, {}, first.resources());
+    ProgressiveRenderer own(moved, "raycast", 30.0, {}, {}, first.levels());
+    EXPECT_EQ(own.levels().volumes, first.levels().volumes);
     EXPECT_NE(own.resources(), first.resources());
+    EXPECT_NE(own.levels().uploads.at(1), first.levels().uploads.at(1));
+    // Other volumes take nothing.
+    Scene other = scene;
+    other.volumes[0].volume = blob_volume({48, 48, 48}, {1.0, 1.0, 1.0}, 8);
+    ProgressiveRenderer fresh(other, "raycast", 30.0, {}, {}, first.levels());
+    EXPECT_NE(fresh.levels().volumes.at(1), first.levels().volumes.at(1));
+    EXPECT_NE(fresh.levels().uploads.at(0), first.levels().uploads.at(0));
 }
 
 TEST(Progressive, TheLastRungIsTheScenesImageAndTheRungsApproachIt) {
