@@ -1,6 +1,7 @@
 # Tests of the volfuse CLI: run the built binary (its path is a compile definition).
 add_library(volfuse_run_cli STATIC run_cli.cpp)
 target_link_libraries(volfuse_run_cli PUBLIC volfuse_testing)
+target_include_directories(volfuse_run_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(volfuse_run_cli PRIVATE VOLFUSE_CLI="$<TARGET_FILE:volfuse>")
 
 volfuse_test(cli_test LABEL cpu SOURCES cli_test.cpp

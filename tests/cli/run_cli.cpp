@@ -9,11 +9,9 @@
 
 namespace volfuse::testing {
 
-CliResult run_cli(const std::string& args, const std::string& env) {
-    const std::string command =
-        (env.empty() ? "" : env + " ") + std::string(VOLFUSE_CLI) + " " + args + " 2>&1";
+CliResult run_shell(const std::string& command) {
     CliResult r;
-    std::FILE* pipe = ::popen(command.c_str(), "r");
+    std::FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
     if (!pipe)
         return r;
     std::array<char, 4096> buffer;
@@ -23,6 +21,10 @@ CliResult run_cli(const std::string& args, const std::string& env) {
     const int status = ::pclose(pipe);
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
+}
+
+CliResult run_cli(const std::string& args, const std::string& env) {
+    return run_shell((env.empty() ? "" : env + " ") + std::string(VOLFUSE_CLI) + " " + args);
 }
 
 std::filesystem::path scratch_dir(const std::string& name) {

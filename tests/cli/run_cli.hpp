@@ -11,6 +11,9 @@ struct CliResult {
     std::string output; // stdout and stderr together
 };
 
+// Runs `command` through the shell, stdout and stderr together.
+CliResult run_shell(const std::string& command);
+
 // Runs `volfuse ARGS` through the shell (arguments are not quoted: tests pass plain paths);
 // `env`, when not empty, goes before the command ("NAME=value ...").
 CliResult run_cli(const std::string& args, const std::string& env = "");

@@ -3,7 +3,8 @@
 # CI has xvfb-run (scripts/install-deps); without it these fail, saying so.
 find_program(XVFB_RUN xvfb-run)
 add_executable(viewer_gltest viewer_gltest.cpp)
-target_link_libraries(viewer_gltest PRIVATE volfuse_core volfuse_testing nlohmann_json::nlohmann_json
+target_link_libraries(viewer_gltest PRIVATE volfuse_core volfuse_testing volfuse_run_cli
+    nlohmann_json::nlohmann_json
     GTest::gtest_main)
 target_compile_definitions(viewer_gltest PRIVATE
     VOLFUSE_VIEW="$<TARGET_FILE:volfuse-view>" VOLFUSE_CLI="$<TARGET_FILE:volfuse>"

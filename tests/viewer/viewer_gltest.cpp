@@ -4,15 +4,13 @@
 // within their budgets (the timing log); (c) a bad scene file is shown in the window, the
 // script runs on and the exit code is 0; (d) four panes render (two renderers, their
 // difference, the BSP cells).
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 #include <volfuse/image.hpp>
 
+#include "run_cli.hpp"
 #include "testing.hpp"
 
 namespace fs = std::filesystem;
@@ -20,29 +18,13 @@ using Json = nlohmann::json;
 
 namespace {
 
-struct RunResult {
-    int exit_code = -1;
-    std::string output;
-};
-
-RunResult shell(const std::string& command) {
-    RunResult r;
-    std::FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-    if (!pipe)
-        return r;
-    std::array<char, 4096> buffer;
-    std::size_t n;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-        r.output.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+using volfuse::testing::CliResult;
+using volfuse::testing::run_shell;
 
 // volfuse-view ARGS in a 1280x1024 Xvfb screen.
-RunResult view(const std::string& args) {
-    return shell(std::string(VOLFUSE_XVFB_RUN) + " -a -s \"-screen 0 1280x1024x24\" " +
-                 VOLFUSE_VIEW + " " + args);
+CliResult view(const std::string& args) {
+    return run_shell(std::string(VOLFUSE_XVFB_RUN) + " -a -s \"-screen 0 1280x1024x24\" " +
+                     VOLFUSE_VIEW + " " + args);
 }
 
 fs::path scratch(const std::string& name) {
@@ -87,7 +69,7 @@ TEST_F(Viewer, OrbitMatchesTheCli) {
       {"drag": {"from": [300, 300], "to": [420, 340], "button": "left", "frames": 20}},
       {"wait_until_refined": {"timeout_ms": 60000}}
     ])");
-    const RunResult r =
+    const CliResult r =
         view(scene.string() + " --renderer raycast --script " + (dir / "events.json").string() +
              " --screenshot " + (dir / "viewer.png").string() + " --save-scene " +
              (dir / "ended.json").string() + " --log " + (dir / "log.json").string());
@@ -96,9 +78,9 @@ TEST_F(Viewer, OrbitMatchesTheCli) {
     const Json original = read_json(scene);
     EXPECT_NE(saved["camera"]["eye"], original["camera"]["eye"]) << "the drag did not orbit";
     EXPECT_EQ(saved["render"]["renderer"], "raycast");
-    const RunResult cli =
-        shell(std::string(VOLFUSE_CLI) + " render " + (dir / "ended.json").string() + " -o " +
-              (dir / "cli.png").string());
+    const CliResult cli =
+        run_shell(std::string(VOLFUSE_CLI) + " render " + (dir / "ended.json").string() + " -o " +
+                  (dir / "cli.png").string());
     ASSERT_EQ(cli.exit_code, 0) << cli.output;
     const volfuse::Image shown = volfuse::read_png(dir / "viewer.png");
     const volfuse::Image expected = volfuse::read_png(dir / "cli.png");
@@ -122,7 +104,7 @@ TEST_F(Viewer, FirstFrameAfterADragIsInBudget) {
       {"drag": {"from": [200, 300], "to": [500, 300], "button": "left", "frames": 60}},
       {"wait_until_refined": {"timeout_ms": 60000}}
     ])");
-    const RunResult r = view("demo --size 256x256 --script " + (dir / "events.json").string() +
+    const CliResult r = view("demo --size 256x256 --script " + (dir / "events.json").string() +
                              " --log " + (dir / "log.json").string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const Json log = read_json(dir / "log.json");
@@ -169,7 +151,7 @@ TEST_F(Viewer, BadSceneIsShownNotFatal) {
       {"screenshot": ")" + (dir / "none.png").string() +
                                    R"("}
     ])");
-    const RunResult r = view(missing.string() + " --script " + (dir / "events.json").string() +
+    const CliResult r = view(missing.string() + " --script " + (dir / "events.json").string() +
                              " --log " + (dir / "log.json").string());
     EXPECT_EQ(r.exit_code, 0) << r.output;
     const Json log = read_json(dir / "log.json");
@@ -196,7 +178,7 @@ TEST_F(Viewer, FourPanesRender) {
       {"drag": {"from": [300, 300], "to": [340, 300], "frames": 4}},
       {"wait_until_refined": {"timeout_ms": 90000}}
     ])");
-    const RunResult r =
+    const CliResult r =
         view("demo --size 128x128 --renderer raycast --renderer cell-slice --script " +
              (dir / "events.json").string() + " --screenshot " + (dir / "split.png").string() +
              " --log " + (dir / "log.json").string());
