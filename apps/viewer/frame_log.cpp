@@ -24,10 +24,10 @@ double FrameLog::now_ms() const {
 
 void FrameLog::frame_shown(const PaneFrame& f, double upload_ms) {
     const double t = now_ms();
-    shown_.push_back({f.job, f.pane, f.renderer, f.moving, f.rung, f.rungs, t,
-                      ms_between(f.submitted, f.started), f.frame.stats.wall_ms,
-                      f.frame.stats.gpu_ms, f.set_scene_ms, ms_between(f.submitted, Clock::now()),
-                      upload_ms, f.error});
+    shown_.push_back({f.job, f.pane, f.renderer, f.moving, f.rung, f.rungs, f.spacing,
+                      f.frame.stats.samples, t, ms_between(f.submitted, f.started),
+                      f.frame.stats.wall_ms, f.frame.stats.gpu_ms, f.set_scene_ms,
+                      ms_between(f.submitted, Clock::now()), upload_ms, f.error});
     if (!drags_.empty() && f.pane == 0 && f.job >= drags_.back().first_job && f.error.empty()) {
         Drag& d = drags_.back();
         if (d.first_render_ms < 0)
@@ -96,6 +96,8 @@ void FrameLog::write(const std::filesystem::path& path) const {
                {"moving", s.moving},
                {"rung", s.rung},
                {"rungs", s.rungs},
+               {"spacing", s.spacing == Spacing::Near ? "near" : "uniform"},
+               {"samples", s.samples},
                {"t_ms", s.t_ms},
                {"queue_ms", s.queue_ms},
                {"render_ms", s.render_ms},

@@ -43,6 +43,8 @@ private:
         std::string renderer;
         bool moving;
         std::size_t rung, rungs;
+        Spacing spacing;
+        std::uint64_t samples;
         double t_ms, queue_ms, render_ms, gpu_ms, set_scene_ms, latency_ms, upload_ms;
         std::string error;
     };

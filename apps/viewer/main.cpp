@@ -5,6 +5,7 @@
 // internal errors, as in the CLI).
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <map>
 
 #include <volfuse/error.hpp>
 
@@ -30,6 +31,11 @@ int main(int argc, char** argv) {
     app.add_option("--save-scene", options.save_scene,
                    "with --script: write the edited scene with the camera it ended at");
     app.add_option("--log", options.log, "write per-frame timings (JSON) at exit");
+    app.add_option("--spacing", options.spacing,
+                   "sample spacing of the refining rungs: uniform, or near (denser near the eye)")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, volfuse::Spacing>{
+            {"uniform", volfuse::Spacing::Uniform}, {"near", volfuse::Spacing::Near}}))
+        ->default_str("uniform");
     app.footer("Example:\n  volfuse-view scenes/three-skulls.json --split 4\n"
                "  xvfb-run -a -s \"-screen 0 1280x1024x24\" volfuse-view "
                "scene.json --script events.json --screenshot out.png --log frames.json");

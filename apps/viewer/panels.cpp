@@ -115,6 +115,11 @@ void Viewer::side_panel() {
         ImGui::Checkbox("stats", &show_stats_);
         ImGui::SameLine();
         ImGui::Checkbox("DCH (abuffer)", &show_dch_);
+        if (ImGui::Checkbox("near-eye spacing", &near_spacing_))
+            view_changed_ = true; // every pane's ladder is made again
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("While refining, sample densest near the eye (seed 001, "
+                              "render.oracle \"depth\"): a third of the samples");
         ImGui::Separator();
         scene_objects_panel();
     }

@@ -7,7 +7,7 @@
 namespace volfuse::viewer {
 
 PaneRenderer::PaneRenderer(const std::string& name, const Scene& scene, double budget_ms,
-                           LevelResources shared)
+                           Spacing spacing, LevelResources shared)
     : budget_ms_(budget_ms) {
     const auto start = std::chrono::steady_clock::now();
     if (name == "reference") { // CPU, minutes a frame: no ladder to measure
@@ -15,7 +15,7 @@ PaneRenderer::PaneRenderer(const std::string& name, const Scene& scene, double b
         plain_->set_scene(scene);
     } else {
         progressive_ = std::make_unique<ProgressiveRenderer>(
-            scene, name, budget_ms_, std::vector<Rung>{}, Progress{}, std::move(shared));
+            scene, name, budget_ms_, default_ladder(scene, spacing), Progress{}, std::move(shared));
     }
     setup_ms_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -21,7 +21,7 @@ public:
     // `scene` must stay alive while this is used; its level copies and uploads come from
     // `shared` (another pane's, or this pane's before an edit) where they serve the scene.
     // Throws what make_renderer and set_scene throw.
-    PaneRenderer(const std::string& name, const Scene& scene, double budget_ms,
+    PaneRenderer(const std::string& name, const Scene& scene, double budget_ms, Spacing spacing,
                  LevelResources shared);
 
     std::size_t rungs() const { return progressive_ ? progressive_->ladder().size() : 1; }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <volfuse/camera.hpp>
+#include <volfuse/progressive.hpp>
 #include <volfuse/renderer.hpp>
 #include <volfuse/scene.hpp>
 
@@ -35,6 +36,7 @@ struct RenderJob {
     // view (the first rung predicted within kDragBudgetMs); the UI climbs one rung a job
     // while the view rests.
     std::vector<long> rungs;
+    Spacing spacing = Spacing::Uniform; // of the rungs below the last
     Clock::time_point submitted = Clock::now();
 };
 
@@ -49,6 +51,7 @@ struct PaneFrame {
     std::string error;
     double set_scene_ms = 0.0; // make_renderer + set_scene before this frame (0: had the scene)
     std::size_t rung = 0, rungs = 1;
+    Spacing spacing = Spacing::Uniform;
     bool moving = false;    // the job was made during a drag
     bool abandoned = false; // newer input arrived mid-rung: no image, the newer job redraws
     Clock::time_point submitted, started, finished;

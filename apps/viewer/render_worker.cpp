@@ -98,6 +98,7 @@ PaneFrame RenderWorker::render_pane(const RenderJob& job, std::size_t pane) {
     out.camera = job.camera;
     out.submitted = job.submitted;
     out.moving = job.moving;
+    out.spacing = job.spacing;
     out.started = Clock::now();
     try {
         if (out.renderer == kBspCells) {
@@ -109,7 +110,7 @@ PaneFrame RenderWorker::render_pane(const RenderJob& job, std::size_t pane) {
             out.frame.stats.wall_ms = ms_between(out.started, Clock::now());
         } else {
             Slot& slot = slots_[out.renderer];
-            if (slot.scene != job.scene) {
+            if (slot.scene != job.scene || slot.spacing != job.spacing) {
                 // The uploads of this pane's last renderer, else of another pane's: the new
                 // renderer draws from them where its scene allows (a renderer switch, a
                 // transfer-function edit), so they are kept while it is made. The rest of
@@ -120,10 +121,11 @@ PaneFrame RenderWorker::render_pane(const RenderJob& job, std::size_t pane) {
                         shared = entry.second.renderer->levels();
                 slot.renderer.reset();
                 slot.scene = job.scene;
+                slot.spacing = job.spacing;
                 slot.error.clear();
                 try {
                     slot.renderer = std::make_unique<PaneRenderer>(
-                        out.renderer, *job.scene, kDragBudgetMs, std::move(shared));
+                        out.renderer, *job.scene, kDragBudgetMs, job.spacing, std::move(shared));
                     if (out.renderer != "reference") {
                         std::lock_guard<std::mutex> lock(mutex_);
                         if (device_.empty())

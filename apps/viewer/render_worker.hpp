@@ -42,6 +42,7 @@ private:
     struct Slot {
         std::unique_ptr<PaneRenderer> renderer;
         std::shared_ptr<const Scene> scene; // the scene it was made for (kept alive for it)
+        Spacing spacing = Spacing::Uniform; // and the spacing of its ladder
         std::string error;                  // making it failed for `scene`
     };
     void run();

@@ -66,7 +66,8 @@ void install_callbacks(GLFWwindow* window) {
 
 } // namespace
 
-Viewer::Viewer(ViewerOptions options) : options_(std::move(options)) {
+Viewer::Viewer(ViewerOptions options)
+    : options_(std::move(options)), near_spacing_(options_.spacing == Spacing::Near) {
     if (!options_.script.empty())
         script_ = load_script(options_.script);
     glfwSetErrorCallback(
@@ -235,7 +236,8 @@ bool Viewer::up_to_date(int p) {
     if (!scene_ || pane.renderer.empty())
         return true;
     if (!pane.has_frame || pane.last.renderer != pane.renderer ||
-        pane.last.scene != scene_->edited() || !same_camera(pane.last.camera, camera_))
+        pane.last.scene != scene_->edited() || !same_camera(pane.last.camera, camera_) ||
+        pane.last.spacing != spacing())
         return false;
     return !pane.last.error.empty() || pane.last.rung + 1 >= pane.last.rungs;
 }
@@ -256,6 +258,7 @@ void Viewer::submit_if_changed() {
     job.scene = scene_->edited();
     job.camera = camera_;
     job.moving = moving_;
+    job.spacing = spacing();
     job.submitted = Clock::now();
     job.renderers.assign(std::size_t(split_), "");
     job.rungs.assign(std::size_t(split_), kFirstRung);
@@ -265,7 +268,8 @@ void Viewer::submit_if_changed() {
             continue;
         job.renderers[std::size_t(p)] = pane.renderer;
         if (pane.has_frame && pane.last.error.empty() && pane.last.renderer == pane.renderer &&
-            pane.last.scene == job.scene && same_camera(pane.last.camera, camera_))
+            pane.last.scene == job.scene && same_camera(pane.last.camera, camera_) &&
+            pane.last.spacing == job.spacing)
             job.rungs[std::size_t(p)] = long(pane.last.rung) + 1; // resting: climb a rung
     }
     if (std::all_of(job.renderers.begin(), job.renderers.end(),

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include <volfuse/progressive.hpp>
+
 #include "frame_log.hpp"
 #include "pane_view.hpp"
 #include "render_worker.hpp"
@@ -39,6 +41,7 @@ struct ViewerOptions {
     std::string screenshot;             // written at the end of the script
     std::string save_scene;             // the edited scene and camera, at the end of the script
     std::string log;                    // the timing log, at exit
+    Spacing spacing = Spacing::Uniform; // of the progressive rungs below the last
 };
 
 class Viewer {
@@ -127,6 +130,8 @@ private:
     std::string window_shot_; // script: write the whole window after the next frame
     // Panels
     bool show_help_ = false, show_stats_ = true, show_dch_ = false, show_files_ = false;
+    bool near_spacing_ = false; // the rungs below the last spaced near the eye (seed 001)
+    Spacing spacing() const { return near_spacing_ ? Spacing::Near : Spacing::Uniform; }
     std::string file_dir_, file_name_, save_path_;
     int tf_volume_ = 0;
     std::vector<Histogram> histograms_; // per volume, over its window

@@ -11,8 +11,8 @@ target_compile_definitions(viewer_gltest PRIVATE
     VOLFUSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VOLFUSE_XVFB_RUN="${XVFB_RUN}")
 add_dependencies(viewer_gltest volfuse-view volfuse)
 # One entry per case (the executable alone runs them all).
-foreach(case OrbitMatchesTheCli FirstFrameAfterADragIsInBudget BadSceneIsShownNotFatal
-             FourPanesRender)
+foreach(case OrbitMatchesTheCli NearSpacingRefinesToTheSameImage FirstFrameAfterADragIsInBudget
+             BadSceneIsShownNotFatal FourPanesRender)
     add_test(NAME viewer_${case} COMMAND viewer_gltest --gtest_filter=Viewer.${case})
     set_tests_properties(viewer_${case} PROPERTIES LABELS gl TIMEOUT 300
         ENVIRONMENT "VOLFUSE_DATA_DIR=${VOLFUSE_DATA_DIR};VOLFUSE_TEST_OUTPUT=${VOLFUSE_TEST_OUTPUT}")

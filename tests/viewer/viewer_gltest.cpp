@@ -27,8 +27,13 @@ CliResult view(const std::string& args) {
                      VOLFUSE_VIEW + " " + args);
 }
 
+fs::path scratch_path(const std::string& name) {
+    return fs::absolute(volfuse::testing::output_dir() / ("viewer-" + name));
+}
+
+// scratch_path(name), emptied.
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::absolute(volfuse::testing::output_dir() / ("viewer-" + name));
+    const fs::path dir = scratch_path(name);
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
@@ -61,18 +66,18 @@ protected:
 // the 8-bit round trip through the window's texture and linear filtering at texel centres
 // differ (40 dB is far below what that costs and far above any other camera: one degree
 // off gives about 25 dB).
-TEST_F(Viewer, OrbitMatchesTheCli) {
+void orbit_matches_the_cli(const std::string& name, const std::string& options) {
     const fs::path scene = fs::path(VOLFUSE_SOURCE_DIR) / "bench" / "scenes" / "colin27.json";
     VOLFUSE_REQUIRE_DATA(volfuse::testing::data_path("mricron/ch2better.nii.gz"));
-    const fs::path dir = scratch("orbit");
+    const fs::path dir = scratch(name);
     write(dir / "events.json", R"([
       {"drag": {"from": [300, 300], "to": [420, 340], "button": "left", "frames": 20}},
       {"wait_until_refined": {"timeout_ms": 60000}}
     ])");
-    const CliResult r =
-        view(scene.string() + " --renderer raycast --script " + (dir / "events.json").string() +
-             " --screenshot " + (dir / "viewer.png").string() + " --save-scene " +
-             (dir / "ended.json").string() + " --log " + (dir / "log.json").string());
+    const CliResult r = view(
+        scene.string() + " --renderer raycast " + options + " --script " +
+        (dir / "events.json").string() + " --screenshot " + (dir / "viewer.png").string() +
+        " --save-scene " + (dir / "ended.json").string() + " --log " + (dir / "log.json").string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const Json saved = read_json(dir / "ended.json");
     const Json original = read_json(scene);
@@ -84,8 +89,25 @@ TEST_F(Viewer, OrbitMatchesTheCli) {
     ASSERT_EQ(cli.exit_code, 0) << cli.output;
     const volfuse::Image shown = volfuse::read_png(dir / "viewer.png");
     const volfuse::Image expected = volfuse::read_png(dir / "cli.png");
-    EXPECT_TRUE(
-        volfuse::testing::images_match("viewer_orbit", shown, expected, {40.0, 0.01, 4.0 / 255.0}));
+    EXPECT_TRUE(volfuse::testing::images_match("viewer_" + name, shown, expected,
+                                               {40.0, 0.01, 4.0 / 255.0}));
+}
+
+TEST_F(Viewer, OrbitMatchesTheCli) {
+    orbit_matches_the_cli("orbit", "");
+}
+
+// The same with the refining rungs spaced near the eye: every frame logged says so, some of
+// them are refining rungs, and the last rung is the scene's image still.
+TEST_F(Viewer, NearSpacingRefinesToTheSameImage) {
+    orbit_matches_the_cli("orbit-near", "--spacing near");
+    const Json log = read_json(scratch_path("orbit-near") / "log.json");
+    int near_rungs = 0;
+    for (const Json& f : log["frames"]) {
+        EXPECT_EQ(f["spacing"], "near");
+        near_rungs += f["rung"].get<int>() + 1 < f["rungs"].get<int>() ? 1 : 0;
+    }
+    EXPECT_GT(near_rungs, 0);
 }
 
 // (b) The demo scene at 256x256, refined, then a drag of 60 window frames. The window keeps
