@@ -48,7 +48,7 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
     // from three slices of opacities at a time.
     const glm::ivec3 n = volume.dims;
     const std::size_t nx = std::size_t(n.x), slice = nx * std::size_t(n.y);
-    std::vector<std::uint8_t> feature(count, 0);
+    std::vector<float> strength(count, 0.0f); // per cell, its voxels' largest
     volume.values.visit([&](auto voxels) {
         using T = typename decltype(voxels)::value_type;
         // Types of at most 16 bits tabulate the transfer function over every value.
@@ -101,7 +101,6 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
             for (std::size_t i = 0; i < slice; ++i)
                 out[i] = alpha_of(in[i]);
         };
-        const double t2 = options.threshold * options.threshold;
         // Slabs of one cell layer, taken by the threads in turn: each writes its own cells.
         std::atomic<int> next{0};
         run_on_threads(worker_count(0, std::size_t(field.cells.z)), [&](unsigned thread) {
@@ -114,20 +113,24 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
                     load(std::min(k + 1, n.z - 1), slices[2]);
                     const std::vector<float>&below = slices[0], &at = slices[1], &above = slices[2];
                     const std::size_t slab = std::size_t(k) * slice;
-                    // Whether an edge from voxel (i, j, k) at `v` to a neighbour passes
-                    // through more than the threshold of opacity change.
-                    auto edge_feature = [&](int i, int j, int kk, std::size_t v) {
+                    // The largest opacity change along an edge from voxel (i, j, k) at `v`
+                    // to a face neighbour.
+                    auto edge_strength = [&](int i, int j, int kk, std::size_t v) {
                         const T a = voxels[v];
-                        return (i > 0 && edge_variation(a, voxels[v - 1]) > options.threshold) ||
-                               (i + 1 < n.x &&
-                                edge_variation(a, voxels[v + 1]) > options.threshold) ||
-                               (j > 0 && edge_variation(a, voxels[v - nx]) > options.threshold) ||
-                               (j + 1 < n.y &&
-                                edge_variation(a, voxels[v + nx]) > options.threshold) ||
-                               (kk > 0 &&
-                                edge_variation(a, voxels[v - slice]) > options.threshold) ||
-                               (kk + 1 < n.z &&
-                                edge_variation(a, voxels[v + slice]) > options.threshold);
+                        double e = 0.0;
+                        if (i > 0)
+                            e = std::max(e, edge_variation(a, voxels[v - 1]));
+                        if (i + 1 < n.x)
+                            e = std::max(e, edge_variation(a, voxels[v + 1]));
+                        if (j > 0)
+                            e = std::max(e, edge_variation(a, voxels[v - nx]));
+                        if (j + 1 < n.y)
+                            e = std::max(e, edge_variation(a, voxels[v + nx]));
+                        if (kk > 0)
+                            e = std::max(e, edge_variation(a, voxels[v - slice]));
+                        if (kk + 1 < n.z)
+                            e = std::max(e, edge_variation(a, voxels[v + slice]));
+                        return e;
                     };
                     for (int j = 0; j < n.y; ++j) {
                         const std::size_t row = std::size_t(j) * nx;
@@ -140,14 +143,15 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
                                 double(at[row + std::size_t(std::max(i - 1, 0))]);
                             const double gy = double(at[up + x]) - double(at[down + x]);
                             const double gz = double(above[row + x]) - double(below[row + x]);
-                            if (0.25 * (gx * gx + gy * gy + gz * gz) > t2 ||
-                                edge_feature(i, j, k, slab + row + x)) {
-                                const glm::ivec3 c = glm::ivec3(i, j, k) / field.cell;
-                                feature[(std::size_t(c.z) * std::size_t(field.cells.y) +
-                                         std::size_t(c.y)) *
-                                            std::size_t(field.cells.x) +
-                                        std::size_t(c.x)] = 1;
-                            }
+                            const double g = 0.5 * std::sqrt(gx * gx + gy * gy + gz * gz);
+                            const double e = std::max(g, edge_strength(i, j, k, slab + row + x));
+                            const glm::ivec3 c = glm::ivec3(i, j, k) / field.cell;
+                            float& cell_strength =
+                                strength[(std::size_t(c.z) * std::size_t(field.cells.y) +
+                                          std::size_t(c.y)) *
+                                             std::size_t(field.cells.x) +
+                                         std::size_t(c.x)];
+                            cell_strength = std::max(cell_strength, float(e));
                         }
                     }
                     std::swap(slices[0], slices[1]);
@@ -158,7 +162,8 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
             }
         });
     });
-    field.features = std::uint64_t(std::count(feature.begin(), feature.end(), 1));
+    field.features = std::uint64_t(std::count_if(strength.begin(), strength.end(),
+                                                 [&](float e) { return e > options.threshold; }));
 
     // Distances between cell centres in world units. A point anywhere in a cell's share of
     // the volume lies within half the cell's diagonal of its centre; a feature voxel within
@@ -169,15 +174,21 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
                              glm::length(glm::dvec3(world_from_index[1])),
                              glm::length(glm::dvec3(world_from_index[2])));
     const glm::dvec3 cell_size = spacing * double(field.cell);
-    const std::vector<float> distance = distance_transform(feature, field.cells, cell_size);
     const double diagonal = (double(field.cell) - 0.5) * glm::length(spacing);
-    field.steps.resize(count);
-    for (std::size_t c = 0; c < count; ++c) {
-        const double free = std::max(0.0, double(distance[c]) - diagonal) / options.base_step;
-        int steps = 1;
-        while (steps < largest && 2.0 * steps <= free)
-            steps *= 2;
-        field.steps[c] = std::uint8_t(steps);
+    field.steps.assign(count, 1);
+    // A step of m base steps may not pass a voxel whose opacity changes by more than
+    // threshold * 2 / m: longer steps need smoother medium (m = 2: the threshold itself).
+    std::vector<std::uint8_t> feature(count);
+    for (int m = 2; m <= largest; m *= 2) {
+        const float level = float(options.threshold * 2.0 / double(m));
+        for (std::size_t c = 0; c < count; ++c)
+            feature[c] = strength[c] > level ? 1 : 0;
+        const std::vector<float> distance = distance_transform(feature, field.cells, cell_size);
+        for (std::size_t c = 0; c < count; ++c) {
+            const double free = std::max(0.0, double(distance[c]) - diagonal) / options.base_step;
+            if (field.steps[c] == m / 2 && double(m) <= free)
+                field.steps[c] = std::uint8_t(m);
+        }
     }
     if (progress)
         progress(1.0);

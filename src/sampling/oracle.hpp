@@ -11,10 +11,16 @@
 // neighbour (sampling/opacity_span.hpp): the trilinear field passes through them, so a
 // TF band between two transparent materials (a label map's edges) is not stepped over
 // though both voxels are transparent. A step no longer than that distance cannot pass over
-// such a voxel. The answer is stored at the cells' reduced resolution, as the power of two
-// of base steps at most the distance from anywhere in the cell (so conservative by
-// cell - 1/2 voxel diagonals), clamped to [1, 2^lmax]. Plain C++; recomputed when the transfer
-// function changes.
+// such a voxel. Also beyond the paper, the threshold tightens with the step: a step of m base
+// steps keeps that distance from the voxels whose opacity changes by more than
+// threshold * 2 / m (m = 2: the threshold itself; one distance transform per m), so the
+// longest steps cross only the smoothest medium. The paper's single threshold let them pass
+// the faint semi-transparent rim of a skull-stripped brain, whose small per-voxel changes
+// add up along grazing rays: at equal samples (1/5.5 of plain slicing) 35.6 dB before, and
+// 1/10.8 at 38.3 dB now (bench/README.md, "Adaptive"). The answer is stored at the cells'
+// reduced resolution, as the power of two of base steps at most the distance from anywhere
+// in the cell (so conservative by cell - 1/2 voxel diagonals), clamped to [1, 2^lmax]. Plain
+// C++; recomputed when the transfer function changes.
 #pragma once
 
 #include <cstdint>
@@ -33,7 +39,7 @@ struct OracleOptions {
     OracleKind kind = OracleKind::Data;
     int lmax = 3;            // sampling distances 1 … 2^lmax base steps
     double base_step = 0.5;  // the base step, in world units
-    double threshold = 0.01; // data: opacity gradient magnitude per voxel that is a feature
+    double threshold = 0.01; // data: opacity change per voxel that is a feature (steps of 2)
     int cell = 0;            // voxels per cell edge; 0: 1, doubled until <= 256 cells an axis
 };
 
@@ -41,7 +47,7 @@ struct OracleField {
     int cell = 1;                    // voxels per cell edge
     glm::ivec3 cells{0};             // cells per axis
     std::vector<std::uint8_t> steps; // per cell (x fastest): base steps, a power of two
-    std::uint64_t features = 0;      // data: cells holding a feature voxel
+    std::uint64_t features = 0;      // data: cells holding a feature voxel (at the threshold)
 };
 
 // The oracle of `volume` (index i spacing from world_from_index) for classified opacity

@@ -129,15 +129,23 @@ TEST(Oracle, AHigherThresholdFindsFewerFeatures) {
         v, glm::dmat4(1.0), [](double x) { return 0.3 * x; }, o);
     EXPECT_GT(low.features, 0u);
     EXPECT_EQ(high.features, 0u);
-    for (std::uint8_t s : high.steps)
+    // Steps of 8 need the opacity to change by at most a quarter of the threshold, and it
+    // changes by 0.3 between neighbours across the surface: 1.25 lets every cell take them,
+    // 0.3 not those by the shell.
+    EXPECT_LT(*std::min_element(high.steps.begin(), high.steps.end()), 8);
+    o.threshold = 1.25;
+    for (std::uint8_t s : compute_oracle(
+                              v, glm::dmat4(1.0), [](double x) { return 0.3 * x; }, o)
+                              .steps)
         EXPECT_EQ(s, 8);
 }
 
 // Property: on random volumes, thresholds, spacings and base steps, no point of a cell the
-// oracle lets a step longer than one base step pass lies nearer than that step to a voxel
-// whose opacity gradient passes the threshold (found here directly from the definition:
-// central differences with clamped neighbours, magnitude per voxel). So no sample next to
-// such a voxel is skipped.
+// oracle lets a step of m > 1 base steps pass lies nearer than that step to a voxel whose
+// opacity gradient passes threshold * 2 / m (m = 2: the threshold; found here directly from
+// the definition: central differences with clamped neighbours, magnitude per voxel). So no
+// sample next to a voxel above the threshold is skipped, and longer steps keep away from
+// smaller changes.
 TEST(Oracle, DataNeverSkipsASampleNextToAFeatureOnRandomVolumes) {
     std::mt19937 random(11);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -180,15 +188,16 @@ TEST(Oracle, DataNeverSkipsASampleNextToAFeatureOnRandomVolumes) {
             k = std::clamp(k, 0, dims.z - 1);
             return opacity(values[std::size_t((k * dims.y + j) * dims.x + i)]);
         };
-        std::vector<glm::dvec3> features;
+        std::vector<glm::dvec4> features; // position, gradient magnitude
         for (int k = 0; k < dims.z; ++k)
             for (int j = 0; j < dims.y; ++j)
                 for (int i = 0; i < dims.x; ++i) {
                     const glm::dvec3 g(at(i + 1, j, k) - at(i - 1, j, k),
                                        at(i, j + 1, k) - at(i, j - 1, k),
                                        at(i, j, k + 1) - at(i, j, k - 1));
-                    if (0.5 * glm::length(g) > o.threshold)
-                        features.push_back(glm::dvec3(i, j, k) * spacing);
+                    if (0.5 * glm::length(g) > o.threshold / 4.0) // the level of 8 steps
+                        features.push_back(
+                            glm::dvec4(glm::dvec3(i, j, k) * spacing, 0.5 * glm::length(g)));
                 }
         ASSERT_FALSE(features.empty()) << "trial " << trial;
         for (int cz = 0; cz < f.cells.z; ++cz)
@@ -203,7 +212,10 @@ TEST(Oracle, DataNeverSkipsASampleNextToAFeatureOnRandomVolumes) {
                     const glm::dvec3 c(cx, cy, cz);
                     const glm::dvec3 lo = (c * double(f.cell) - 0.5) * spacing;
                     const glm::dvec3 hi = ((c + 1.0) * double(f.cell) - 0.5) * spacing;
-                    for (const glm::dvec3& p : features) {
+                    for (const glm::dvec4& feature : features) {
+                        if (feature.w <= o.threshold * 2.0 / double(steps))
+                            continue;
+                        const glm::dvec3 p(feature);
                         const glm::dvec3 d = glm::max(glm::max(lo - p, p - hi), glm::dvec3(0.0));
                         ASSERT_LE(steps * o.base_step, glm::length(d) + 1e-9)
                             << "trial " << trial << ", cell " << cx << " " << cy << " " << cz;
