@@ -87,9 +87,9 @@ public:
     // Renders the scene set last through `camera` at the scene's image size.
     virtual Frame render(const Camera& camera) = 0;
     // render(camera), asking `interrupted` (when set) between the parts of the frame where
-    // the renderer can split it, each part drawn to the end first: raycast by bands of rows,
-    // cell-raycast and cell-slice by cells. nullopt when it abandoned the frame. The other
-    // renderers draw the whole frame. The same pixels as render() when it is not abandoned.
+    // the renderer can split it, each part drawn to the end first: raycast and adaptive by
+    // bands of rows, cell-raycast and cell-slice by cells (abuffer draws the whole frame).
+    // nullopt when it abandoned the frame. The same pixels as render() when it is not.
     virtual std::optional<Frame> render_interruptible(const Camera& camera,
                                                       const Interrupt& interrupted) {
         (void)interrupted;

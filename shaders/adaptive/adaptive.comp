@@ -49,6 +49,7 @@ uniform float u_step;     // the base step: the distance between slices, world u
 uniform float u_depth0;   // the view depth of slice 0 (from the eye, or the eye plane)
 uniform int u_last_slice; // a multiple of 2^LMAX
 uniform float u_lateral;  // a level-0 pixel's width in base steps (perspective: at depth 1)
+uniform int u_tile_row0;  // the first row of tiles of this dispatch (a band of the frame)
 
 const int kNever = 0x7fffffff; // no next slice
 
@@ -122,7 +123,7 @@ vec2 synthesize(int l, ivec2 p) {
 #endif
 
 void main() {
-    const ivec2 tile = ivec2(gl_WorkGroupID.xy) * TILE;
+    const ivec2 tile = (ivec2(gl_WorkGroupID.xy) + ivec2(0, u_tile_row0)) * TILE;
     const ivec2 local = ivec2(gl_LocalInvocationID.xy);
     const ivec2 pixel = tile + local;
     const uint me = gl_LocalInvocationIndex;

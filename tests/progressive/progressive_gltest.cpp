@@ -191,9 +191,11 @@ TEST(Progressive, AnInterruptAbandonsARungBetweenItsParts) {
     Scene scene = blob_scene();
     scene.volumes.push_back(centred_volume(blob_volume({40, 32, 36}, {1.2, 1.0, 1.1}, 3), {1, 0, 0},
                                            35.0, {0.3, 0.6, 1.0}, 0.3));
-    for (const char* name : {"raycast", "cell-raycast", "cell-slice", "abuffer"}) {
+    const Scene lone = blob_scene(); // the adaptive renderer draws one volume
+    for (const char* name : {"raycast", "cell-raycast", "cell-slice", "abuffer", "adaptive"}) {
         SCOPED_TRACE(name);
-        ProgressiveRenderer progressive(scene, name, 30.0);
+        const bool banded = std::string(name) == "raycast" || std::string(name) == "adaptive";
+        ProgressiveRenderer progressive(std::string(name) == "adaptive" ? lone : scene, name, 30.0);
         const std::size_t last = progressive.ladder().size() - 1;
         const Frame whole = progressive.render(scene.camera, last);
         int asked = 0;
@@ -210,7 +212,7 @@ TEST(Progressive, AnInterruptAbandonsARungBetweenItsParts) {
             EXPECT_TRUE(abandoned);
             continue;
         }
-        const int parts = std::string(name) == "raycast" ? 8 : int(whole.stats.cells);
+        const int parts = banded ? 8 : int(whole.stats.cells);
         std::printf("%s: %d parts\n", name, parts);
         EXPECT_GE(parts, 2);
         EXPECT_EQ(asked, parts - 1); // between every two parts

@@ -19,6 +19,7 @@
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
 #include "render/common/gpu_volume.hpp"
+#include "render/common/interrupt.hpp"
 #include "render/common/oracle_texture.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/preintegration_texture.hpp"
@@ -97,7 +98,9 @@ public:
     }
 
     std::shared_ptr<SceneResources> resources() const override { return resources_; }
-    Frame render(const Camera& camera) override;
+    Frame render(const Camera& camera) override { return *render_interruptible(camera, {}); }
+    std::optional<Frame> render_interruptible(const Camera& camera,
+                                              const Interrupt& interrupted) override;
 
 private:
     // The pyramid's layout in shared memory: per level 1..lmax its side with the apron.
@@ -148,7 +151,11 @@ glm::dvec2 box_depths(const SceneVolume& volume, const Camera& camera) {
     return {std::max(range.x, 0.0), std::max(range.y, 0.0)};
 }
 
-Frame AdaptiveRenderer::render(const Camera& camera) {
+// An interruptible frame is dispatched in this many bands of tile rows.
+constexpr int kBands = 8;
+
+std::optional<Frame> AdaptiveRenderer::render_interruptible(const Camera& camera,
+                                                            const Interrupt& interrupted) {
     const auto start = std::chrono::steady_clock::now();
     const Scene& scene = *scene_;
     const std::uint64_t uploaded = resources_->follow_camera(camera);
@@ -201,8 +208,15 @@ Frame AdaptiveRenderer::render(const Camera& camera) {
     glBindImageTexture(VF_IMAGE_OUTPUT, color_.texture(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                        GL_RGBA32F);
     const int tile = tile_size(lmax_);
-    glDispatchCompute(GLuint((scene.width + tile - 1) / tile),
-                      GLuint((scene.height + tile - 1) / tile), 1);
+    const int rows = (scene.height + tile - 1) / tile;
+    const int bands = interrupted ? std::min(kBands, rows) : 1;
+    for (int b = 0; b < bands; ++b) {
+        if (b > 0 && abandoned(interrupted))
+            return std::nullopt;
+        const int row0 = rows * b / bands, row1 = rows * (b + 1) / bands;
+        glUniform1i(loc("u_tile_row0"), row0);
+        glDispatchCompute(GLuint((scene.width + tile - 1) / tile), GLuint(row1 - row0), 1);
+    }
     glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
                     GL_SHADER_STORAGE_BARRIER_BIT);
     timer_.end();
