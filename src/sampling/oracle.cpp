@@ -114,22 +114,20 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
                     const std::vector<float>&below = slices[0], &at = slices[1], &above = slices[2];
                     const std::size_t slab = std::size_t(k) * slice;
                     // The largest opacity change along an edge from voxel (i, j, k) at `v`
-                    // to a face neighbour.
-                    auto edge_strength = [&](int i, int j, int kk, std::size_t v) {
+                    // to a face neighbour, from `e`; it stops once past the threshold (a
+                    // feature for every step length then).
+                    auto edge_strength = [&](int i, int j, int kk, std::size_t v, double e) {
                         const T a = voxels[v];
-                        double e = 0.0;
-                        if (i > 0)
-                            e = std::max(e, edge_variation(a, voxels[v - 1]));
-                        if (i + 1 < n.x)
-                            e = std::max(e, edge_variation(a, voxels[v + 1]));
-                        if (j > 0)
-                            e = std::max(e, edge_variation(a, voxels[v - nx]));
-                        if (j + 1 < n.y)
-                            e = std::max(e, edge_variation(a, voxels[v + nx]));
-                        if (kk > 0)
-                            e = std::max(e, edge_variation(a, voxels[v - slice]));
-                        if (kk + 1 < n.z)
-                            e = std::max(e, edge_variation(a, voxels[v + slice]));
+                        auto edge = [&](bool inside, std::size_t w) {
+                            if (inside && e <= options.threshold)
+                                e = std::max(e, edge_variation(a, voxels[w]));
+                        };
+                        edge(i > 0, v - 1);
+                        edge(i + 1 < n.x, v + 1);
+                        edge(j > 0, v - nx);
+                        edge(j + 1 < n.y, v + nx);
+                        edge(kk > 0, v - slice);
+                        edge(kk + 1 < n.z, v + slice);
                         return e;
                     };
                     for (int j = 0; j < n.y; ++j) {
@@ -143,15 +141,18 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
                                 double(at[row + std::size_t(std::max(i - 1, 0))]);
                             const double gy = double(at[up + x]) - double(at[down + x]);
                             const double gz = double(above[row + x]) - double(below[row + x]);
-                            const double g = 0.5 * std::sqrt(gx * gx + gy * gy + gz * gz);
-                            const double e = std::max(g, edge_strength(i, j, k, slab + row + x));
                             const glm::ivec3 c = glm::ivec3(i, j, k) / field.cell;
                             float& cell_strength =
                                 strength[(std::size_t(c.z) * std::size_t(field.cells.y) +
                                           std::size_t(c.y)) *
                                              std::size_t(field.cells.x) +
                                          std::size_t(c.x)];
-                            cell_strength = std::max(cell_strength, float(e));
+                            if (cell_strength > options.threshold)
+                                continue; // a feature for every length already
+                            const double g = 0.5 * std::sqrt(gx * gx + gy * gy + gz * gz);
+                            const double e = edge_strength(i, j, k, slab + row + x,
+                                                           std::max(g, double(cell_strength)));
+                            cell_strength = float(e);
                         }
                     }
                     std::swap(slices[0], slices[1]);
@@ -178,18 +179,28 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
     field.steps.assign(count, 1);
     // A step of m base steps may not pass a voxel whose opacity changes by more than
     // threshold * 2 / m: longer steps need smoother medium (m = 2: the threshold itself).
-    std::vector<std::uint8_t> feature(count);
-    for (int m = 2; m <= largest; m *= 2) {
-        const float level = float(options.threshold * 2.0 / double(m));
-        for (std::size_t c = 0; c < count; ++c)
-            feature[c] = strength[c] > level ? 1 : 0;
-        const std::vector<float> distance = distance_transform(feature, field.cells, cell_size);
-        for (std::size_t c = 0; c < count; ++c) {
-            const double free = std::max(0.0, double(distance[c]) - diagonal) / options.base_step;
-            if (field.steps[c] == m / 2 && double(m) <= free)
-                field.steps[c] = std::uint8_t(m);
+    // One distance transform per length, on the threads in turn.
+    std::vector<int> lengths;
+    for (int m = 2; m <= largest; m *= 2)
+        lengths.push_back(m);
+    std::vector<std::vector<float>> distances(lengths.size());
+    std::atomic<std::size_t> next_length{0};
+    run_on_threads(worker_count(0, lengths.size()), [&](unsigned) {
+        for (std::size_t l; (l = next_length++) < lengths.size();) {
+            const float level = float(options.threshold * 2.0 / double(lengths[l]));
+            std::vector<std::uint8_t> feature(count);
+            for (std::size_t c = 0; c < count; ++c)
+                feature[c] = strength[c] > level ? 1 : 0;
+            distances[l] = distance_transform(feature, field.cells, cell_size);
         }
-    }
+    });
+    for (std::size_t l = 0; l < lengths.size(); ++l)
+        for (std::size_t c = 0; c < count; ++c) {
+            const double free =
+                std::max(0.0, double(distances[l][c]) - diagonal) / options.base_step;
+            if (field.steps[c] == lengths[l] / 2 && double(lengths[l]) <= free)
+                field.steps[c] = std::uint8_t(lengths[l]);
+        }
     if (progress)
         progress(1.0);
     return field;
