@@ -151,9 +151,6 @@ glm::dvec2 box_depths(const SceneVolume& volume, const Camera& camera) {
     return {std::max(range.x, 0.0), std::max(range.y, 0.0)};
 }
 
-// An interruptible frame is dispatched in this many bands of tile rows.
-constexpr int kBands = 8;
-
 std::optional<Frame> AdaptiveRenderer::render_interruptible(const Camera& camera,
                                                             const Interrupt& interrupted) {
     const auto start = std::chrono::steady_clock::now();
@@ -209,7 +206,7 @@ std::optional<Frame> AdaptiveRenderer::render_interruptible(const Camera& camera
                        GL_RGBA32F);
     const int tile = tile_size(lmax_);
     const int rows = (scene.height + tile - 1) / tile;
-    const int bands = interrupted ? std::min(kBands, rows) : 1;
+    const int bands = interrupt_bands(interrupted, rows);
     for (int b = 0; b < bands; ++b) {
         if (b > 0 && abandoned(interrupted))
             return std::nullopt;

@@ -93,9 +93,6 @@ private:
     gl::GpuTimer timer_;
 };
 
-// An interruptible frame is drawn in this many bands of rows.
-constexpr int kBands = 8;
-
 std::optional<Frame> RaycastRenderer::render_interruptible(const Camera& camera,
                                                            const Interrupt& interrupted) {
     const auto start = std::chrono::steady_clock::now();
@@ -134,7 +131,7 @@ std::optional<Frame> RaycastRenderer::render_interruptible(const Camera& camera,
     resources_->atlas().bind();
     stats_.bind();
     glBindVertexArray(empty_vao_.id());
-    const int bands = interrupted ? kBands : 1;
+    const int bands = interrupt_bands(interrupted, height);
     for (int b = 0; b < bands; ++b) {
         if (b > 0 && abandoned(interrupted)) {
             glDisable(GL_SCISSOR_TEST);
