@@ -1,14 +1,19 @@
 // Exact Euclidean distance transform (see distance_transform.hpp).
 #include "sampling/distance_transform.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+
+#include <volfuse/parallel.hpp>
 
 namespace volfuse::sampling {
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::size_t kBundle = 16; // lines worked together: 64 bytes of floats a point
 
 // One line of squared distances f (n samples, `h` apart) replaced by
 // min_q (h (p - q))^2 + f(q): the lower envelope of the parabolas rooted at each q.
@@ -55,36 +60,76 @@ void envelope(std::vector<double>& f, double h, std::vector<double>& out, std::v
     }
 }
 
+// Along x, each line's distances to its nearest feature by two sweeps (a line without one
+// stays infinite), squared.
+void first_pass(const std::vector<std::uint8_t>& feature, std::size_t nx, double h,
+                std::vector<float>& d2) {
+    const std::size_t lines = feature.size() / nx;
+    std::atomic<std::size_t> next{0};
+    run_on_threads(worker_count(0, lines / 256 + 1), [&](unsigned) {
+        for (std::size_t line; (line = next++) < lines;) {
+            const std::uint8_t* f = feature.data() + line * nx;
+            float* d = d2.data() + line * nx;
+            double last = -kInf; // the last feature's index so far
+            for (std::size_t p = 0; p < nx; ++p) {
+                if (f[p])
+                    last = double(p);
+                d[p] = float(h * h * (double(p) - last) * (double(p) - last));
+            }
+            last = kInf;
+            for (std::size_t p = nx; p-- > 0;) {
+                if (f[p])
+                    last = double(p);
+                d[p] = std::min(d[p], float(h * h * (last - double(p)) * (last - double(p))));
+            }
+        }
+    });
+}
+
 } // namespace
 
-std::vector<float> distance_transform(const std::vector<std::uint8_t>& feature,
-                                      const glm::ivec3& dims, const glm::dvec3& spacing) {
+void distance_transform(const std::vector<std::uint8_t>& feature, const glm::ivec3& dims,
+                        const glm::dvec3& spacing, std::vector<float>& distance) {
     const std::size_t nx = std::size_t(dims.x), ny = std::size_t(dims.y);
-    std::vector<double> d2(feature.size());
-    for (std::size_t i = 0; i < feature.size(); ++i)
-        d2[i] = feature[i] ? 0.0 : kInf;
-    std::vector<double> line, out, z;
-    std::vector<int> v;
+    // Squared distances, in place, as float: the envelope of each line is worked in double.
+    std::vector<float>& d2 = distance;
+    d2.resize(feature.size());
+    first_pass(feature, nx, spacing.x, d2);
     const std::size_t stride[3] = {1, nx, nx * ny};
-    for (int axis = 0; axis < 3; ++axis) {
+    for (int axis = 1; axis < 3; ++axis) {
         const std::size_t n = std::size_t(dims[axis]);
-        // Every line along `axis`: its first point runs over the other two axes.
-        const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-        for (std::size_t u = 0; u < std::size_t(dims[a1]); ++u)
-            for (std::size_t w = 0; w < std::size_t(dims[a2]); ++w) {
-                const std::size_t first = u * stride[a1] + w * stride[a2];
-                line.resize(n);
+        // Lines along `axis` in bundles of up to kBundle neighbours along x, so that they are
+        // read and written a cache line at a time; the bundles of a pass are independent,
+        // split over threads.
+        const std::size_t width = std::min(kBundle, nx);
+        const std::size_t bundles_x = (nx + width - 1) / width;
+        const int other = axis == 2 ? 1 : 2; // the axis, besides x, that the bundles run over
+        const std::size_t bundles = bundles_x * std::size_t(dims[other]);
+        std::atomic<std::size_t> next{0};
+        run_on_threads(worker_count(0, bundles / 64 + 1), [&](unsigned) {
+            std::vector<double> line(n), out, z;
+            std::vector<int> v;
+            std::vector<float> block(n * width);
+            for (std::size_t b; (b = next++) < bundles;) {
+                const std::size_t x0 = (b % bundles_x) * width;
+                const std::size_t lines = std::min(width, nx - x0);
+                const std::size_t first = x0 + (b / bundles_x) * stride[other];
                 for (std::size_t p = 0; p < n; ++p)
-                    line[p] = d2[first + p * stride[axis]];
-                envelope(line, spacing[axis], out, v, z);
+                    std::copy_n(&d2[first + p * stride[axis]], lines, &block[p * lines]);
+                for (std::size_t l = 0; l < lines; ++l) {
+                    for (std::size_t p = 0; p < n; ++p)
+                        line[p] = double(block[p * lines + l]);
+                    envelope(line, spacing[axis], out, v, z);
+                    for (std::size_t p = 0; p < n; ++p)
+                        block[p * lines + l] = float(out[p]);
+                }
                 for (std::size_t p = 0; p < n; ++p)
-                    d2[first + p * stride[axis]] = out[p];
+                    std::copy_n(&block[p * lines], lines, &d2[first + p * stride[axis]]);
             }
+        });
     }
-    std::vector<float> distance(d2.size());
-    for (std::size_t i = 0; i < d2.size(); ++i)
-        distance[i] = float(std::sqrt(d2[i]));
-    return distance;
+    for (float& d : d2)
+        d = std::sqrt(d);
 }
 
 } // namespace volfuse::sampling

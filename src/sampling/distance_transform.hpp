@@ -9,10 +9,11 @@
 
 namespace volfuse::sampling {
 
-// Per point of a dims grid (x fastest), the distance from it to the nearest point with
-// `feature` set, with points spacing[a] apart along axis a; +infinity everywhere when no
-// point is a feature.
-std::vector<float> distance_transform(const std::vector<std::uint8_t>& feature,
-                                      const glm::ivec3& dims, const glm::dvec3& spacing);
+// Per point of a dims grid (x fastest), into `distance` (resized; a caller may reuse its
+// storage between transforms), the distance from it to the nearest point with `feature`
+// set, with points spacing[a] apart along axis a; +infinity everywhere when no point is a
+// feature. Runs on every hardware thread.
+void distance_transform(const std::vector<std::uint8_t>& feature, const glm::ivec3& dims,
+                        const glm::dvec3& spacing, std::vector<float>& distance);
 
 } // namespace volfuse::sampling

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -95,12 +96,28 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
                 return double(span.variation(bin_of(double(a)), bin_of(double(b))));
             }
         };
+        // Every pair of 8-bit values' edge_variation, 256 x 256.
+        auto value_index = [](T x) {
+            return std::size_t(int(x) - int(std::numeric_limits<T>::min()));
+        };
+        std::vector<float> pairs;
+        if constexpr (sizeof(T) == 1) {
+            pairs.resize(256 * 256);
+            for (std::size_t a = 0; a < 256; ++a)
+                for (std::size_t b = 0; b < 256; ++b)
+                    pairs[256 * a + b] =
+                        float(edge_variation(T(int(a) + std::numeric_limits<T>::min()),
+                                             T(int(b) + std::numeric_limits<T>::min())));
+        }
         auto load = [&](int k, std::vector<float>& out) {
             out.resize(slice);
             const T* in = voxels.data() + std::size_t(k) * slice;
             for (std::size_t i = 0; i < slice; ++i)
                 out[i] = alpha_of(in[i]);
         };
+        std::vector<std::size_t> cell_of_x(nx); // voxel column -> cell column
+        for (std::size_t i = 0; i < nx; ++i)
+            cell_of_x[i] = i / std::size_t(field.cell);
         // Slabs of one cell layer, taken by the threads in turn: each writes its own cells.
         std::atomic<int> next{0};
         run_on_threads(worker_count(0, std::size_t(field.cells.z)), [&](unsigned thread) {
@@ -114,24 +131,34 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
                     const std::vector<float>&below = slices[0], &at = slices[1], &above = slices[2];
                     const std::size_t slab = std::size_t(k) * slice;
                     // The largest opacity change along an edge from voxel (i, j, k) at `v`
-                    // to a face neighbour, from `e`; it stops once past the threshold (a
-                    // feature for every step length then).
+                    // to a face neighbour, from `e`. A voxel on the volume's face stands
+                    // for its missing neighbour (an edge of no change). 8-bit values look
+                    // every edge up in `pairs`, without a branch; wider ones stop once past
+                    // the threshold (a feature for every step length then).
                     auto edge_strength = [&](int i, int j, int kk, std::size_t v, double e) {
-                        const T a = voxels[v];
-                        auto edge = [&](bool inside, std::size_t w) {
-                            if (inside && e <= options.threshold)
-                                e = std::max(e, edge_variation(a, voxels[w]));
-                        };
-                        edge(i > 0, v - 1);
-                        edge(i + 1 < n.x, v + 1);
-                        edge(j > 0, v - nx);
-                        edge(j + 1 < n.y, v + nx);
-                        edge(kk > 0, v - slice);
-                        edge(kk + 1 < n.z, v + slice);
-                        return e;
+                        const std::size_t w[6] = {
+                            i > 0 ? v - 1 : v,      i + 1 < n.x ? v + 1 : v,
+                            j > 0 ? v - nx : v,     j + 1 < n.y ? v + nx : v,
+                            kk > 0 ? v - slice : v, kk + 1 < n.z ? v + slice : v};
+                        if constexpr (sizeof(T) == 1) {
+                            const float* pair = pairs.data() + 256 * value_index(voxels[v]);
+                            float m = 0.0f;
+                            for (std::size_t u : w)
+                                m = std::max(m, pair[value_index(voxels[u])]);
+                            return std::max(e, double(m));
+                        } else {
+                            for (std::size_t u : w)
+                                if (e <= options.threshold)
+                                    e = std::max(e, edge_variation(voxels[v], voxels[u]));
+                            return e;
+                        }
                     };
                     for (int j = 0; j < n.y; ++j) {
                         const std::size_t row = std::size_t(j) * nx;
+                        float* const cell_row =
+                            strength.data() + (std::size_t(layer) * std::size_t(field.cells.y) +
+                                               std::size_t(j / field.cell)) *
+                                                  std::size_t(field.cells.x);
                         const std::size_t up = std::size_t(std::min(j + 1, n.y - 1)) * nx;
                         const std::size_t down = std::size_t(std::max(j - 1, 0)) * nx;
                         for (int i = 0; i < n.x; ++i) {
@@ -141,12 +168,7 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
                                 double(at[row + std::size_t(std::max(i - 1, 0))]);
                             const double gy = double(at[up + x]) - double(at[down + x]);
                             const double gz = double(above[row + x]) - double(below[row + x]);
-                            const glm::ivec3 c = glm::ivec3(i, j, k) / field.cell;
-                            float& cell_strength =
-                                strength[(std::size_t(c.z) * std::size_t(field.cells.y) +
-                                          std::size_t(c.y)) *
-                                             std::size_t(field.cells.x) +
-                                         std::size_t(c.x)];
+                            float& cell_strength = cell_row[cell_of_x[x]];
                             if (cell_strength > options.threshold)
                                 continue; // a feature for every length already
                             const double g = 0.5 * std::sqrt(gx * gx + gy * gy + gz * gz);
@@ -179,28 +201,23 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
     field.steps.assign(count, 1);
     // A step of m base steps may not pass a voxel whose opacity changes by more than
     // threshold * 2 / m: longer steps need smoother medium (m = 2: the threshold itself).
-    // One distance transform per length, on the threads in turn.
-    std::vector<int> lengths;
-    for (int m = 2; m <= largest; m *= 2)
-        lengths.push_back(m);
-    std::vector<std::vector<float>> distances(lengths.size());
-    std::atomic<std::size_t> next_length{0};
-    run_on_threads(worker_count(0, lengths.size()), [&](unsigned) {
-        for (std::size_t l; (l = next_length++) < lengths.size();) {
-            const float level = float(options.threshold * 2.0 / double(lengths[l]));
-            std::vector<std::uint8_t> feature(count);
-            for (std::size_t c = 0; c < count; ++c)
-                feature[c] = strength[c] > level ? 1 : 0;
-            distances[l] = distance_transform(feature, field.cells, cell_size);
-        }
-    });
-    for (std::size_t l = 0; l < lengths.size(); ++l)
+    // One distance transform per length (each on all threads), from the shortest: a cell
+    // takes m where it took m / 2 and the distance allows m.
+    std::vector<std::uint8_t> feature(count);
+    std::vector<float> distance;
+    for (int m = 2; m <= largest; m *= 2) {
+        const float level = float(options.threshold * 2.0 / double(m));
+        for (std::size_t c = 0; c < count; ++c)
+            feature[c] = strength[c] > level ? 1 : 0;
+        distance_transform(feature, field.cells, cell_size, distance);
         for (std::size_t c = 0; c < count; ++c) {
-            const double free =
-                std::max(0.0, double(distances[l][c]) - diagonal) / options.base_step;
-            if (field.steps[c] == lengths[l] / 2 && double(lengths[l]) <= free)
-                field.steps[c] = std::uint8_t(lengths[l]);
+            const double free = std::max(0.0, double(distance[c]) - diagonal) / options.base_step;
+            if (field.steps[c] == m / 2 && double(m) <= free)
+                field.steps[c] = std::uint8_t(m);
         }
+        if (progress)
+            progress(0.8 + 0.2 * double(std::countr_zero(unsigned(m))) / double(options.lmax));
+    }
     if (progress)
         progress(1.0);
     return field;

@@ -17,33 +17,40 @@
 namespace volfuse::sampling {
 namespace {
 
+// A small grid, and one whose lines along y and z fill several bundles of 16 along x (with a
+// remainder of 5) and are split over threads.
 TEST(DistanceTransform, MatchesBruteForceWithAnisotropicSpacing) {
-    const glm::ivec3 dims(9, 7, 5);
-    const glm::dvec3 spacing(1.0, 2.5, 0.75);
-    std::mt19937 random(5);
-    std::vector<std::uint8_t> feature(std::size_t(dims.x * dims.y * dims.z), 0);
-    std::vector<glm::ivec3> points;
-    for (int n = 0; n < 6; ++n) {
-        const glm::ivec3 p(int(random() % 9), int(random() % 7), int(random() % 5));
-        feature[std::size_t((p.z * dims.y + p.y) * dims.x + p.x)] = 1;
-        points.push_back(p);
+    for (const glm::ivec3 dims : {glm::ivec3(9, 7, 5), glm::ivec3(37, 30, 40)}) {
+        const glm::dvec3 spacing(1.0, 2.5, 0.75);
+        std::mt19937 random(5);
+        std::vector<std::uint8_t> feature(std::size_t(dims.x * dims.y * dims.z), 0);
+        std::vector<glm::ivec3> points;
+        for (int n = 0; n < 6; ++n) {
+            const glm::ivec3 p(int(random() % unsigned(dims.x)), int(random() % unsigned(dims.y)),
+                               int(random() % unsigned(dims.z)));
+            feature[std::size_t((p.z * dims.y + p.y) * dims.x + p.x)] = 1;
+            points.push_back(p);
+        }
+        std::vector<float> d;
+        distance_transform(feature, dims, spacing, d);
+        for (int z = 0; z < dims.z; ++z)
+            for (int y = 0; y < dims.y; ++y)
+                for (int x = 0; x < dims.x; ++x) {
+                    double best = std::numeric_limits<double>::infinity();
+                    for (const glm::ivec3& p : points)
+                        best = std::min(best,
+                                        glm::length(glm::dvec3(glm::ivec3(x, y, z) - p) * spacing));
+                    ASSERT_NEAR(d[std::size_t((z * dims.y + y) * dims.x + x)], best, 1e-4)
+                        << dims.x << "x" << dims.y << "x" << dims.z << " at " << x << " " << y
+                        << " " << z;
+                }
     }
-    const std::vector<float> d = distance_transform(feature, dims, spacing);
-    for (int z = 0; z < dims.z; ++z)
-        for (int y = 0; y < dims.y; ++y)
-            for (int x = 0; x < dims.x; ++x) {
-                double best = std::numeric_limits<double>::infinity();
-                for (const glm::ivec3& p : points)
-                    best =
-                        std::min(best, glm::length(glm::dvec3(glm::ivec3(x, y, z) - p) * spacing));
-                EXPECT_NEAR(d[std::size_t((z * dims.y + y) * dims.x + x)], best, 1e-4)
-                    << x << " " << y << " " << z;
-            }
 }
 
 TEST(DistanceTransform, NoFeatureIsInfinitelyFar) {
-    const std::vector<float> d =
-        distance_transform(std::vector<std::uint8_t>(8, 0), {2, 2, 2}, glm::dvec3(1.0));
+    std::vector<float> d(3, 0.0f); // resized to the grid
+    distance_transform(std::vector<std::uint8_t>(8, 0), {2, 2, 2}, glm::dvec3(1.0), d);
+    ASSERT_EQ(d.size(), 8u);
     for (float x : d)
         EXPECT_TRUE(std::isinf(x));
 }
@@ -172,14 +179,26 @@ TEST(Oracle, DataNeverSkipsASampleNextToAFeatureOnRandomVolumes) {
                                       (2.0 * b.w * b.w));
                     values.push_back(float(std::min(x, 1.0)));
                 }
-        v.values = values;
+        // Odd trials as uint8 (the oracle's table of every pair of values), even ones as float.
+        const bool bytes = trial % 2 == 1;
+        const double unit_value = bytes ? 255.0 : 1.0;
+        if (bytes) {
+            std::vector<std::uint8_t> raw;
+            for (float& x : values) {
+                raw.push_back(std::uint8_t(std::lround(x * 255.0)));
+                x = float(raw.back());
+            }
+            v.values = VoxelData::owned(raw);
+        } else {
+            v.values = values;
+        }
         v.compute_range();
         OracleOptions o;
         o.lmax = 3;
         o.base_step = 0.2 + 0.6 * unit(random);
         o.threshold = 0.005 + 0.05 * unit(random);
         o.cell = 1 + trial % 3; // 1, 2 and 3 voxels a cell
-        const auto opacity = [](double x) { return x * x; };
+        const auto opacity = [&](double x) { return (x / unit_value) * (x / unit_value); };
         const OracleField f = compute_oracle(v, glm::scale(glm::dmat4(1.0), spacing), opacity, o);
         // The feature voxels, from the definition.
         auto at = [&](int i, int j, int k) {
