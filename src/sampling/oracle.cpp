@@ -133,8 +133,9 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
                     // The largest opacity change along an edge from voxel (i, j, k) at `v`
                     // to a face neighbour, from `e`. A voxel on the volume's face stands
                     // for its missing neighbour (an edge of no change). 8-bit values look
-                    // every edge up in `pairs`, without a branch; wider ones stop once past
-                    // the threshold (a feature for every step length then).
+                    // every edge up in `pairs`; wider ones query the span for all six
+                    // unless `e` is past the threshold already (a feature for every step
+                    // length then). No branch per edge: they mispredicted.
                     auto edge_strength = [&](int i, int j, int kk, std::size_t v, double e) {
                         const std::size_t w[6] = {
                             i > 0 ? v - 1 : v,      i + 1 < n.x ? v + 1 : v,
@@ -147,10 +148,12 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
                                 m = std::max(m, pair[value_index(voxels[u])]);
                             return std::max(e, double(m));
                         } else {
+                            if (e > options.threshold)
+                                return e;
+                            double m = 0.0;
                             for (std::size_t u : w)
-                                if (e <= options.threshold)
-                                    e = std::max(e, edge_variation(voxels[v], voxels[u]));
-                            return e;
+                                m = std::max(m, edge_variation(voxels[v], voxels[u]));
+                            return std::max(e, m);
                         }
                     };
                     for (int j = 0; j < n.y; ++j) {
