@@ -111,7 +111,7 @@ if(VOLFUSE_BUILD_PYTHON)
     set(PYBIND11_FINDPYTHON ON)
     find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
     find_package(pybind11 CONFIG REQUIRED)
-    # Where `cmake --install` and the .deb put the module: Debian's python3 finds it in
+    # Where `cmake --install` and python3-volfuse put the module: Debian's python3 finds it in
     # /usr/lib/python3/dist-packages (its modules carry their ABI tag, so one folder serves all
     # versions); under /usr/local it looks in lib/python3.X/dist-packages instead.
     set(VOLFUSE_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING

@@ -8,4 +8,5 @@ set_target_properties(volfuse_python PROPERTIES OUTPUT_NAME volfuse
 target_include_directories(volfuse_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(volfuse_python PRIVATE volfuse_scene volfuse_render volfuse_progressive
     nlohmann_json::nlohmann_json)
-install(TARGETS volfuse_python LIBRARY DESTINATION ${VOLFUSE_PYTHON_INSTALL_DIR})
+# Component python: the Debian package python3-volfuse (cmake/Packaging.cmake).
+install(TARGETS volfuse_python LIBRARY DESTINATION ${VOLFUSE_PYTHON_INSTALL_DIR} COMPONENT python)

@@ -24,11 +24,14 @@ target_compile_features(volfuse_library INTERFACE cxx_std_20)
 set_target_properties(volfuse_library PROPERTIES EXPORT_NAME volfuse)
 add_library(volfuse::volfuse ALIAS volfuse_library)
 # Every library volfuse_library reaches (CMake refuses to generate when one is missing here).
+# Component dev, with the headers and the CMake package: the Debian package libvolfuse-dev
+# (cmake/Packaging.cmake).
 install(TARGETS volfuse_library volfuse_core volfuse_io volfuse_transfer volfuse_scene
     volfuse_reference volfuse_geometry volfuse_fusion volfuse_sampling volfuse_gl
     volfuse_render_common volfuse_render_raycast volfuse_render_slice volfuse_render_abuffer
     volfuse_render_adaptive volfuse_render volfuse_progressive
     EXPORT volfuseTargets
-    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
     INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/volfuse DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/volfuse DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+    COMPONENT dev)

@@ -21,4 +21,5 @@ target_include_directories(volfuse-view PRIVATE /usr/include/imgui/backends)
 # GLFW declares no GL itself: epoxy does, in every file, whichever header comes first.
 target_compile_definitions(volfuse-view PRIVATE GLFW_INCLUDE_NONE)
 set_target_properties(volfuse-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-install(TARGETS volfuse-view)
+# Component apps: the Debian package volfuse, beside the CLI (cmake/Packaging.cmake).
+install(TARGETS volfuse-view COMPONENT apps)

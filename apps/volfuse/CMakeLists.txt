@@ -35,4 +35,5 @@ target_link_libraries(volfuse PRIVATE volfuse_cli_exit_codes volfuse_scene volfu
     volfuse_progressive volfuse_fusion CLI11::CLI11
     nlohmann_json::nlohmann_json)
 set_target_properties(volfuse PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-install(TARGETS volfuse)
+# Component apps: the Debian package volfuse (cmake/Packaging.cmake).
+install(TARGETS volfuse COMPONENT apps)

@@ -29,7 +29,7 @@ step("configuring the consumer (find_package(volfuse) from ${prefix})"
     "-DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM}" "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}"
     "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}" "-DCMAKE_PREFIX_PATH=${prefix}"
     "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Wshadow -Werror")
-# Another volfuse on the machine (a .deb in /usr) must not have been taken instead.
+# Another volfuse on the machine (libvolfuse-dev in /usr) must not have been taken instead.
 file(STRINGS "${consumer_build}/CMakeCache.txt" found REGEX "^volfuse_DIR:")
 string(FIND "${found}" "volfuse_DIR:PATH=${prefix}/" at)
 if(NOT at EQUAL 0)
