@@ -1,6 +1,7 @@
-# install_consumer_test: `cmake --install` of this build into a scratch prefix, then a project
-# of its own (consumer/) found through find_package(volfuse) that renders the demo scene on GL,
-# and the installed CLI and Python module. Not in sanitizer or fuzzing builds: their static
+# install_consumer_test: `cmake --install` of this build into a scratch prefix (and of each of
+# its components, which must hold the same files between them), then a project of its own
+# (consumer/) found through find_package(volfuse) that renders the demo scene on GL, and the
+# installed CLI and Python module. Not in sanitizer or fuzzing builds: their static
 # libraries need the sanitizer runtimes, which a consumer does not link (and those builds run
 # no GL tests).
 if(VOLFUSE_SANITIZE OR VOLFUSE_FUZZ)

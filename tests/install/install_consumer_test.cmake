@@ -1,8 +1,9 @@
 # Run by CTest as cmake -P (tests/install/CMakeLists.txt): installs BUILD_DIR into
-# WORK_DIR/prefix, configures and builds CONSUMER_DIR against it with the build's generator and
-# compiler, runs it (it writes OUTPUT_DIR/install_consumer.png) and the installed CLI, and, given
-# PYTHON, imports the module installed in PREFIX/PYTHON_DIR. Each step that fails stops the test
-# with what it printed.
+# WORK_DIR/prefix, and each of its install components into a prefix of its own to check that
+# they hold those files once each, configures and builds CONSUMER_DIR against WORK_DIR/prefix
+# with the build's generator and compiler, runs it (it writes OUTPUT_DIR/install_consumer.png)
+# and the installed CLI, and, given PYTHON, imports the module installed in PREFIX/PYTHON_DIR.
+# Each step that fails stops the test with what it printed.
 cmake_minimum_required(VERSION 3.25)
 set(prefix "${WORK_DIR}/prefix")
 set(consumer_build "${WORK_DIR}/consumer-build")
@@ -23,6 +24,36 @@ endfunction()
 
 step("cmake --install ${BUILD_DIR} --prefix ${prefix} (is everything built?)"
     "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}" --config "${BUILD_TYPE}")
+# cpack makes a package of each component (cmake/Packaging.cmake): an install rule without
+# COMPONENT would put its files in a package volfuse-Unspecified, one in two components in two
+# packages that dpkg refuses to install together.
+file(GLOB_RECURSE installed LIST_DIRECTORIES false RELATIVE "${prefix}" "${prefix}/*")
+set(in_components "")
+foreach(component IN ITEMS apps dev python)
+    set(component_prefix "${WORK_DIR}/component-${component}")
+    step("cmake --install ${BUILD_DIR} --component ${component}" "${CMAKE_COMMAND}" --install
+        "${BUILD_DIR}" --prefix "${component_prefix}" --config "${BUILD_TYPE}"
+        --component ${component})
+    file(GLOB_RECURSE files LIST_DIRECTORIES false RELATIVE "${component_prefix}"
+        "${component_prefix}/*")
+    list(APPEND in_components ${files})
+endforeach()
+set(in_none ${installed})
+if(in_components)
+    list(REMOVE_ITEM in_none ${in_components})
+endif()
+set(seen "")
+set(in_several "")
+foreach(file IN LISTS in_components)
+    if(file IN_LIST seen)
+        list(APPEND in_several "${file}")
+    endif()
+    list(APPEND seen "${file}")
+endforeach()
+if(in_none OR in_several)
+    message(FATAL_ERROR "install_consumer_test: installed files in none of the components apps, "
+        "dev and python: '${in_none}'; in more than one: '${in_several}'")
+endif()
 # The project's warnings, as errors: the installed headers must compile cleanly for users too.
 step("configuring the consumer (find_package(volfuse) from ${prefix})"
     "${CMAKE_COMMAND}" -S "${CONSUMER_DIR}" -B "${consumer_build}" -G "${GENERATOR}"
