@@ -96,7 +96,7 @@ void FrameLog::write(const std::filesystem::path& path) const {
                {"moving", s.moving},
                {"rung", s.rung},
                {"rungs", s.rungs},
-               {"spacing", s.spacing == Spacing::Near ? "near" : "uniform"},
+               {"spacing", spacing_name(s.spacing)},
                {"samples", s.samples},
                {"t_ms", s.t_ms},
                {"queue_ms", s.queue_ms},

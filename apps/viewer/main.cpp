@@ -33,8 +33,7 @@ int main(int argc, char** argv) {
     app.add_option("--log", options.log, "write per-frame timings (JSON) at exit");
     app.add_option("--spacing", options.spacing,
                    "sample spacing of the refining rungs: uniform, or near (denser near the eye)")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, volfuse::Spacing>{
-            {"uniform", volfuse::Spacing::Uniform}, {"near", volfuse::Spacing::Near}}))
+        ->transform(CLI::CheckedTransformer(volfuse::spacing_names()))
         ->default_str("uniform");
     app.footer("Example:\n  volfuse-view scenes/three-skulls.json --split 4\n"
                "  xvfb-run -a -s \"-screen 0 1280x1024x24\" volfuse-view "

@@ -131,8 +131,7 @@ Command add_render_command(CLI::App& app) {
     sub->add_option("--spacing", o->spacing,
                     "Sample spacing of --progressive's rungs below the last: uniform, or near "
                     "(denser near the eye, render.oracle \"depth\")")
-        ->transform(CLI::CheckedTransformer(
-            std::map<std::string, Spacing>{{"uniform", Spacing::Uniform}, {"near", Spacing::Near}}))
+        ->transform(CLI::CheckedTransformer(spacing_names()))
         ->default_str("uniform");
     sub->add_flag("--demo", o->demo, "Render the built-in demo scene (no SCENE)");
     sub->footer(example(

@@ -52,11 +52,10 @@ int run_progressive(const Scene& scene, const std::string& renderer, const std::
         const std::string file = "rung-" + std::to_string(r) + ".png";
         write_png(std::filesystem::path(dir) / file, frames[r].image);
         char line[512];
-        const char* spaced = rung.spacing == Spacing::Near ? "near" : "uniform";
         std::snprintf(line, sizeof(line), "%zu,%d,%g,%s,%d,%.2f,%.2f,%.2f,%llu,%.2f,%s\n", r,
-                      rung.level, rung.step_scale, spaced, rung.image_divisor, predicted[r],
-                      st.wall_ms, r >= first ? since_rest : 0.0, (unsigned long long)st.samples,
-                      psnr, file.c_str());
+                      rung.level, rung.step_scale, spacing_name(rung.spacing), rung.image_divisor,
+                      predicted[r], st.wall_ms, r >= first ? since_rest : 0.0,
+                      (unsigned long long)st.samples, psnr, file.c_str());
         csv << line;
         std::snprintf(
             line, sizeof(line), "| %zu%s | %d | x%g%s | 1/%d | %.1f | %.1f | %s | %llu | %.2f |\n",

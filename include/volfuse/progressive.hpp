@@ -39,6 +39,11 @@ enum class Spacing {
     Near,
 };
 
+// Spacing's names, "uniform" and "near", as the CLI's and the viewer's --spacing and their
+// outputs spell them.
+const std::map<std::string, Spacing>& spacing_names();
+const char* spacing_name(Spacing spacing);
+
 struct Rung {
     int level = 0;         // volumes drawn from pyramid level `level`, 2^level times coarser
     double step_scale = 1; // render.step times this between samples (or slices)

@@ -36,6 +36,16 @@ int largest_divisor(const Scene& scene) {
 
 } // namespace
 
+const std::map<std::string, Spacing>& spacing_names() {
+    static const std::map<std::string, Spacing> names{{"uniform", Spacing::Uniform},
+                                                      {"near", Spacing::Near}};
+    return names;
+}
+
+const char* spacing_name(Spacing spacing) {
+    return spacing == Spacing::Near ? "near" : "uniform";
+}
+
 std::string rung_label(const Rung& rung) {
     char text[64];
     std::snprintf(text, sizeof(text), "L%d s%g%s /%d", rung.level, rung.step_scale,
