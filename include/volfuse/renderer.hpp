@@ -88,7 +88,8 @@ public:
     virtual Frame render(const Camera& camera) = 0;
     // render(camera), asking `interrupted` (when set) between the parts of the frame where
     // the renderer can split it, each part drawn to the end first: raycast and adaptive by
-    // bands of rows, cell-raycast and cell-slice by cells (abuffer draws the whole frame).
+    // bands of rows, cell-raycast and cell-slice by cells, abuffer by stages (ray bounds,
+    // fill, classification) and bands of each depth group's pixels in the resolve.
     // nullopt when it abandoned the frame. The same pixels as render() when it is not.
     virtual std::optional<Frame> render_interruptible(const Camera& camera,
                                                       const Interrupt& interrupted) {

@@ -1,38 +1,27 @@
 // ppAO grouping on the GPU (seed 003 §4): every pixel with fragments joins the list of
 // the first group whose array holds its depth complexity; pixels deeper than the largest
-// array join the last group (resolved page by page when paging is on). Then one
-// invocation writes each group's indirect dispatch arguments.
-// Defines: NUM_GROUPS, GROUP_SIZES (their array sizes, increasing, "8, 16, 32, 64"),
-// WRITE_ARGS (the second pass).
+// array join the last group (resolved page by page when paging is on). The counts come
+// back to the CPU with the largest depth (which sets the pages), and each group's resolve
+// is dispatched over its list.
+// Defines: NUM_GROUPS, GROUP_SIZES (their array sizes, increasing, "8, 16, 32, 64").
 #include "abuffer/abuffer_common.glsl"
 
-#if WRITE_ARGS
-layout(local_size_x = 1) in;
-#else
 layout(local_size_x = 8, local_size_y = 8) in;
-#endif
 
 layout(std430, binding = VF_SSBO_PIXEL_LISTS) buffer PixelLists {
     uint pixel_list[]; // group g's pixels from g * u_stride: x | y << 16
 };
 layout(std430, binding = VF_SSBO_GROUPS) buffer Groups {
     uint max_depth; // the largest depth complexity of any pixel (the pages to resolve)
-    uint group_count[NUM_GROUPS];
-    uvec4 group_args[NUM_GROUPS]; // (x, y, z) of glDispatchComputeIndirect, padded to 16 bytes
+    uint group_count[NUM_GROUPS]; // the pixels in each group's list
 };
 uniform uint u_stride;
 const uint kGroupSize[NUM_GROUPS] = uint[](GROUP_SIZES);
-#if !WRITE_ARGS
 shared uint s_count[NUM_GROUPS]; // this workgroup's pixels per group
 shared uint s_base[NUM_GROUPS];  // where they start in the group's list
 shared uint s_max;
-#endif
 
 void main() {
-#if WRITE_ARGS
-    for (int g = 0; g < NUM_GROUPS; ++g)
-        group_args[g] = uvec4((group_count[g] + 63u) / 64u, 1u, 1u, 0u);
-#else
     // Each workgroup reserves one contiguous run per group, so the resolve's invocations
     // take neighbouring pixels together (one atomic per pixel on the global counters
     // interleaves the tiles that the driver's threads classify at once).
@@ -61,5 +50,4 @@ void main() {
     barrier();
     if (depth > 0u)
         pixel_list[uint(g) * u_stride + s_base[g] + slot] = uint(pixel.x) | (uint(pixel.y) << 16);
-#endif
 }

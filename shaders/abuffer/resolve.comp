@@ -14,14 +14,19 @@
 // Without PAGED the first ARRAY_SIZE fragments met in the list are sorted and the rest
 // are dropped (the fixed-array configurations).
 //
-// Defines: ARRAY_SIZE, PAGED, NUM_CLIPS, PERSPECTIVE, COMPUTE_STAGE and common/volumes.glsl's
-// (the active set is one uint for up to 32 volumes, a uvec2 for more).
+// A dispatch resolves the slots [u_first, u_first + invocations) of the group's list (a
+// band of it in an interruptible frame, else all of it); a slot past the list's end does
+// nothing.
+//
+// Defines: ARRAY_SIZE, PAGED, NUM_CLIPS, PERSPECTIVE, WORKGROUP (invocations per workgroup),
+// COMPUTE_STAGE and common/volumes.glsl's (the active set is one uint for up to 32 volumes,
+// a uvec2 for more).
 #include "abuffer/abuffer_common.glsl"
 #include "common/pixel_ray.glsl"
 #include "common/volumes.glsl"
 #include "common/clip_planes.glsl"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = WORKGROUP) in;
 
 layout(binding = VF_IMAGE_OUTPUT, rgba32f) uniform writeonly image2D u_output;
 layout(std430, binding = VF_SSBO_PIXEL_LISTS) buffer PixelLists {
@@ -97,6 +102,7 @@ layout(std430, binding = VF_SSBO_PAGE_STATES) buffer PageStates {
 uniform uint u_page; // 0: the first page
 #endif
 uniform uint u_group;
+uniform uint u_first; // the first slot of the group's list this dispatch resolves
 uniform uint u_stride;
 uniform float u_step;
 
@@ -222,12 +228,12 @@ void heap_sift_down(int size, uint t, uint i) {
 #endif
 
 void main() {
-    if (gl_GlobalInvocationID.x >= group_count[u_group])
+    const uint slot = u_first + gl_GlobalInvocationID.x;
+    if (slot >= group_count[u_group])
         return;
-    const uint packed_pixel = pixel_list[u_group * u_stride + gl_GlobalInvocationID.x];
+    const uint packed_pixel = pixel_list[u_group * u_stride + slot];
     const ivec2 pixel = ivec2(packed_pixel & 0xffffu, packed_pixel >> 16);
 #if PAGED
-    const uint slot = gl_GlobalInvocationID.x;
     const bool first_page = u_page == 0u;
     if (!first_page && page_state[slot].last_i == kEnd)
         return; // finished on an earlier page

@@ -207,12 +207,11 @@ TEST(Progressive, AnInterruptAbandonsARungBetweenItsParts) {
         int asked_again = 0;
         const std::optional<Frame> abandoned =
             progressive.render(scene.camera, last, [&] { return ++asked_again, true; });
-        if (std::string(name) == "abuffer") { // one pass over every fragment: never asked
-            EXPECT_EQ(asked, 0);
-            EXPECT_TRUE(abandoned);
-            continue;
-        }
-        const int parts = banded ? 8 : int(whole.stats.cells);
+        int parts = banded ? 8 : int(whole.stats.cells);
+        // abuffer: the ray bounds, the fill, the classification and 8 bands of the one group
+        // with pixels (two volume boxes alone: at most 4 fragments a pixel, the array of 8).
+        if (std::string(name) == "abuffer")
+            parts = 3 + 8;
         std::printf("%s: %d parts\n", name, parts);
         EXPECT_GE(parts, 2);
         EXPECT_EQ(asked, parts - 1); // between every two parts

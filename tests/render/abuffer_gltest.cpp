@@ -1,14 +1,17 @@
 // The A-buffer renderer (seed 003) against the CPU reference: translucent meshes crossing
 // volumes, the forced pool overflow, coplanar ties, a 500-layer scene, and the fixed
-// arrays that lose layers against ppAO + ppDP, which does not.
+// arrays that lose layers against ppAO + ppDP, which does not; its interruptible frame
+// against render().
 //
 // Tolerances: the volume march is the cell raycaster's (midpoint samples on the global
 // grid, single precision, 8-bit trilinear weights): PSNR >= 40 dB and at most 2% of
 // pixels off by more than 4/255, as in raycast_gltest.cpp. Geometry colours travel as
 // half floats (relative error 2^-11 per layer), which stays far inside that even over
 // hundreds of layers.
+#include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <optional>
 
 #include <volfuse/io.hpp>
 #include <volfuse/lines.hpp>
@@ -230,6 +233,94 @@ TEST(ABuffer, StageTimesAddUpToTheFrame) {
     }
     EXPECT_EQ(names, (std::vector<std::string>{"bounds", "fill", "classify", "resolve"}));
     EXPECT_NEAR(total, f.stats.gpu_ms, 0.01);
+}
+
+// A volume inside 40 nested spheres at 64x64: every stage runs, every group has pixels, and
+// the paged group takes two pages (82 fragments through the centre, pages of 64).
+Scene interruptible_scene() {
+    auto v = blob_volume({24, 24, 24}, {1.0, 1.0, 1.0}, 5);
+    Scene scene = small(test_scene({centred_volume(v, {0, 1, 0}, 20.0, {0.9, 0.8, 0.5}, 0.4)}), 64);
+    for (const SceneMesh& m : nested_spheres(40, 36.0, 0.05))
+        scene.meshes.push_back(m);
+    return scene;
+}
+
+// The bands each ppAO group of an interruptible frame is resolved in, from the frame's depth
+// complexity: whole 64-pixel workgroups, 8 bands at most, none for a group without pixels.
+std::vector<int> group_bands(const Scene& scene, const Frame& frame) {
+    const std::vector<int>& arrays = scene.render.abuffer.arrays;
+    std::vector<int> pixels(arrays.size(), 0);
+    for (const std::uint32_t depth : frame.depth_complexity) {
+        if (depth == 0)
+            continue;
+        std::size_t g = 0;
+        while (g + 1 < arrays.size() && depth > std::uint32_t(arrays[g]))
+            ++g;
+        ++pixels[g];
+    }
+    std::vector<int> bands;
+    for (const int n : pixels)
+        bands.push_back(std::min((n + 63) / 64, 8));
+    return bands;
+}
+
+// The parts of an interruptible frame: the ray bounds (with volumes), the fill, the
+// classification, then the groups' bands.
+int interruptible_parts(const Scene& scene, const Frame& frame) {
+    int parts = scene.volumes.empty() ? 2 : 3;
+    for (const int bands : group_bands(scene, frame))
+        parts += bands;
+    return parts;
+}
+
+// The same pixels and counts: the bands and pages resolve each pixel exactly as one
+// dispatch does, only split. (Not the fills: a pool that an earlier frame grew stays.)
+void expect_same_frame(const std::string& name, const Frame& actual, const Frame& expected) {
+    EXPECT_TRUE(images_match(name, actual.image, expected.image, {200.0, 0.0, 0.0}));
+    EXPECT_EQ(actual.stats.samples, expected.stats.samples);
+    EXPECT_EQ(actual.stats.fragments, expected.stats.fragments);
+    EXPECT_EQ(actual.stats.dropped, expected.stats.dropped);
+    EXPECT_EQ(actual.depth_complexity, expected.depth_complexity);
+    std::vector<std::string> actual_stages, expected_stages;
+    for (const auto& stage : actual.stats.stages)
+        actual_stages.push_back(stage.first);
+    for (const auto& stage : expected.stats.stages)
+        expected_stages.push_back(stage.first);
+    EXPECT_EQ(actual_stages, expected_stages);
+}
+
+TEST(ABuffer, AnInterruptThatNeverFiresIsAskedBetweenEveryTwoParts) {
+    const Scene scene = interruptible_scene();
+    auto renderer = make_renderer("abuffer");
+    renderer->set_scene(scene);
+    const Frame whole = renderer->render(scene.camera);
+    EXPECT_GE(whole.stats.max_depth, 65u); // two pages of the paged group
+    for (const int bands : group_bands(scene, whole))
+        EXPECT_GE(bands, 2); // every group cut
+    int asked = 0;
+    const std::optional<Frame> banded =
+        renderer->render_interruptible(scene.camera, [&] { return ++asked, false; });
+    ASSERT_TRUE(banded);
+    EXPECT_EQ(asked, interruptible_parts(scene, whole) - 1);
+    expect_same_frame("abuffer-interruptible", *banded, whole);
+}
+
+TEST(ABuffer, AnAbandonedFrameLeavesTheNextAsAFreshRenderersFirst) {
+    const Scene scene = interruptible_scene();
+    const Frame fresh = render("abuffer", scene);
+    // At the first question (after the ray bounds), and at the last (before the last band,
+    // the output image partly written).
+    for (const int fire_at : {1, interruptible_parts(scene, fresh) - 1}) {
+        SCOPED_TRACE(fire_at);
+        auto renderer = make_renderer("abuffer");
+        renderer->set_scene(scene);
+        int asked = 0;
+        EXPECT_FALSE(
+            renderer->render_interruptible(scene.camera, [&] { return ++asked == fire_at; }));
+        EXPECT_EQ(asked, fire_at);
+        expect_same_frame("abuffer-after-abandoned-" + std::to_string(fire_at),
+                          renderer->render(scene.camera), fresh);
+    }
 }
 
 } // namespace

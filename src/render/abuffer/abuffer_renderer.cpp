@@ -6,6 +6,7 @@
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 #include <limits>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -21,6 +22,7 @@
 #include "render/common/frame_stats.hpp"
 #include "render/common/frame_target.hpp"
 #include "render/common/gpu_volume.hpp"
+#include "render/common/interrupt.hpp"
 #include "render/common/pixel_ray_uniforms.hpp"
 #include "render/common/ray_bounds.hpp"
 #include "render/common/scene_resources.hpp"
@@ -35,6 +37,8 @@ constexpr GLuint kFragmentBytes = 16;
 // abuffer_common.glsl: the pool's segments, one per checkerboard colour of 64x64 tiles.
 constexpr int kFillSegments = 2;
 constexpr GLsizeiptr kCounterBytes = 64 + 64 * kFillSegments; // capacity, then one line each
+// resolve.comp's WORKGROUP: the slots of a group's pixel list one workgroup resolves.
+constexpr GLuint kResolveWorkgroup = 64;
 
 // What a fill produced: fragments in all, and in its fullest pool segment.
 struct FillCount {
@@ -73,14 +77,22 @@ public:
     std::string_view name() const override { return "abuffer"; }
     void set_scene(const Scene& scene, std::shared_ptr<SceneResources> shared) override;
     std::shared_ptr<SceneResources> resources() const override { return resources_; }
-    Frame render(const Camera& camera) override;
+    Frame render(const Camera& camera) override { return *render_interruptible(camera, {}); }
+    // The parts: the ray bounds (with volumes), the fill, the classification, then each
+    // group's pixel list in bands (all pages of a paged group's band in one part).
+    std::optional<Frame> render_interruptible(const Camera& camera,
+                                              const Interrupt& interrupted) override;
 
 private:
     // Fills the lists; the counts may exceed the segments' capacity.
     FillCount fill(const Camera& camera, const glm::mat4& view_proj);
     // `key`: the scene key that set the need, named when it passes the driver's limits.
     void resize_pool(std::uint64_t segment_fragments, const std::string& key);
-    void resolve(const Camera& camera);
+    // ppAO grouping on the GPU: each group's pixel list and count, and the largest depth.
+    void classify();
+    // Resolves the groups with pixels band by band, asking `interrupted` before each band;
+    // false when it abandoned the frame.
+    bool resolve(const Camera& camera, const Interrupt& interrupted);
 
     // First member: the context must exist before any GL object below is made.
     gl::GlContext& context_ = gl::GlContext::instance();
@@ -183,8 +195,8 @@ void ABufferRenderer::set_scene(const Scene& scene, std::shared_ptr<SceneResourc
     glNamedBufferStorage(pixel_lists_.id(),
                          GLsizeiptr(groups * std::size_t(width_) * std::size_t(height_) * 4),
                          nullptr, 0);
-    groups_ = gl::create_buffer();
-    glNamedBufferStorage(groups_.id(), GLsizeiptr(16 + 16 * groups + 16 * groups), nullptr,
+    groups_ = gl::create_buffer(); // classify.comp's Groups: max_depth, the groups' counts
+    glNamedBufferStorage(groups_.id(), GLsizeiptr(4 + 4 * groups), nullptr,
                          GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
     page_states_ = gl::create_buffer(); // resolve.comp's PageState: 48 bytes per pixel
     glNamedBufferStorage(page_states_.id(), GLsizeiptr(48 * std::size_t(width_) * height_), nullptr,
@@ -275,6 +287,8 @@ FillCount ABufferRenderer::fill(const Camera& camera, const glm::mat4& view_proj
             }
         }
     }
+    // The rest of the frame is compute, and an interrupt may end the frame after this part.
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                     GL_BUFFER_UPDATE_BARRIER_BIT);
     std::vector<GLuint> counts(std::size_t(kCounterBytes) / sizeof(GLuint));
@@ -288,33 +302,25 @@ FillCount ABufferRenderer::fill(const Camera& camera, const glm::mat4& view_proj
     return produced;
 }
 
-void ABufferRenderer::resolve(const Camera& camera) {
+void ABufferRenderer::classify() {
+    const std::vector<GLuint> zeros(1 + scene_->render.abuffer.arrays.size(), 0);
+    glNamedBufferSubData(groups_.id(), 0, GLsizeiptr(zeros.size() * sizeof(GLuint)), zeros.data());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, VF_SSBO_PIXEL_LISTS, pixel_lists_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, VF_SSBO_GROUPS, groups_.id());
+    const GLuint program = programs_.get({"", "abuffer/classify.comp", group_defines_});
+    programs_.use(program);
+    glUniform1ui(glGetUniformLocation(program, "u_stride"), GLuint(width_) * GLuint(height_));
+    glUniform2ui(glGetUniformLocation(program, "u_size"), GLuint(width_), GLuint(height_));
+    glDispatchCompute(GLuint(width_ + 7) / 8, GLuint(height_ + 7) / 8, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+}
+
+bool ABufferRenderer::resolve(const Camera& camera, const Interrupt& interrupted) {
     const Scene& scene = *scene_;
     const ABufferSettings& ab = scene.render.abuffer;
     const int groups = int(ab.arrays.size());
     const bool perspective = camera.projection == Projection::Perspective;
     const GLuint stride = GLuint(width_) * GLuint(height_);
-
-    // ppAO grouping: pixel lists per group and their dispatch arguments, on the GPU.
-    std::vector<GLuint> zeros(4 + std::size_t(groups) * 8, 0);
-    glNamedBufferSubData(groups_.id(), 0, GLsizeiptr(zeros.size() * 4), zeros.data());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, VF_SSBO_PIXEL_LISTS, pixel_lists_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, VF_SSBO_GROUPS, groups_.id());
-    for (int pass = 0; pass < 2; ++pass) {
-        std::vector<std::string> d = group_defines_;
-        d.push_back(define("WRITE_ARGS", pass));
-        const GLuint program = programs_.get({"", "abuffer/classify.comp", d});
-        programs_.use(program);
-        glUniform1ui(glGetUniformLocation(program, "u_stride"), stride);
-        glUniform2ui(glGetUniformLocation(program, "u_size"), GLuint(width_), GLuint(height_));
-        if (pass == 0)
-            glDispatchCompute(GLuint(width_ + 7) / 8, GLuint(height_ + 7) / 8, 1);
-        else
-            glDispatchCompute(1, 1, 1);
-        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
-    }
-
-    stage_timer_.mark("classify");
 
     // Each group with its own array size; the last pages when paging is on.
     const float clear[4] = {0, 0, 0, 0};
@@ -323,9 +329,12 @@ void ABufferRenderer::resolve(const Camera& camera) {
                        GL_RGBA32F);
     stats_.bind();
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, VF_SSBO_PAGE_STATES, page_states_.id());
-    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, groups_.id());
-    GLuint max_depth = 0; // how many pages the paged group needs
-    glGetNamedBufferSubData(groups_.id(), 0, sizeof(max_depth), &max_depth);
+    // classify.comp's Groups: the largest depth (how many pages the paged group needs), then
+    // each group's pixels, which set its dispatches.
+    std::vector<GLuint> counted(1 + std::size_t(groups));
+    glGetNamedBufferSubData(groups_.id(), 0, GLsizeiptr(counted.size() * sizeof(GLuint)),
+                            counted.data());
+    const GLuint max_depth = counted[0];
     const bool any_volumes = !scene.volumes.empty();
     const bool trim_start = any_volumes && ray_bounds_.trim_start(camera);
     if (any_volumes) {
@@ -334,9 +343,11 @@ void ABufferRenderer::resolve(const Camera& camera) {
         glBindTextureUnit(VF_UNIT_BOUNDS, ray_bounds_.texture());
         resources_->atlas().bind();
     }
-    const GLintptr args_offset = GLintptr((4 + 4 * groups + 15) / 16 * 16);
     const bool loop_limit = context_.llvmpipe();
     for (int g = 0; g < groups; ++g) {
+        const GLuint pixels = counted[1 + std::size_t(g)];
+        if (pixels == 0) // no dispatch, no part of the frame
+            continue;
         const bool paged = ab.paging && g == groups - 1;
         int size = ab.arrays[std::size_t(g)];
         if (paged && loop_limit) {
@@ -351,8 +362,8 @@ void ABufferRenderer::resolve(const Camera& camera) {
                                      "overlapping surfaces and volume boxes, or on a GPU");
         }
         std::vector<std::string> defines = resources_->atlas().defines();
-        defines.insert(defines.end(), {"COMPUTE_STAGE 1", define("ARRAY_SIZE", size),
-                                       define("PAGED", paged ? 1 : 0),
+        defines.insert(defines.end(), {"COMPUTE_STAGE 1", define("WORKGROUP", kResolveWorkgroup),
+                                       define("ARRAY_SIZE", size), define("PAGED", paged ? 1 : 0),
                                        define("NUM_CLIPS", long(clips_.planes.size())),
                                        define("PERSPECTIVE", perspective ? 1 : 0)});
         const GLuint program = programs_.get({"", "abuffer/resolve.comp", std::move(defines)});
@@ -369,17 +380,29 @@ void ABufferRenderer::resolve(const Camera& camera) {
         // A page of exactly `size` fragments cannot tell it was the last: a pixel of
         // k * size fragments finishes on page k + 1, which finds nothing more.
         const GLuint pages = paged ? max_depth / GLuint(size) + 1 : 1;
-        for (GLuint page = 0; page < pages; ++page) {
-            glUniform1ui(loc("u_page"), page);
-            glDispatchComputeIndirect(args_offset + 16 * g);
-            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        // Band by band, each with all its pages: a part ends with its pixels drawn. Bands of
+        // whole workgroups, none empty.
+        const GLuint workgroups = (pixels + kResolveWorkgroup - 1) / kResolveWorkgroup;
+        const auto bands = GLuint(interrupt_bands(interrupted, int(workgroups)));
+        for (GLuint b = 0; b < bands; ++b) {
+            if (abandoned(interrupted))
+                return false;
+            const GLuint first = workgroups * b / bands, end = workgroups * (b + 1) / bands;
+            glUniform1ui(loc("u_first"), first * kResolveWorkgroup);
+            for (GLuint page = 0; page < pages; ++page) {
+                glUniform1ui(loc("u_page"), page);
+                glDispatchCompute(end - first, 1, 1);
+                glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+            }
         }
     }
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
                     GL_SHADER_STORAGE_BARRIER_BIT);
+    return true;
 }
 
-Frame ABufferRenderer::render(const Camera& camera) {
+std::optional<Frame> ABufferRenderer::render_interruptible(const Camera& camera,
+                                                           const Interrupt& interrupted) {
     const auto start = std::chrono::steady_clock::now();
     const Scene& scene = *scene_;
     const std::uint64_t uploaded = resources_->follow_camera(camera);
@@ -393,6 +416,8 @@ Frame ABufferRenderer::render(const Camera& camera) {
         glViewport(0, 0, width_, height_);
         ray_bounds_.draw(camera, programs_);
         stage_timer_.mark("bounds");
+        if (abandoned(interrupted))
+            return std::nullopt;
     }
     Frame frame;
     FillCount produced = fill(camera, view_proj);
@@ -402,11 +427,17 @@ Frame ABufferRenderer::render(const Camera& camera) {
         produced = fill(camera, view_proj);
         ++frame.stats.fills;
         if (produced.fullest > segment_capacity_)
-            throw std::logic_error("ABufferRenderer::render(): the second fill produced more "
-                                   "fragments than the first counted");
+            throw std::logic_error(
+                "ABufferRenderer::render_interruptible(): the second fill produced more "
+                "fragments than the first counted");
     }
     stage_timer_.mark("fill");
-    resolve(camera);
+    if (abandoned(interrupted))
+        return std::nullopt;
+    classify();
+    stage_timer_.mark("classify");
+    if (!resolve(camera, interrupted))
+        return std::nullopt;
     stage_timer_.mark("resolve");
 
     frame.image = output_.read_image(scene.background);
@@ -428,7 +459,6 @@ Frame ABufferRenderer::render(const Camera& camera) {
     add_volume_stats(frame, *resources_);
     frame.stats.bricks_uploaded = uploaded;
     frame.stats.stages = stage_timer_.read();
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     double gpu_ms = 0.0;
     for (const auto& stage : frame.stats.stages)
         gpu_ms += stage.second;

@@ -6,7 +6,9 @@
 // walks fragments in (depth, index) order, keeps the set of active volumes (at most 32)
 // and ray-marches every interval through them on the global sampling grid. The pool is
 // sized from the fill's own count: an overflow is detected and the fill redone with a
-// pool of the counted size, never dropping a fragment.
+// pool of the counted size, never dropping a fragment. An interruptible frame
+// (Renderer::render_interruptible) stops between the stages and between bands of each
+// group's pixels in the resolve.
 #pragma once
 
 #include <memory>
