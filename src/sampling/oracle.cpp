@@ -130,17 +130,12 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
                     load(std::min(k + 1, n.z - 1), slices[2]);
                     const std::vector<float>&below = slices[0], &at = slices[1], &above = slices[2];
                     const std::size_t slab = std::size_t(k) * slice;
-                    // The largest opacity change along an edge from voxel (i, j, k) at `v`
-                    // to a face neighbour, from `e`. A voxel on the volume's face stands
-                    // for its missing neighbour (an edge of no change). 8-bit values look
-                    // every edge up in `pairs`; wider ones query the span for all six
-                    // unless `e` is past the threshold already (a feature for every step
-                    // length then). No branch per edge: they mispredicted.
-                    auto edge_strength = [&](int i, int j, int kk, std::size_t v, double e) {
-                        const std::size_t w[6] = {
-                            i > 0 ? v - 1 : v,      i + 1 < n.x ? v + 1 : v,
-                            j > 0 ? v - nx : v,     j + 1 < n.y ? v + nx : v,
-                            kk > 0 ? v - slice : v, kk + 1 < n.z ? v + slice : v};
+                    // The largest opacity change along an edge from voxel `v` to its face
+                    // neighbours `w`, from `e`. 8-bit values look every edge up in
+                    // `pairs`; wider ones query the span for all six unless `e` is past the
+                    // threshold already (a feature for every step length then). No branch
+                    // per edge: they mispredicted.
+                    auto edge_strength = [&](std::size_t v, const std::size_t(&w)[6], double e) {
                         if constexpr (sizeof(T) == 1) {
                             const float* pair = pairs.data() + 256 * value_index(voxels[v]);
                             float m = 0.0f;
@@ -165,7 +160,17 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
                         const std::size_t up = std::size_t(std::min(j + 1, n.y - 1)) * nx;
                         const std::size_t down = std::size_t(std::max(j - 1, 0)) * nx;
                         for (int i = 0; i < n.x; ++i) {
-                            const std::size_t x = std::size_t(i);
+                            const std::size_t x = std::size_t(i), v = slab + row + x;
+                            // The face neighbours, a voxel on the volume's face standing for
+                            // its missing one (as the gradient's clamped differences do).
+                            const std::size_t w[6] = {
+                                i > 0 ? v - 1 : v,     i + 1 < n.x ? v + 1 : v,
+                                j > 0 ? v - nx : v,    j + 1 < n.y ? v + nx : v,
+                                k > 0 ? v - slice : v, k + 1 < n.z ? v + slice : v};
+                            const T a = voxels[v];
+                            if (voxels[w[0]] == a && voxels[w[1]] == a && voxels[w[2]] == a &&
+                                voxels[w[3]] == a && voxels[w[4]] == a && voxels[w[5]] == a)
+                                continue; // no gradient, no edge: nothing changes here
                             const double gx =
                                 double(at[row + std::size_t(std::min(i + 1, n.x - 1))]) -
                                 double(at[row + std::size_t(std::max(i - 1, 0))]);
@@ -175,8 +180,8 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
                             if (cell_strength > options.threshold)
                                 continue; // a feature for every length already
                             const double g = 0.5 * std::sqrt(gx * gx + gy * gy + gz * gz);
-                            const double e = edge_strength(i, j, k, slab + row + x,
-                                                           std::max(g, double(cell_strength)));
+                            const double e =
+                                edge_strength(v, w, std::max(g, double(cell_strength)));
                             cell_strength = float(e);
                         }
                     }
