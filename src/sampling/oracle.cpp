@@ -59,9 +59,13 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
             for (std::size_t v = 0; v < table.size(); ++v)
                 table[v] = float(opacity(double(T(std::numeric_limits<T>::min() + v))));
         }
+        // The table entry of an integer value.
+        auto value_index = [](T x) {
+            return std::size_t(int(x) - int(std::numeric_limits<T>::min()));
+        };
         auto alpha_of = [&](T x) {
             if constexpr (sizeof(T) <= 2 && std::is_integral_v<T>)
-                return table[std::size_t(int(x) - int(std::numeric_limits<T>::min()))];
+                return table[value_index(x)];
             else
                 return float(opacity(double(x)));
         };
@@ -84,12 +88,9 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
         auto bin_of = [&](double x) {
             return std::min(std::size_t(std::max(x - lo_value, 0.0) / bin_width), kSpanBins - 1);
         };
-        auto edge_variation = [&](T a, T b) -> double {
-            if (a == b)
-                return 0.0;
+        auto edge_variation = [&](T a, T b) -> double { // 0 when a == b
             if constexpr (tabulated) {
-                return span.variation(std::size_t(int(a) - int(std::numeric_limits<T>::min())),
-                                      std::size_t(int(b) - int(std::numeric_limits<T>::min())));
+                return span.variation(value_index(a), value_index(b));
             } else {
                 if (!(bin_width > 0.0))
                     return 0.0;
@@ -97,9 +98,6 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
             }
         };
         // Every pair of 8-bit values' edge_variation, 256 x 256.
-        auto value_index = [](T x) {
-            return std::size_t(int(x) - int(std::numeric_limits<T>::min()));
-        };
         std::vector<float> pairs;
         if constexpr (sizeof(T) == 1) {
             pairs.resize(256 * 256);
