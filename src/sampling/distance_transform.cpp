@@ -94,6 +94,8 @@ void distance_transform(const std::vector<std::uint8_t>& feature, const glm::ive
     // Squared distances, in place, as float: the envelope of each line is worked in double.
     std::vector<float>& d2 = distance;
     d2.resize(feature.size());
+    if (d2.empty())
+        return;
     first_pass(feature, nx, spacing.x, d2);
     const std::size_t stride[3] = {1, nx, nx * ny};
     for (int axis = 1; axis < 3; ++axis) {
