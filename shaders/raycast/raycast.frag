@@ -22,6 +22,10 @@
 #include "common/clip_planes.glsl"
 
 layout(location = 0) out vec4 o_color;
+// The renderer draws this pass under the ray bounds' coverage stencil (a pixel whose ray meets
+// no occupied brick is not shaded at all); the early test is what lets llvmpipe skip those
+// pixels, as the frame counters' atomics would otherwise keep the test after the shader.
+layout(early_fragment_tests) in;
 
 // layer i: volume i's (first, -last) occupied t
 layout(binding = VF_UNIT_BOUNDS) uniform sampler2DArray u_bounds;

@@ -56,8 +56,12 @@ RayBounds::RayBounds(const Scene& scene, std::shared_ptr<const OccupancyBoundary
     glTextureParameteri(texture_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     fbo_ = gl::create_framebuffer();
     glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0, texture_.id(), 0, 0);
+    coverage_ = gl::create_texture(GL_TEXTURE_2D);
+    glTextureStorage2D(coverage_.id(), 1, GL_DEPTH24_STENCIL8, width_, height_);
+    glNamedFramebufferTexture(fbo_.id(), GL_DEPTH_STENCIL_ATTACHMENT, coverage_.id(), 0);
     if (glCheckNamedFramebufferStatus(fbo_.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw GlError(owner + ": the ray-bounds target is incomplete (RG32F needed)");
+        throw GlError(owner + ": the ray-bounds target is incomplete (RG32F and DEPTH24_STENCIL8 "
+                              "needed)");
 }
 
 bool RayBounds::trim_start(const Camera& camera) const {
@@ -92,6 +96,10 @@ void RayBounds::draw(const Camera& camera, gl::ProgramCache& programs) {
     glBlendEquation(GL_MIN);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
+    glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     glUniformMatrix4fv(glGetUniformLocation(program, "u_view_proj"), 1, GL_FALSE,
                        glm::value_ptr(view_proj));
     glUniform3fv(glGetUniformLocation(program, "u_eye"), 1, glm::value_ptr(glm::vec3(camera.eye)));
@@ -105,9 +113,14 @@ void RayBounds::draw(const Camera& camera, gl::ProgramCache& programs) {
         glClearBufferfv(GL_COLOR, 0, clear);
         glDrawArrays(GL_TRIANGLES, b.first[v], b.count[v]);
     }
+    glDisable(GL_STENCIL_TEST);
     glDisable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void RayBounds::attach_coverage(GLuint fbo) const {
+    glNamedFramebufferTexture(fbo, GL_DEPTH_STENCIL_ATTACHMENT, coverage_.id(), 0);
 }
 
 } // namespace volfuse::render

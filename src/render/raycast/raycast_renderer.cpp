@@ -52,6 +52,7 @@ public:
         tf_step_ = upload_step_transfer_functions(scene);
         bounds_ = RayBounds(scene, resources_->occupancy_boundary(scene, "raycast"), "raycast");
         color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "raycast");
+        bounds_.attach_coverage(color_.fbo());
         stats_ = StatCounters(VF_STAT_COUNT);
         empty_vao_ = gl::create_vertex_array();
         clips_ = clip_uniforms(scene.volumes);
@@ -117,6 +118,13 @@ std::optional<Frame> RaycastRenderer::render_interruptible(const Camera& camera,
         programs_.get({"common/fullscreen.vert", "raycast/raycast.frag", std::move(defines)});
     programs_.use(program);
     glBindFramebuffer(GL_FRAMEBUFFER, color_.fbo());
+    // Only the pixels whose rays meet an occupied brick are shaded (the bounds' coverage
+    // stencil); the others are transparent, as their empty march would leave them.
+    const float clear[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    glClearBufferfv(GL_COLOR, 0, clear);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     auto loc = [&](const char* uniform) { return glGetUniformLocation(program, uniform); };
     if (configured_.insert(program).second) // scene constants, once per program
         set_clip_uniforms(program, clips_);
@@ -135,6 +143,7 @@ std::optional<Frame> RaycastRenderer::render_interruptible(const Camera& camera,
     for (int b = 0; b < bands; ++b) {
         if (b > 0 && abandoned(interrupted)) {
             glDisable(GL_SCISSOR_TEST);
+            glDisable(GL_STENCIL_TEST);
             return std::nullopt;
         }
         if (bands > 1) { // rows [y0, y1) of the window
@@ -145,6 +154,7 @@ std::optional<Frame> RaycastRenderer::render_interruptible(const Camera& camera,
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }
     glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_STENCIL_TEST);
     timer_.end();
 
     Frame frame;
