@@ -1,6 +1,7 @@
 // EGL context creation (see context.hpp).
 #include "context.hpp"
 
+#include <cctype>
 #include <cstdlib>
 #include <cstring>
 #include <epoxy/egl.h>
@@ -127,6 +128,20 @@ GlContext::~GlContext() {
             eglDestroyContext(display_, context_);
         eglTerminate(display_);
     }
+}
+
+int GlContext::llvmpipe_lanes() const {
+    if (!llvmpipe())
+        return 0;
+    const std::size_t end = renderer_.rfind(" bits)");
+    if (end == std::string::npos)
+        return 0;
+    std::size_t begin = end;
+    while (begin > 0 && std::isdigit(static_cast<unsigned char>(renderer_[begin - 1])))
+        --begin;
+    if (begin == end || end - begin > 4)
+        return 0;
+    return std::stoi(renderer_.substr(begin, end - begin)) / 32;
 }
 
 } // namespace volfuse::gl

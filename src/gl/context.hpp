@@ -30,6 +30,10 @@ public:
     std::uint64_t dedicated_memory() const { return dedicated_memory_; }
     // Mesa's llvmpipe (docs/llvmpipe.md: its limits and costs differ from a GPU's).
     bool llvmpipe() const { return renderer_.find("llvmpipe") != std::string::npos; }
+    // llvmpipe's SIMD width in 32-bit lanes, from its GL_RENDERER ("llvmpipe (LLVM 15.0.6,
+    // 256 bits)": 8): a compute workgroup of that many invocations runs as one vector, in
+    // lockstep. 0 for other drivers or a name that does not say.
+    int llvmpipe_lanes() const;
 
     GlContext(const GlContext&) = delete;
     GlContext& operator=(const GlContext&) = delete;

@@ -32,10 +32,27 @@ std::int64_t next_slice_distance(std::int64_t i, double stored, int lmax) {
     return j - i;
 }
 
-std::int64_t slice_walk_iterations(std::int64_t last, int lmax) {
-    std::int64_t n = 0;
-    for (std::int64_t i = 0; i <= last; ++i)
-        n += 1 + (lmax > 0 ? std::max(1, slice_level(i, lmax)) : 0);
+std::int64_t slice_walk_iterations(std::int64_t last, int lmax, int tile, int lanes) {
+    assert(last >= 0 && lmax >= 0 && tile >= 1 && lanes >= 1);
+    if (lmax == 0) // one pixel an invocation, one iteration a slice
+        return last + 1;
+    // A list loop strides its items over the lanes and runs its body at least once.
+    auto turns = [&](std::int64_t items) {
+        return std::max<std::int64_t>(1, (items + lanes - 1) / lanes);
+    };
+    auto side = [&](int l) { return std::int64_t(tile >> l) + 2; };
+    const std::int64_t pixels = std::int64_t(tile) * tile;
+    std::int64_t pyramid = 0;
+    for (int l = 1; l <= lmax; ++l)
+        pyramid += side(l) * side(l);
+    // The rays, the coarse pixels' next slices and the image: once a tile.
+    std::int64_t n = 2 * turns(pixels) + turns(pyramid);
+    for (std::int64_t i = 0; i <= last; ++i) {
+        n += 1 + 3 * turns(pixels) + turns(pyramid); // the slice, level 0's lists, the vote
+        // Its pyramid levels; on a slice of level 0 the masked loop still runs once.
+        for (int l = std::max(slice_level(i, lmax), 1); l >= 1; --l)
+            n += 1 + 2 * turns(side(l) * side(l));
+    }
     return n;
 }
 

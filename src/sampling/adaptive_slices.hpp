@@ -36,11 +36,13 @@ bool slice_takes_part(double stored, int l_slice, int lmax);
 // `stored` base steps (at least 1) and at most 2^lmax.
 std::int64_t next_slice_distance(std::int64_t i, double stored, int lmax);
 
-// The loop iterations a tile of shaders/adaptive/adaptive.comp takes at most walking slices
-// 0 … last: one a slice, and one a pyramid level it works on (at least one where lmax > 0:
-// a loop's body runs once even when it has nothing to do). llvmpipe caps them
-// (gl::kLlvmpipeLoopBudget).
-std::int64_t slice_walk_iterations(std::int64_t last, int lmax);
+// The loop iterations a tile of shaders/adaptive/adaptive.comp (TILE x TILE pixels, LANES
+// invocations) takes at most walking slices 0 … last. lmax 0: one a slice. Else one a slice,
+// and per slice its lists, each strided over the lanes and at least one turn (a loop's body
+// runs once even when it has nothing to do): level 0's pixels, samples and composites, the
+// coarse pixels' vote, and one and two per pyramid level it works on (at least one level:
+// the masked loop of a slice of level 0). llvmpipe caps them (gl::kLlvmpipeLoopBudget).
+std::int64_t slice_walk_iterations(std::int64_t last, int lmax, int tile, int lanes);
 
 // The four pixels of level l + 1 from which pixel (x, y) of level l is synthesised, and
 // their weights: the biquadratic B-spline subdivision of §3.2 (Figures 5 and 6), the

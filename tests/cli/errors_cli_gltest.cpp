@@ -74,7 +74,7 @@ TEST(ErrorsCli, AdaptiveStepPastLlvmpipesLoopLimitNamesTheStepThatFits) {
             "render": {"step": 0.001}})",
         "--renderer adaptive --size 16x16",
         {"render.step: the adaptive renderer would walk 64001 slices of 0.001 through this volume",
-         "take a step of at least 0.00256 or another renderer"});
+         "take a step of at least 0.00984 or another renderer"});
 }
 
 // Was `OpenGL: cell-slice: a cell has 320 faces, at most 64 supported`, exit 3.

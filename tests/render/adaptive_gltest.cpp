@@ -104,6 +104,18 @@ INSTANTIATE_TEST_SUITE_P(, Adaptive,
                                            Case{0, Projection::Orthographic},
                                            Case{16, Projection::Perspective}));
 
+// On llvmpipe one SIMD group takes a tile without barriers while the walk fits the loop
+// budget; a walk of about 2000 slices does not (about 40 turns a slice there), and takes the
+// other mapping, one invocation a pixel with barriers (a GPU's): it too matches the reference.
+TEST(AdaptiveScene, ALongWalkMatchesTheReference) {
+    Scene scene = blob_scene({0, Projection::Perspective}, 3, OracleMode::Data);
+    scene.width = scene.height = 64;
+    scene.render.step = 0.035;
+    const Frame data = render("adaptive", scene);
+    const Frame reference = render("reference", scene);
+    EXPECT_TRUE(images_match("adaptive-long-walk", data.image, reference.image, kReference));
+}
+
 TEST(AdaptiveScene, DrawsOneVolumeAndNoMeshes) {
     auto v = blob_volume({16, 16, 16}, {1.0, 1.0, 1.0}, 1);
     const Scene two = test_scene({centred_volume(v, {0, 1, 0}, 0.0, {1, 1, 1}, 0.3),

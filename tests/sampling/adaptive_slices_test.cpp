@@ -52,6 +52,18 @@ TEST(AdaptiveSlices, SkippingNeverPassesTheStoredDistance) {
     EXPECT_EQ(next_slice_distance(5, 8.0, 3), 3); // aligned: the next multiple of 8
 }
 
+// The walk's loop count, by hand for slices 0 … 7 of a tile of 8 x 8 (lmax 3: coarse sides 6,
+// 4, 3 with the apron; 61 coarse pixels). Eight lanes: 8 turns over the pixels, 5, 2, 2 over
+// the levels' and 8 over the coarse pixels; the rays, the coarse nexts and the image once
+// (24); a slice 1 + 3 x 8 + 8 = 33; the levels 1 + 2 turns each, slice 0 all
+// three (21), slice 4 two (16), the six others level 1 (11). One lane a pixel: every list one
+// turn.
+TEST(AdaptiveSlices, WalkIterationsCountEveryLoopTurn) {
+    EXPECT_EQ(slice_walk_iterations(7, 0, 8, 64), 8);
+    EXPECT_EQ(slice_walk_iterations(7, 3, 8, 8), 24 + 8 * 33 + 21 + 16 + 6 * 11);
+    EXPECT_EQ(slice_walk_iterations(7, 3, 8, 64), 3 + 8 * 5 + 9 + 6 + 6 * 3);
+}
+
 TEST(AdaptiveSlices, SynthesisWeightsReproduceFigure5) {
     // s_0[4, 1] = 3/16 s_1[1, 0] + 9/16 s_1[2, 0] + 1/16 s_1[1, 1] + 3/16 s_1[2, 1].
     const SynthesisTaps t = synthesis_taps(4, 1);

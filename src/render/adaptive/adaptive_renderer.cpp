@@ -103,8 +103,9 @@ public:
                                               const Interrupt& interrupted) override;
 
 private:
-    // The pyramid's layout in shared memory: per level 1..lmax its side with the apron.
-    std::vector<std::string> pyramid_defines() const;
+    // The pyramid's layout in shared memory (per level 1..lmax its side with the apron), and
+    // the tile's `lanes` invocations, in `lockstep` when they are one SIMD group of llvmpipe.
+    std::vector<std::string> pyramid_defines(int lanes, bool lockstep) const;
 
     // First member: the context must exist before any GL object below is made.
     gl::GlContext& context_ = gl::GlContext::instance();
@@ -121,7 +122,7 @@ private:
     gl::GpuTimer timer_;
 };
 
-std::vector<std::string> AdaptiveRenderer::pyramid_defines() const {
+std::vector<std::string> AdaptiveRenderer::pyramid_defines(int lanes, bool lockstep) const {
     std::vector<int> sides{0}, offsets{0};
     int pixels = 0;
     for (int l = 1; l <= lmax_; ++l) {
@@ -130,8 +131,12 @@ std::vector<std::string> AdaptiveRenderer::pyramid_defines() const {
         offsets.push_back(pixels);
         pixels += side * side;
     }
-    return {"TILE " + std::to_string(tile_size(lmax_)), "LMAX " + std::to_string(lmax_),
-            "LEVEL_SIDES " + joined(sides), "LEVEL_OFFSETS " + joined(offsets),
+    return {"TILE " + std::to_string(tile_size(lmax_)),
+            "LANES " + std::to_string(lanes),
+            std::string("LOCKSTEP ") + (lockstep ? "1" : "0"),
+            "LMAX " + std::to_string(lmax_),
+            "LEVEL_SIDES " + joined(sides),
+            "LEVEL_OFFSETS " + joined(offsets),
             "PYRAMID_PIXELS " + std::to_string(std::max(pixels, 1))};
 }
 
@@ -161,8 +166,39 @@ std::optional<Frame> AdaptiveRenderer::render_interruptible(const Camera& camera
     stats_.clear();
     timer_.begin();
 
+    const double step = scene.render.step;
+    const glm::dvec2 depths = box_depths(scene.volumes[0], camera);
+    const auto slices = std::int64_t(std::ceil((depths.y - depths.x) / step)) + 1;
+    const std::int64_t last = sampling::last_slice_index(slices, lmax_);
+    // A tile is TILE^2 invocations, one a pixel, except on llvmpipe where one SIMD group takes
+    // the tile's lists (a slice then costs about its items, not its pixels) when its walk fits
+    // the loop budget, and runs without barriers: a group is one vector, in lockstep.
+    const int tile = tile_size(lmax_);
+    int lanes = tile * tile;
+    bool lockstep = false;
+    if (context_.llvmpipe()) {
+        const int simd = context_.llvmpipe_lanes();
+        if (lmax_ > 0 && simd > 0 &&
+            sampling::slice_walk_iterations(last, lmax_, tile, simd) <=
+                std::int64_t(gl::kLlvmpipeLoopBudget)) {
+            lanes = simd;
+            lockstep = true;
+        }
+        const std::int64_t walk = sampling::slice_walk_iterations(last, lmax_, tile, lanes);
+        if (walk > std::int64_t(gl::kLlvmpipeLoopBudget)) {
+            // The smallest step whose walk fits: iterations grow about linearly with slices.
+            const double ratio = double(walk) / double(gl::kLlvmpipeLoopBudget);
+            std::ostringstream what; // steps in 6 significant digits, no trailing zeros
+            what << "render.step: the adaptive renderer would walk " << last + 1 << " slices of "
+                 << step << " through this volume, more than llvmpipe's loop "
+                 << "limit allows (docs/llvmpipe.md); take a step of at least "
+                 << round_up(step * ratio * 1.01) << " or another renderer";
+            throw InputError(scene.source, what.str());
+        }
+    }
+
     std::vector<std::string> defines = resources_->atlas().defines();
-    const std::vector<std::string> pyramid = pyramid_defines();
+    const std::vector<std::string> pyramid = pyramid_defines(lanes, lockstep);
     defines.insert(defines.end(), pyramid.begin(), pyramid.end());
     const std::vector<std::string> tables = preintegration_defines(preintegration_);
     defines.insert(defines.end(), tables.begin(), tables.end());
@@ -175,27 +211,11 @@ std::optional<Frame> AdaptiveRenderer::render_interruptible(const Camera& camera
     if (configured_.insert(program).second)
         set_clip_uniforms(program, clips_);
     set_pixel_ray_uniforms(program, camera, scene.width, scene.height);
-    const double step = scene.render.step;
-    const glm::dvec2 depths = box_depths(scene.volumes[0], camera);
-    const auto slices = std::int64_t(std::ceil((depths.y - depths.x) / step)) + 1;
     const double pixel =
         (perspective ? 2.0 * std::tan(glm::radians(camera.fov_y_deg) * 0.5) : camera.height) /
         double(scene.height);
     glUniform1f(loc("u_step"), float(step));
     glUniform1f(loc("u_depth0"), float(depths.x));
-    const std::int64_t last = sampling::last_slice_index(slices, lmax_);
-    if (context_.llvmpipe() &&
-        sampling::slice_walk_iterations(last, lmax_) > std::int64_t(gl::kLlvmpipeLoopBudget)) {
-        // The smallest step whose walk fits: iterations grow about linearly with slices.
-        const double ratio =
-            double(sampling::slice_walk_iterations(last, lmax_)) / double(gl::kLlvmpipeLoopBudget);
-        std::ostringstream what; // steps in 6 significant digits, no trailing zeros
-        what << "render.step: the adaptive renderer would walk " << last + 1 << " slices of "
-             << step << " through this volume, more than llvmpipe's loop limit allows "
-             << "(docs/llvmpipe.md); take a step of at least " << round_up(step * ratio * 1.01)
-             << " or another renderer";
-        throw InputError(scene.source, what.str());
-    }
     glUniform1i(loc("u_last_slice"), int(last));
     glUniform1f(loc("u_lateral"), float(pixel / step));
     bind_preintegration(preintegration_);
@@ -204,7 +224,6 @@ std::optional<Frame> AdaptiveRenderer::render_interruptible(const Camera& camera
     stats_.bind();
     glBindImageTexture(VF_IMAGE_OUTPUT, color_.texture(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                        GL_RGBA32F);
-    const int tile = tile_size(lmax_);
     const int rows = (scene.height + tile - 1) / tile;
     const int bands = interrupt_bands(interrupted, rows);
     for (int b = 0; b < bands; ++b) {
