@@ -157,7 +157,9 @@ struct RenderSettings {
     int adaptive_lmax = 3;
 };
 
-inline constexpr int kMaxAdaptiveLmax = 5; // the adaptive renderer's tiles of 2^lmax pixels
+// The adaptive renderer's tiles are 2^lmax pixels a side (at least 8), each pixel's state in
+// shared memory: lmax 5's 32x32 would need 67 KB, past llvmpipe's 32 KB and most GPUs' 48 KB.
+inline constexpr int kMaxAdaptiveLmax = 4;
 
 // The longest step the oracle gives: 2^kOracleLmax steps of RenderSettings::step.
 inline constexpr int kOracleLmax = 3;

@@ -222,7 +222,7 @@ const int kPixels = TILE * TILE;
 #if LOCKSTEP
 // One SIMD group of llvmpipe runs the tile as one vector: its lanes' shared-memory writes
 // precede their next reads in program order, and a barrier (a coroutine switch there) only
-// costs (brain: 1.35 against 0.74 s a frame).
+// costs (about half the frame: docs/llvmpipe.md).
 #define tile_barrier() memoryBarrierShared()
 #else
 #define tile_barrier() barrier()
@@ -236,14 +236,14 @@ shared int s_next_coarse[PYRAMID_PIXELS];
 shared int s_fetch[kPixels];     // the pixels of the current level to sample
 shared int s_composite[kPixels]; // the level-0 pixels that take part
 // The lists' lengths by visit in turn: [0] level 0's samples, [1] its composites, [l + 1]
-// level l's samples (LMAX <= 5).
-shared uint s_counts[3][7];
+// level l's samples (LMAX <= 4, kMaxAdaptiveLmax).
+shared uint s_counts[3][6];
 
 // Empties visit v's lists: stores, not a loop (llvmpipe counts a loop's turns, see
 // sampling::slice_walk_iterations).
 void clear_counts(int v) {
-    s_counts[v][0] = s_counts[v][1] = s_counts[v][2] = s_counts[v][3] = 0u;
-    s_counts[v][4] = s_counts[v][5] = s_counts[v][6] = 0u;
+    s_counts[v][0] = s_counts[v][1] = s_counts[v][2] = 0u;
+    s_counts[v][3] = s_counts[v][4] = s_counts[v][5] = 0u;
 }
 
 void append_fetch(int visit, int list, int q) {

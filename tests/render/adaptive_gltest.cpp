@@ -116,6 +116,16 @@ TEST(AdaptiveScene, ALongWalkMatchesTheReference) {
     EXPECT_TRUE(images_match("adaptive-long-walk", data.image, reference.image, kReference));
 }
 
+// lmax 4, the largest: tiles of 16 x 16 pixels, a pyramid of four levels.
+TEST(AdaptiveScene, TheLargestLmaxMatchesTheReference) {
+    const Scene scene =
+        blob_scene({0, Projection::Perspective}, kMaxAdaptiveLmax, OracleMode::Data);
+    const Frame data = render("adaptive", scene);
+    const Frame reference = render("reference", scene);
+    EXPECT_GT(data.stats.syntheses, 0u);
+    EXPECT_TRUE(images_match("adaptive-lmax4", data.image, reference.image, kReference));
+}
+
 TEST(AdaptiveScene, DrawsOneVolumeAndNoMeshes) {
     auto v = blob_volume({16, 16, 16}, {1.0, 1.0, 1.0}, 1);
     const Scene two = test_scene({centred_volume(v, {0, 1, 0}, 0.0, {1, 1, 1}, 0.3),
