@@ -148,6 +148,24 @@ void accumulate(inout vec4 acc, float s_prev, float s, int i_prev, float z, vec2
     }
 }
 
+// Where `pixel`'s ray lies in the box and the clips: (z_in, z_out, the cos of the ray's
+// angle to the view direction). False when it misses them or the pixel is off the image;
+// else its slices join the tile's range [s_first, s_last].
+bool enter_tile(ivec2 pixel, out vec3 inside) {
+    vec3 o, dz, origin, dir;
+    volume_ray(vec2(pixel) + 0.5, o, dz, origin, dir);
+    const float cos_angle = dot(dir, u_forward);
+    const vec2 t = clip_ray_interval(
+        0, volume_ray_interval(0, volume_coord(0, origin), volume_dir(0, dir)), origin, dir);
+    inside = vec3(t * cos_angle, cos_angle);
+    const bool live = all(lessThan(pixel, ivec2(u_image_size))) && inside.y > inside.x;
+    if (live) {
+        atomicMin(s_first, uint(max(floor((inside.x - u_depth0) / u_step), 0.0)));
+        atomicMax(s_last, uint(ceil((inside.y - u_depth0) / u_step)));
+    }
+    return live;
+}
+
 #if LMAX == 0
 // Plain pre-integrated slicing: one invocation a pixel, every pixel on every slice; the tile
 // checks every 8 slices whether one of its pixels still composites.
@@ -163,17 +181,10 @@ void main() {
     }
     barrier();
 
+    vec3 inside;
+    bool live = enter_tile(pixel, inside);
     vec3 o, dz, origin, dir;
     volume_ray(vec2(pixel) + 0.5, o, dz, origin, dir);
-    const float cos_angle = dot(dir, u_forward);
-    const vec2 t = clip_ray_interval(
-        0, volume_ray_interval(0, volume_coord(0, origin), volume_dir(0, dir)), origin, dir);
-    const vec2 inside_z = t * cos_angle;
-    bool live = all(lessThan(pixel, ivec2(u_image_size))) && inside_z.y > inside_z.x;
-    if (live) {
-        atomicMin(s_first, uint(max(floor((inside_z.x - u_depth0) / u_step), 0.0)));
-        atomicMax(s_last, uint(ceil((inside_z.y - u_depth0) / u_step)));
-    }
     barrier();
 
     vec4 acc = vec4(0.0);
@@ -189,9 +200,9 @@ void main() {
                 const float s = sample_at(c).x;
                 ++samples;
                 if (i > first)
-                    accumulate(acc, s_prev, s, i - 1, z, inside_z, cos_angle, c, dir);
+                    accumulate(acc, s_prev, s, i - 1, z, inside.xy, inside.z, c, dir);
                 s_prev = s;
-                live = !terminated_at(acc.a) && z < inside_z.y;
+                live = !terminated_at(acc.a) && z < inside.y;
             }
             ++i;
             if ((i - first) % 8 != 0)
@@ -266,21 +277,10 @@ void main() {
         clear_counts(2);
     }
     tile_barrier();
-    // The pixels' rays and the depths [z_in, z_out] where they lie in the box and the clips.
     for (int q = me; q < kPixels; q += LANES) {
-        const ivec2 pixel = tile + ivec2(q % TILE, q / TILE);
-        vec3 o, dz, origin, dir;
-        volume_ray(vec2(pixel) + 0.5, o, dz, origin, dir);
-        const float cos_angle = dot(dir, u_forward);
-        const vec2 t = clip_ray_interval(
-            0, volume_ray_interval(0, volume_coord(0, origin), volume_dir(0, dir)), origin, dir);
-        const vec2 inside_z = t * cos_angle;
-        const bool live = all(lessThan(pixel, ivec2(u_image_size))) && inside_z.y > inside_z.x;
-        if (live) {
-            atomicMin(s_first, uint(max(floor((inside_z.x - u_depth0) / u_step), 0.0)));
-            atomicMax(s_last, uint(ceil((inside_z.y - u_depth0) / u_step)));
-        }
-        s_inside[q] = vec3(inside_z, cos_angle);
+        vec3 inside;
+        const bool live = enter_tile(tile + ivec2(q % TILE, q / TILE), inside);
+        s_inside[q] = inside;
         s_acc[q] = vec4(0.0);
         s_value[q] = vec2(0.0, 1.0);
         s_previous[q] = vec2(0.0, -1.0);

@@ -44,6 +44,19 @@ EGLDeviceEXT hardware_device() {
     return EGL_NO_DEVICE_EXT;
 }
 
+// llvmpipe's SIMD width in 32-bit lanes from its GL_RENDERER ("... 256 bits)"), else 0.
+int simd_lanes(const std::string& renderer) {
+    const std::size_t end = renderer.rfind(" bits)");
+    if (end == std::string::npos)
+        return 0;
+    std::size_t begin = end;
+    while (begin > 0 && std::isdigit(static_cast<unsigned char>(renderer[begin - 1])))
+        --begin;
+    if (begin == end || end - begin > 4)
+        return 0;
+    return std::stoi(renderer.substr(begin, end - begin)) / 32;
+}
+
 } // namespace
 
 GlContext& GlContext::instance() {
@@ -113,6 +126,8 @@ GlContext::GlContext() {
                       std::to_string(epoxy_gl_version() / 10) + "." +
                       std::to_string(epoxy_gl_version() % 10));
     renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    if (llvmpipe())
+        llvmpipe_lanes_ = simd_lanes(renderer_);
     version_ = reinterpret_cast<const char*>(glGetString(GL_VERSION));
     if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) {
         GLint kib = 0;
@@ -128,20 +143,6 @@ GlContext::~GlContext() {
             eglDestroyContext(display_, context_);
         eglTerminate(display_);
     }
-}
-
-int GlContext::llvmpipe_lanes() const {
-    if (!llvmpipe())
-        return 0;
-    const std::size_t end = renderer_.rfind(" bits)");
-    if (end == std::string::npos)
-        return 0;
-    std::size_t begin = end;
-    while (begin > 0 && std::isdigit(static_cast<unsigned char>(renderer_[begin - 1])))
-        --begin;
-    if (begin == end || end - begin > 4)
-        return 0;
-    return std::stoi(renderer_.substr(begin, end - begin)) / 32;
 }
 
 } // namespace volfuse::gl

@@ -33,7 +33,7 @@ public:
     // llvmpipe's SIMD width in 32-bit lanes, from its GL_RENDERER ("llvmpipe (LLVM 15.0.6,
     // 256 bits)": 8): a compute workgroup of that many invocations runs as one vector, in
     // lockstep. 0 for other drivers or a name that does not say.
-    int llvmpipe_lanes() const;
+    int llvmpipe_lanes() const { return llvmpipe_lanes_; }
 
     GlContext(const GlContext&) = delete;
     GlContext& operator=(const GlContext&) = delete;
@@ -45,6 +45,7 @@ private:
     void* context_ = nullptr;
     std::string renderer_, version_, platform_;
     std::uint64_t dedicated_memory_ = 0;
+    int llvmpipe_lanes_ = 0;
 };
 
 } // namespace volfuse::gl

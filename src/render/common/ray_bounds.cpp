@@ -56,12 +56,8 @@ RayBounds::RayBounds(const Scene& scene, std::shared_ptr<const OccupancyBoundary
     glTextureParameteri(texture_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     fbo_ = gl::create_framebuffer();
     glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0, texture_.id(), 0, 0);
-    coverage_ = gl::create_texture(GL_TEXTURE_2D);
-    glTextureStorage2D(coverage_.id(), 1, GL_DEPTH24_STENCIL8, width_, height_);
-    glNamedFramebufferTexture(fbo_.id(), GL_DEPTH_STENCIL_ATTACHMENT, coverage_.id(), 0);
     if (glCheckNamedFramebufferStatus(fbo_.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw GlError(owner + ": the ray-bounds target is incomplete (RG32F and DEPTH24_STENCIL8 "
-                              "needed)");
+        throw GlError(owner + ": the ray-bounds target is incomplete (RG32F needed)");
 }
 
 bool RayBounds::trim_start(const Camera& camera) const {
@@ -96,10 +92,12 @@ void RayBounds::draw(const Camera& camera, gl::ProgramCache& programs) {
     glBlendEquation(GL_MIN);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
-    glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_ALWAYS, 1, 0xff);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    if (coverage_) {
+        glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
+        glEnable(GL_STENCIL_TEST);
+        glStencilFunc(GL_ALWAYS, 1, 0xff);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    }
     glUniformMatrix4fv(glGetUniformLocation(program, "u_view_proj"), 1, GL_FALSE,
                        glm::value_ptr(view_proj));
     glUniform3fv(glGetUniformLocation(program, "u_eye"), 1, glm::value_ptr(glm::vec3(camera.eye)));
@@ -119,8 +117,17 @@ void RayBounds::draw(const Camera& camera, gl::ProgramCache& programs) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-void RayBounds::attach_coverage(GLuint fbo) const {
+void RayBounds::attach_coverage(GLuint fbo, const std::string& owner) {
+    if (!coverage_) {
+        coverage_ = gl::create_texture(GL_TEXTURE_2D);
+        glTextureStorage2D(coverage_.id(), 1, GL_DEPTH24_STENCIL8, width_, height_);
+        glNamedFramebufferTexture(fbo_.id(), GL_DEPTH_STENCIL_ATTACHMENT, coverage_.id(), 0);
+    }
     glNamedFramebufferTexture(fbo, GL_DEPTH_STENCIL_ATTACHMENT, coverage_.id(), 0);
+    if (glCheckNamedFramebufferStatus(fbo_.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE ||
+        glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw GlError(owner + ": the ray-bounds coverage stencil is incomplete "
+                              "(DEPTH24_STENCIL8 needed)");
 }
 
 } // namespace volfuse::render

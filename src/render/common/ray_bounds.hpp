@@ -38,15 +38,16 @@ public:
     RayBounds(const Scene& scene, std::shared_ptr<const OccupancyBoundary> boundary,
               const std::string& owner);
 
-    // Draws the bounds for `camera`, and stencil 1 where any volume's boundary covers a
-    // pixel (0 elsewhere, where no ray meets an occupied brick); leaves blending and the
-    // stencil test off and the framebuffer unbound.
+    // Draws the bounds for `camera`, and once a coverage stencil is attached, stencil 1
+    // where any volume's boundary covers a pixel (0 elsewhere, where no ray meets an
+    // occupied brick); leaves blending and the stencil test off and the framebuffer unbound.
     void draw(const Camera& camera, gl::ProgramCache& programs);
-    // Attaches the coverage stencil to `fbo` (of the scene's image size), so that a pass
-    // with glStencilFunc(GL_EQUAL, 1, 1) shades only the pixels whose rays meet an occupied
-    // brick: llvmpipe then skips whole groups of pixels outside, where a test in the shader
-    // would still run the march's code, masked.
-    void attach_coverage(GLuint fbo) const;
+    // Makes the coverage stencil (on first use) and attaches it to `fbo` (of the scene's
+    // image size), so that a pass with glStencilFunc(GL_EQUAL, 1, 0xff) shades only the
+    // pixels whose rays meet an occupied brick: llvmpipe then skips whole groups of pixels
+    // outside, where a test in the shader would still run the march's code, masked.
+    // `owner` names the renderer in the error when the target is incomplete.
+    void attach_coverage(GLuint fbo, const std::string& owner);
     GLuint texture() const { return texture_.id(); } // GL_TEXTURE_2D_ARRAY, layer = volume
     // False when the eye is so near the volumes that faces behind the near plane would be
     // lost: then only the far bound may be used.
@@ -54,7 +55,7 @@ public:
 
 private:
     gl::Texture texture_;
-    gl::Texture coverage_; // DEPTH24_STENCIL8: the stencil marks the covered pixels
+    gl::Texture coverage_; // DEPTH24_STENCIL8, made by attach_coverage: the covered pixels
     gl::Framebuffer fbo_;
     std::shared_ptr<const OccupancyBoundary> boundary_;
     int width_ = 0, height_ = 0;

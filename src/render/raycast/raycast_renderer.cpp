@@ -52,7 +52,7 @@ public:
         tf_step_ = upload_step_transfer_functions(scene);
         bounds_ = RayBounds(scene, resources_->occupancy_boundary(scene, "raycast"), "raycast");
         color_ = FrameTarget(scene.width, scene.height, GL_RGBA32F, "raycast");
-        bounds_.attach_coverage(color_.fbo());
+        bounds_.attach_coverage(color_.fbo(), "raycast");
         stats_ = StatCounters(VF_STAT_COUNT);
         empty_vao_ = gl::create_vertex_array();
         clips_ = clip_uniforms(scene.volumes);
