@@ -13,7 +13,8 @@
 #define VF_UNIT_CELL_EXIT 19 // cell raycaster: the exit pass' (t_exit, alpha, cell id, surface)
 #define VF_UNIT_ACCUMULATED 20 // the colour accumulated so far: the cell raycaster's exit pass,
                                // the cell slicer's termination mask
-#define VF_UNIT_ORACLE 21      // usampler3D: a lone volume's oracle (base steps per cell)
+#define VF_UNIT_ORACLE 21      // a lone volume's oracle: usampler3D of base steps per cell,
+                               // or sampler3D of its texels paired with the reach field
 #define VF_UNIT_PREINT 22      // sampler3D: its pre-integration tables, a layer per length
 
 // Image units.

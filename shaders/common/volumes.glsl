@@ -12,7 +12,9 @@
 //
 // With ORACLE 1 (the raycasters' lone volume under render.oracle) volume_march_steps takes
 // the steps the sampling-distance oracle allows (sampling/oracle.hpp), u_oracle, each one
-// sample at its centre standing for its whole length. With PREINTEGRATED 1 (the lone volume's
+// sample at its centre standing for its whole length; with ORACLE 3 (the raycaster's whole
+// lone volume) from the paired texture, whose one fetch gives both a step's value and its
+// length, and the sample at the step's start (ORACLE 2: the depth oracle). With PREINTEGRATED 1 (the lone volume's
 // transfer_function.preintegrated) each step is instead the pre-integrated segment between
 // the values at its two ends (u_preint: PREINT_LAYERS tables, one per length, PREINT_SIZE
 // entries a side), one new fetch a step. The adaptive renderer (adaptive/adaptive.comp) uses
@@ -218,14 +220,17 @@ vec4 volume_classify(int i, vec3 c, vec3 view_dir) {
 vec2 volume_step_map(int i) {
     return u_volumes[i].value_map.xy * kTfScale + vec2(0.0, kTfOffset);
 }
-// `layer`: the step table's layer, volume i's own (float(i)) for one step.
-vec4 volume_step_sample(int i, vec3 c, vec2 tf_map, vec3 view_dir, float layer) {
-    const float u =
-        clamp(volume_texel_inside(i, c) * tf_map.x + tf_map.y, kTfOffset, 1.0 - kTfOffset);
+// `layer`: the step table's layer, volume i's own (float(i)) for one step. step_sample_of
+// takes the texel value at c, fetched already.
+vec4 step_sample_of(int i, float texel, vec3 c, vec2 tf_map, vec3 view_dir, float layer) {
+    const float u = clamp(texel * tf_map.x + tf_map.y, kTfOffset, 1.0 - kTfOffset);
     vec4 s = textureLod(u_tf_step, vec2(u, layer), 0.0);
     if (kVolumeShaded[i])
         s = shade_premultiplied(u_volumes[i].shading, s, volume_gradient(i, c), view_dir);
     return s;
+}
+vec4 volume_step_sample(int i, vec3 c, vec2 tf_map, vec3 view_dir, float layer) {
+    return step_sample_of(i, volume_texel_inside(i, c), c, tf_map, view_dir, layer);
 }
 
 // Per-brick segments of a bricked volume: within one brick, volume (index) coordinates map
@@ -307,6 +312,28 @@ int oracle_steps(vec3 c) {
     const ivec3 cell = clamp(ivec3(floor(c * u_oracle_scale + u_oracle_offset)), ivec3(0),
                              cells - 1);
     return int(texelFetch(u_oracle, cell, 0).r);
+}
+#elif ORACLE == 3
+// The paired oracle (render/common/oracle_texture.hpp): volume 0's texels in red and the
+// oracle's reach field (sampling/oracle.hpp) in green, one trilinear fetch for both.
+layout(binding = VF_UNIT_ORACLE) uniform sampler3D u_oracle;
+uniform vec3 u_oracle_scale; // volume coordinates -> paired coordinates: c * scale + offset
+uniform vec3 u_oracle_offset;
+uniform vec2 u_oracle_reach; // steps = floor(green * x - y): x the field's range, y its margin
+uniform int u_oracle_longest;
+
+// Paired coordinates of volume coordinates c; (texel value, reach) of volume 0 there.
+vec3 oracle_paired_coord(vec3 c) {
+    return c * u_oracle_scale + u_oracle_offset;
+}
+vec2 oracle_pair(vec3 q) {
+    return textureLod(u_oracle, q, 0.0).rg;
+}
+int oracle_steps_of(float reach) {
+    return clamp(int(reach * u_oracle_reach.x - u_oracle_reach.y), 1, u_oracle_longest);
+}
+int oracle_steps(vec3 c) {
+    return oracle_steps_of(oracle_pair(oracle_paired_coord(c)).g);
 }
 #elif ORACLE == 2
 // The depth oracle (render/common/oracle_texture.cpp): dot(xyz, c) + w ramps from 0 at the
@@ -421,7 +448,25 @@ int volume_march_steps(int i, inout vec3 p, vec3 dp, int count, float keep, vec3
         }
         return k;
     }
-#if ORACLE
+#if ORACLE == 3
+    // One fetch gives the value at p and the steps it may stand for, so a step is sampled at
+    // its first base step's centre rather than at its own: the same where the oracle lets it
+    // be longer than one, as the medium changes too little there to tell. The ray goes in
+    // paired coordinates (mapping each point there cost llvmpipe 12 %); its volume
+    // coordinates, which only shading reads, follow from k.
+    vec3 q = oracle_paired_coord(p);
+    const vec3 dq = dp * u_oracle_scale, p0 = p;
+    while (k < count && !terminated_at(1.0 - keep * (1.0 - acc.a))) {
+        const vec2 pair = oracle_pair(q);
+        const int m = min(oracle_steps_of(pair.g), count - k);
+        acc += (1.0 - acc.a) * step_sample_of(i, pair.r, p0 + float(k) * dp, tf_map, view_dir,
+                                              oracle_step_layer(m));
+        k += m;
+        q += float(m) * dq;
+        g_steps_skipped += m - 1;
+    }
+    p = p0 + float(k) * dp;
+#elif ORACLE
     while (k < count && !terminated_at(1.0 - keep * (1.0 - acc.a))) {
         const int m = min(oracle_steps(p), count - k);
         acc += (1.0 - acc.a) * volume_step_sample(i, p + 0.5 * float(m - 1) * dp, tf_map,

@@ -42,6 +42,8 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
     const int largest = 1 << options.lmax;
     if (options.kind == OracleKind::Minimum) {
         field.steps.assign(count, 1);
+        if (options.reach)
+            field.reach.assign(count, 0.0f);
         return field;
     }
 
@@ -205,6 +207,11 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
     const glm::dvec3 cell_size = spacing * double(field.cell);
     const double diagonal = (double(field.cell) - 0.5) * glm::length(spacing);
     field.steps.assign(count, 1);
+    if (options.reach)
+        field.reach.assign(count, 0.0f);
+    // From a cell's centre to a feature voxel in another cell: the cells' distance less
+    // (cell - 1) / 2 voxel diagonals (the reach field's distances).
+    const double centre_slack = 0.5 * double(field.cell - 1) * glm::length(spacing);
     // A step of m base steps may not pass a voxel whose opacity changes by more than
     // threshold * 2 / m: longer steps need smoother medium (m = 2: the threshold itself).
     // One distance transform per length (each on all threads), from the shortest: a cell
@@ -221,12 +228,24 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
             if (field.steps[c] == m / 2 && double(m) <= free)
                 field.steps[c] = std::uint8_t(m);
         }
+        if (options.reach) {
+            const double cap = m == largest ? double(reach_limit(options.lmax)) : double(m);
+            for (std::size_t c = 0; c < count; ++c) {
+                const double d =
+                    std::max(0.0, double(distance[c]) - centre_slack) / options.base_step;
+                field.reach[c] = std::max(field.reach[c], float(std::min(cap, d)));
+            }
+        }
         if (progress)
             progress(0.8 + 0.2 * double(std::countr_zero(unsigned(m))) / double(options.lmax));
     }
     if (progress)
         progress(1.0);
     return field;
+}
+
+double reach_margin(int cell, const glm::dvec3& spacing, double base_step) {
+    return 0.5 * double(cell) * glm::length(spacing) / base_step;
 }
 
 } // namespace volfuse::sampling

@@ -21,6 +21,19 @@
 // reduced resolution, as the power of two of base steps at most the distance from anywhere
 // in the cell (so conservative by cell - 1/2 voxel diagonals), clamped to [1, 2^lmax]. Plain
 // C++; recomputed when the transfer function changes.
+//
+// On request (OracleOptions::reach) the same answer also comes as a field meant to be read by
+// trilinear interpolation, beside the volume's own values in one fetch (the raycaster's
+// paired march, render/common/oracle_texture.hpp): per cell centre c, in base steps,
+//   reach(c) = max( max_{m < 2^lmax} min(m, d_m(c)), d_{2^lmax}(c) ),
+// d_m the distance from c to the nearest voxel whose change passes threshold * 2 / m, less
+// (cell - 1) / 2 voxel diagonals, over the base step. Each term is 1-Lipschitz in base steps,
+// so reach is, and its interpolation at a point p exceeds reach(p) by at most the weighted
+// mean distance from p to the eight cell centres, which is at most half a cell's diagonal
+// (sum w |c - p|^2 = sum over axes of f (1 - f) h^2 <= |h|^2 / 4). A step of
+// L = floor(interpolated - reach_margin(...)) base steps, L <= 2^lmax, is therefore one the
+// per-length rule allows at p: from a term m >= L, whose threshold is the stricter, or from
+// the last one. Lengths need not be powers of two here.
 #pragma once
 
 #include <cstdint>
@@ -41,6 +54,7 @@ struct OracleOptions {
     double base_step = 0.5;  // the base step, in world units
     double threshold = 0.01; // data: opacity change per voxel that is a feature (steps of 2)
     int cell = 0;            // voxels per cell edge; 0: 1, doubled until <= 256 cells an axis
+    bool reach = false;      // also the interpolable field (OracleField::reach)
 };
 
 struct OracleField {
@@ -48,7 +62,21 @@ struct OracleField {
     glm::ivec3 cells{0};             // cells per axis
     std::vector<std::uint8_t> steps; // per cell (x fastest): base steps, a power of two
     std::uint64_t features = 0;      // data: cells holding a feature voxel (at the threshold)
+    // With OracleOptions::reach, per cell (x fastest): base steps, 0 … reach_limit(lmax); all
+    // 0 for the minimum oracle.
+    std::vector<float> reach;
 };
+
+// The largest value of OracleField::reach: any value this far past 2^lmax reads as 2^lmax
+// after interpolation, whatever the margin.
+inline float reach_limit(int lmax) {
+    return 2.0f * float(1 << lmax);
+}
+
+// What a reader of OracleField::reach subtracts from its trilinear interpolation before
+// rounding down: half a cell's diagonal (`spacing`: one voxel's world extent per axis) in
+// base steps.
+double reach_margin(int cell, const glm::dvec3& spacing, double base_step);
 
 // The oracle of `volume` (index i spacing from world_from_index) for classified opacity
 // opacity(raw value) in [0, 1], which is called from every hardware thread (it must be

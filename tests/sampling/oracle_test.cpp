@@ -1,7 +1,9 @@
 // The exact distance transform against brute force, and the sampling-distance oracle: the
 // minimum oracle's ones, the data oracle's powers of two that never step past a voxel whose
-// opacity gradient passes the threshold, capped at 2^lmax.
+// opacity gradient passes the threshold, capped at 2^lmax, and its reach field, which never
+// does either wherever it is interpolated.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -147,78 +149,95 @@ TEST(Oracle, AHigherThresholdFindsFewerFeatures) {
         EXPECT_EQ(s, 8);
 }
 
+// A random case of the oracle's properties: a volume of a few Gaussian blobs of random size
+// and height (odd trials uint8, for the oracle's table of every pair of values; even ones
+// float), random spacing, base step and threshold, opacity = value^2, and its feature voxels
+// found directly from the definition (central differences with clamped neighbours, magnitude
+// per voxel) down to the level of the longest step, threshold * 2 / 8.
+struct RandomCase {
+    Volume volume;
+    glm::dvec3 spacing{1.0};
+    OracleOptions options;
+    std::vector<glm::dvec4> features; // world position, gradient magnitude
+};
+
+RandomCase random_case(std::mt19937& random, int trial) {
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    RandomCase c;
+    const glm::ivec3 dims(12 + int(random() % 14), 12 + int(random() % 14),
+                          12 + int(random() % 14));
+    c.spacing = glm::dvec3(0.5 + unit(random), 0.5 + unit(random), 0.5 + unit(random));
+    std::vector<glm::dvec4> blobs;
+    for (int b = 0; b < 4; ++b)
+        blobs.push_back({unit(random) * dims.x, unit(random) * dims.y, unit(random) * dims.z,
+                         1.5 + 4.0 * unit(random)});
+    Volume& v = c.volume;
+    v.dims = dims;
+    std::vector<float> values;
+    for (int k = 0; k < dims.z; ++k)
+        for (int j = 0; j < dims.y; ++j)
+            for (int i = 0; i < dims.x; ++i) {
+                double x = 0.0;
+                for (const glm::dvec4& b : blobs)
+                    x += std::exp(-glm::dot(glm::dvec3(i, j, k) - glm::dvec3(b),
+                                            glm::dvec3(i, j, k) - glm::dvec3(b)) /
+                                  (2.0 * b.w * b.w));
+                values.push_back(float(std::min(x, 1.0)));
+            }
+    const bool bytes = trial % 2 == 1;
+    if (bytes) {
+        std::vector<std::uint8_t> raw;
+        for (float& x : values) {
+            raw.push_back(std::uint8_t(std::lround(x * 255.0)));
+            x = float(raw.back()) / 255.0f;
+        }
+        v.values = VoxelData::owned(raw);
+    } else {
+        v.values = values;
+    }
+    v.compute_range();
+    c.options.lmax = 3;
+    c.options.base_step = 0.2 + 0.6 * unit(random);
+    c.options.threshold = 0.005 + 0.05 * unit(random);
+    auto at = [&](int i, int j, int k) {
+        i = std::clamp(i, 0, dims.x - 1);
+        j = std::clamp(j, 0, dims.y - 1);
+        k = std::clamp(k, 0, dims.z - 1);
+        const double x = values[std::size_t((k * dims.y + j) * dims.x + i)];
+        return x * x;
+    };
+    for (int k = 0; k < dims.z; ++k)
+        for (int j = 0; j < dims.y; ++j)
+            for (int i = 0; i < dims.x; ++i) {
+                const glm::dvec3 g(at(i + 1, j, k) - at(i - 1, j, k),
+                                   at(i, j + 1, k) - at(i, j - 1, k),
+                                   at(i, j, k + 1) - at(i, j, k - 1));
+                if (0.5 * glm::length(g) > c.options.threshold / 4.0)
+                    c.features.push_back(
+                        glm::dvec4(glm::dvec3(i, j, k) * c.spacing, 0.5 * glm::length(g)));
+            }
+    return c;
+}
+
+OracleField random_case_oracle(const RandomCase& c) {
+    const double unit_value = c.volume.values.type() == VoxelType::U8 ? 255.0 : 1.0;
+    const auto opacity = [&](double x) { return (x / unit_value) * (x / unit_value); };
+    return compute_oracle(c.volume, glm::scale(glm::dmat4(1.0), c.spacing), opacity, c.options);
+}
+
 // Property: on random volumes, thresholds, spacings and base steps, no point of a cell the
 // oracle lets a step of m > 1 base steps pass lies nearer than that step to a voxel whose
-// opacity gradient passes threshold * 2 / m (m = 2: the threshold; found here directly from
-// the definition: central differences with clamped neighbours, magnitude per voxel). So no
-// sample next to a voxel above the threshold is skipped, and longer steps keep away from
-// smaller changes.
+// opacity gradient passes threshold * 2 / m (m = 2: the threshold). So no sample next to a
+// voxel above the threshold is skipped, and longer steps keep away from smaller changes.
 TEST(Oracle, DataNeverSkipsASampleNextToAFeatureOnRandomVolumes) {
     std::mt19937 random(11);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
     int skipping = 0; // cells stepping past one base step, over all trials
     for (int trial = 0; trial < 6; ++trial) {
-        const glm::ivec3 dims(12 + int(random() % 14), 12 + int(random() % 14),
-                              12 + int(random() % 14));
-        const glm::dvec3 spacing(0.5 + unit(random), 0.5 + unit(random), 0.5 + unit(random));
-        // A few Gaussian blobs of random size and height.
-        std::vector<glm::dvec4> blobs;
-        for (int b = 0; b < 4; ++b)
-            blobs.push_back({unit(random) * dims.x, unit(random) * dims.y, unit(random) * dims.z,
-                             1.5 + 4.0 * unit(random)});
-        Volume v;
-        v.dims = dims;
-        std::vector<float> values;
-        for (int k = 0; k < dims.z; ++k)
-            for (int j = 0; j < dims.y; ++j)
-                for (int i = 0; i < dims.x; ++i) {
-                    double x = 0.0;
-                    for (const glm::dvec4& b : blobs)
-                        x += std::exp(-glm::dot(glm::dvec3(i, j, k) - glm::dvec3(b),
-                                                glm::dvec3(i, j, k) - glm::dvec3(b)) /
-                                      (2.0 * b.w * b.w));
-                    values.push_back(float(std::min(x, 1.0)));
-                }
-        // Odd trials as uint8 (the oracle's table of every pair of values), even ones as float.
-        const bool bytes = trial % 2 == 1;
-        const double unit_value = bytes ? 255.0 : 1.0;
-        if (bytes) {
-            std::vector<std::uint8_t> raw;
-            for (float& x : values) {
-                raw.push_back(std::uint8_t(std::lround(x * 255.0)));
-                x = float(raw.back());
-            }
-            v.values = VoxelData::owned(raw);
-        } else {
-            v.values = values;
-        }
-        v.compute_range();
-        OracleOptions o;
-        o.lmax = 3;
-        o.base_step = 0.2 + 0.6 * unit(random);
-        o.threshold = 0.005 + 0.05 * unit(random);
-        o.cell = 1 + trial % 3; // 1, 2 and 3 voxels a cell
-        const auto opacity = [&](double x) { return (x / unit_value) * (x / unit_value); };
-        const OracleField f = compute_oracle(v, glm::scale(glm::dmat4(1.0), spacing), opacity, o);
-        // The feature voxels, from the definition.
-        auto at = [&](int i, int j, int k) {
-            i = std::clamp(i, 0, dims.x - 1);
-            j = std::clamp(j, 0, dims.y - 1);
-            k = std::clamp(k, 0, dims.z - 1);
-            return opacity(values[std::size_t((k * dims.y + j) * dims.x + i)]);
-        };
-        std::vector<glm::dvec4> features; // position, gradient magnitude
-        for (int k = 0; k < dims.z; ++k)
-            for (int j = 0; j < dims.y; ++j)
-                for (int i = 0; i < dims.x; ++i) {
-                    const glm::dvec3 g(at(i + 1, j, k) - at(i - 1, j, k),
-                                       at(i, j + 1, k) - at(i, j - 1, k),
-                                       at(i, j, k + 1) - at(i, j, k - 1));
-                    if (0.5 * glm::length(g) > o.threshold / 4.0) // the level of 8 steps
-                        features.push_back(
-                            glm::dvec4(glm::dvec3(i, j, k) * spacing, 0.5 * glm::length(g)));
-                }
-        ASSERT_FALSE(features.empty()) << "trial " << trial;
+        RandomCase rc = random_case(random, trial);
+        rc.options.cell = 1 + trial % 3; // 1, 2 and 3 voxels a cell
+        const OracleField f = random_case_oracle(rc);
+        const OracleOptions& o = rc.options;
+        ASSERT_FALSE(rc.features.empty()) << "trial " << trial;
         for (int cz = 0; cz < f.cells.z; ++cz)
             for (int cy = 0; cy < f.cells.y; ++cy)
                 for (int cx = 0; cx < f.cells.x; ++cx) {
@@ -229,9 +248,9 @@ TEST(Oracle, DataNeverSkipsASampleNextToAFeatureOnRandomVolumes) {
                     // The cell's share of the volume: index positions whose nearest voxel
                     // lies in it.
                     const glm::dvec3 c(cx, cy, cz);
-                    const glm::dvec3 lo = (c * double(f.cell) - 0.5) * spacing;
-                    const glm::dvec3 hi = ((c + 1.0) * double(f.cell) - 0.5) * spacing;
-                    for (const glm::dvec4& feature : features) {
+                    const glm::dvec3 lo = (c * double(f.cell) - 0.5) * rc.spacing;
+                    const glm::dvec3 hi = ((c + 1.0) * double(f.cell) - 0.5) * rc.spacing;
+                    for (const glm::dvec4& feature : rc.features) {
                         if (feature.w <= o.threshold * 2.0 / double(steps))
                             continue;
                         const glm::dvec3 p(feature);
@@ -242,6 +261,61 @@ TEST(Oracle, DataNeverSkipsASampleNextToAFeatureOnRandomVolumes) {
                 }
     }
     EXPECT_GT(skipping, 100); // the property is not vacuous
+}
+
+// Property: the reach field read as the paired march reads it (trilinear interpolation over
+// the cell centres, clamped at the faces, less reach_margin, rounded down, capped at 2^lmax)
+// at random points never gives a step of L > 1 base steps that passes a voxel whose
+// opacity gradient passes threshold * 2 / m, m the power of two at or above L: the rule of
+// the cell oracle above, for any length.
+TEST(Oracle, InterpolatedReachNeverStepsPastAFeatureOnRandomVolumes) {
+    std::mt19937 random(23);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int skipping = 0, longest = 0; // points stepping past one base step; the longest step
+    for (int trial = 0; trial < 6; ++trial) {
+        RandomCase rc = random_case(random, trial);
+        rc.options.cell = 1 + trial / 2 % 2; // 1 and 2 voxels a cell
+        rc.options.reach = true;
+        const OracleField f = random_case_oracle(rc);
+        const OracleOptions& o = rc.options;
+        ASSERT_EQ(f.reach.size(), f.steps.size());
+        const double margin = reach_margin(f.cell, rc.spacing, o.base_step);
+        auto reach_at = [&](glm::ivec3 c) {
+            c = glm::clamp(c, glm::ivec3(0), f.cells - 1);
+            return double(f.reach[std::size_t((c.z * f.cells.y + c.y) * f.cells.x + c.x)]);
+        };
+        const glm::dvec3 dims(rc.volume.dims);
+        for (int n = 0; n < 4000; ++n) {
+            const glm::dvec3 q =
+                glm::dvec3(unit(random), unit(random), unit(random)) * dims - 0.5; // index
+            // Cell centre c lies at index c * cell + (cell - 1) / 2.
+            const glm::dvec3 x = glm::clamp((q - 0.5 * double(f.cell - 1)) / double(f.cell),
+                                            glm::dvec3(0.0), glm::dvec3(f.cells - 1));
+            const glm::ivec3 base(glm::floor(x));
+            const glm::dvec3 t = x - glm::dvec3(base);
+            double interpolated = 0.0;
+            for (int corner = 0; corner < 8; ++corner) {
+                const glm::ivec3 d(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
+                const glm::dvec3 w = glm::mix(1.0 - t, t, glm::dvec3(d));
+                interpolated += w.x * w.y * w.z * reach_at(base + d);
+            }
+            const int steps = std::clamp(int(std::floor(interpolated - margin)), 1, 1 << o.lmax);
+            if (steps == 1)
+                continue;
+            ++skipping;
+            longest = std::max(longest, steps);
+            const double level = o.threshold * 2.0 / double(std::bit_ceil(unsigned(steps)));
+            const glm::dvec3 p = q * rc.spacing;
+            for (const glm::dvec4& feature : rc.features) {
+                if (feature.w > level) {
+                    ASSERT_LE(steps * o.base_step, glm::distance(glm::dvec3(feature), p) + 1e-9)
+                        << "trial " << trial << ", index " << q.x << " " << q.y << " " << q.z;
+                }
+            }
+        }
+    }
+    EXPECT_GT(skipping, 1000); // the property is not vacuous
+    EXPECT_EQ(longest, 8);     // and reaches the longest steps
 }
 
 TEST(OpacitySpan, MatchesBruteForce) {

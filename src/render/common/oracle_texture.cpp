@@ -2,6 +2,7 @@
 #include "render/common/oracle_texture.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -28,6 +29,31 @@ OracleTexture depth_oracle(const SceneVolume& sv, const VolumeBricks& bricks, in
     return t;
 }
 
+// The field of the minimum or data oracle of `sv` (render.oracle) with steps up to 2^lmax,
+// with the reach field when asked (then at one cell a voxel).
+sampling::OracleField compute_field(const SceneVolume& sv, const RenderSettings& settings, int lmax,
+                                    bool reach) {
+    sampling::OracleOptions options;
+    options.kind = settings.oracle == OracleMode::Minimum ? sampling::OracleKind::Minimum
+                                                          : sampling::OracleKind::Data;
+    options.lmax = lmax;
+    options.base_step = settings.step;
+    options.threshold = settings.oracle_threshold;
+    options.reach = reach;
+    if (reach)
+        options.cell = 1; // the paired texture's texels are the voxels
+    const double step = settings.step;
+    auto opacity = [&](double value) {
+        return 1.0 - std::exp(-sv.tf.sample(sv.normalize(value)).w * step);
+    };
+    return sampling::compute_oracle(*sv.volume, sv.world_from_index(), opacity, options);
+}
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
 } // namespace
 
 OracleTexture make_oracle_texture(const SceneVolume& sv, const VolumeBricks& bricks,
@@ -35,18 +61,9 @@ OracleTexture make_oracle_texture(const SceneVolume& sv, const VolumeBricks& bri
     if (settings.oracle == OracleMode::Depth)
         return depth_oracle(sv, bricks, lmax);
     const auto start = std::chrono::steady_clock::now();
-    sampling::OracleOptions options;
-    options.kind = settings.oracle == OracleMode::Minimum ? sampling::OracleKind::Minimum
-                                                          : sampling::OracleKind::Data;
-    options.lmax = lmax;
-    options.base_step = settings.step;
-    options.threshold = settings.oracle_threshold;
-    const double step = settings.step;
-    auto opacity = [&](double value) {
-        return 1.0 - std::exp(-sv.tf.sample(sv.normalize(value)).w * step);
-    };
     OracleTexture t;
-    t.field = sampling::compute_oracle(*sv.volume, sv.world_from_index(), opacity, options);
+    t.field = compute_field(sv, settings, lmax, false);
+    t.longest = 1 << lmax;
     const glm::ivec3 n = t.field.cells;
     t.texture = gl::create_texture(GL_TEXTURE_3D);
     glTextureStorage3D(t.texture.id(), 1, GL_R8UI, n.x, n.y, n.z);
@@ -59,13 +76,41 @@ OracleTexture make_oracle_texture(const SceneVolume& sv, const VolumeBricks& bri
     const double cell = double(t.field.cell);
     t.scale = glm::vec3(bricks.index_scale / cell);
     t.offset = glm::vec3((bricks.index_offset + 0.5) / cell);
-    t.ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    t.ms = ms_since(start);
+    return t;
+}
+
+OracleTexture make_paired_oracle_texture(const SceneVolume& sv, const VolumeAtlas& atlas,
+                                         std::size_t index, const RenderSettings& settings,
+                                         int lmax, const std::string& source) {
+    assert(settings.oracle == OracleMode::Minimum || settings.oracle == OracleMode::Data);
+    const auto start = std::chrono::steady_clock::now();
+    OracleTexture t;
+    t.field = compute_field(sv, settings, lmax, true);
+    t.longest = 1 << lmax;
+    const float range = sampling::reach_limit(lmax);
+    VolumeAtlas::Paired paired = atlas.paired(index, t.field.reach, range, source);
+    t.texture = std::move(paired.texture);
+    t.scale = paired.scale;
+    t.offset = paired.offset;
+    t.paired = true;
+    // Beyond the interpolation's margin, 1/16 base step for the filter's rounding: 8-bit
+    // weights (GPUs) move the point it interpolates at by at most 1/512 voxel an axis.
+    const glm::dvec3 spacing(glm::length(glm::dvec3(sv.world_from_index()[0])),
+                             glm::length(glm::dvec3(sv.world_from_index()[1])),
+                             glm::length(glm::dvec3(sv.world_from_index()[2])));
+    t.reach =
+        glm::vec2(range, float(sampling::reach_margin(1, spacing, settings.step) + 1.0 / 16.0));
+    t.ms = ms_since(start);
     return t;
 }
 
 std::string oracle_define(const OracleTexture& oracle, bool uses) {
-    return std::string("ORACLE ") + (!uses ? "0" : oracle.depth ? "2" : oracle.texture ? "1" : "0");
+    return std::string("ORACLE ") + (!uses            ? "0"
+                                     : oracle.depth   ? "2"
+                                     : oracle.paired  ? "3"
+                                     : oracle.texture ? "1"
+                                                      : "0");
 }
 
 void bind_oracle(GLuint program, const OracleTexture& oracle, const Camera& camera) {
@@ -101,6 +146,12 @@ void bind_oracle(GLuint program, const OracleTexture& oracle, const Camera& came
                         &oracle.scale.x);
     glProgramUniform3fv(program, glGetUniformLocation(program, "u_oracle_offset"), 1,
                         &oracle.offset.x);
+    if (oracle.paired) {
+        glProgramUniform2fv(program, glGetUniformLocation(program, "u_oracle_reach"), 1,
+                            &oracle.reach.x);
+        glProgramUniform1i(program, glGetUniformLocation(program, "u_oracle_longest"),
+                           oracle.longest);
+    }
 }
 
 } // namespace volfuse::render

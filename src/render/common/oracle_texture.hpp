@@ -2,6 +2,11 @@
 // base steps per cell, for shaders/common/volumes.glsl's ORACLE march, and the map from the
 // volume's coordinates in the shaders to its cells; or the depth oracle (render.oracle
 // "depth"), which has no texture: the march computes its steps from the distance to the eye.
+//
+// Paired (the raycaster's whole lone volume): the oracle's reach field beside the volume's
+// own texels in one two-channel texture (VolumeAtlas::paired), so that one trilinear fetch
+// gives a step's value and its length. On llvmpipe the cell texture's texelFetch cost 3.1 ns
+// a sample against 5.0 for all the rest of it (Colin27, docs/llvmpipe.md).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -17,14 +22,18 @@
 namespace volfuse::render {
 
 struct OracleTexture {
-    gl::Texture texture;                 // R8UI, one texel a cell
-    glm::vec3 scale{1.0f}, offset{0.0f}; // cell coordinates = volume coordinates * scale + offset
+    gl::Texture texture;                 // R8UI, one texel a cell; or paired, RG
+    glm::vec3 scale{1.0f}, offset{0.0f}; // cell (or paired) coordinates = volume coordinates *
+                                         // scale + offset
+    bool paired = false;
+    // Paired: steps = floor(green * reach.x - reach.y), clamped to [1, longest].
+    glm::vec2 reach{0.0f};
     sampling::OracleField field;
     double ms = 0.0; // the time computing the oracle took
     // The depth oracle: world position = world_from_coords * (volume coordinates, 1), and
     // the world corners of the volume's box, whose nearest and farthest depth the ramp spans.
     bool depth = false;
-    int longest = 1; // 2^lmax base steps at the back
+    int longest = 1; // 2^lmax base steps (the depth oracle's at the back)
     glm::dmat4 world_from_coords{1.0};
     glm::dvec3 corners[8];
 
@@ -37,12 +46,18 @@ struct OracleTexture {
 OracleTexture make_oracle_texture(const SceneVolume& volume, const VolumeBricks& bricks,
                                   const RenderSettings& settings, int lmax);
 
-// "ORACLE 1" when `oracle` has a texture and the march `uses` it, "ORACLE 2" for the depth
-// oracle, else "ORACLE 0" (volumes.glsl's switch).
+// The same for whole volume `volume` of `atlas`, paired with its texels (minimum and data
+// oracles; the depth oracle has no field to pair). Throws GpuMemoryError naming `source`.
+OracleTexture make_paired_oracle_texture(const SceneVolume& volume, const VolumeAtlas& atlas,
+                                         std::size_t index, const RenderSettings& settings,
+                                         int lmax, const std::string& source);
+
+// "ORACLE 1" when `oracle` has a cell texture and the march `uses` it, "ORACLE 3" for a
+// paired one, "ORACLE 2" for the depth oracle, else "ORACLE 0" (volumes.glsl's switch).
 std::string oracle_define(const OracleTexture& oracle, bool uses = true);
 // Binds the texture to VF_UNIT_ORACLE and sets `program`'s u_oracle_scale and
-// u_oracle_offset, or for the depth oracle u_oracle_depth for `camera`; nothing when
-// `oracle` is not active.
+// u_oracle_offset (paired: and u_oracle_reach, u_oracle_longest), or for the depth oracle
+// u_oracle_depth for `camera`; nothing when `oracle` is not active.
 void bind_oracle(GLuint program, const OracleTexture& oracle, const Camera& camera);
 
 } // namespace volfuse::render

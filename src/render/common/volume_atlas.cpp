@@ -515,6 +515,70 @@ VolumeAtlas::VolumeAtlas(const Scene& scene, const ResidentScene& resident, cons
                 std::string("EARLY_TERMINATION ") + (scene.render.early_termination ? "1" : "0")};
 }
 
+VolumeAtlas::Paired VolumeAtlas::paired(std::size_t i, const std::vector<float>& second,
+                                        float range, const std::string& source) const {
+    const VolumeBricks& vb = volumes_[i];
+    assert(!vb.paged && slots_[i].size() == 1 && "VolumeAtlas::paired(): a whole volume only");
+    const glm::ivec3 dims = vb.layout.dims;
+    assert(second.size() == std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z));
+    const glm::ivec3 size = vb.layout.stored(), origin = slots_[i][0].origin;
+    const glm::ivec3 first = vb.layout.first_voxel(glm::ivec3(0));
+    const std::size_t count = std::size_t(size.x) * std::size_t(size.y) * std::size_t(size.z);
+    // The voxel nearest stored texel t (x fastest): the apron repeats the edge voxels.
+    auto voxel_of = [&](std::size_t t) {
+        const glm::ivec3 q(int(t % std::size_t(size.x)),
+                           int(t / std::size_t(size.x) % std::size_t(size.y)),
+                           int(t / (std::size_t(size.x) * std::size_t(size.y))));
+        const glm::ivec3 v = glm::clamp(first + q, glm::ivec3(0), dims - 1);
+        return (std::size_t(v.z) * std::size_t(dims.y) + std::size_t(v.y)) * std::size_t(dims.x) +
+               std::size_t(v.x);
+    };
+    const TexelFormat format = TexelFormat(formats_[i]);
+    const GLuint atlas = atlases_[std::size_t(vb.atlas)].id();
+    Paired p;
+    p.texture = gl::create_texture(GL_TEXTURE_3D);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // Red read back from the atlas (its texels exactly), green beside it, uploaded as RG.
+    auto pair = [&]<class T>(GLenum type, GLenum internal, auto green_of) {
+        std::vector<T> red(count), rg(2 * count);
+        glGetTextureSubImage(atlas, 0, origin.x, origin.y, origin.z, size.x, size.y, size.z, GL_RED,
+                             type, GLsizei(count * sizeof(T)), red.data());
+        for (std::size_t t = 0; t < count; ++t) {
+            rg[2 * t] = red[t];
+            rg[2 * t + 1] = green_of(second[voxel_of(t)] / range);
+        }
+        glTextureStorage3D(p.texture.id(), 1, internal, size.x, size.y, size.z);
+        gl::check_allocation({source, "render.oracle",
+                              "the paired copy of a volume and its oracle (" +
+                                  std::to_string(size.x) + "x" + std::to_string(size.y) + "x" +
+                                  std::to_string(size.z) + ")",
+                              std::uint64_t(rg.size() * sizeof(T)),
+                              "set render.oracle to none, or a render.brick_size that bricks "
+                              "the volume"});
+        glTextureSubImage3D(p.texture.id(), 0, 0, 0, 0, size.x, size.y, size.z, GL_RG, type,
+                            rg.data());
+    };
+    auto unorm = [](double steps) {
+        return [steps](float g) { return std::floor(std::clamp(double(g), 0.0, 1.0) * steps); };
+    };
+    if (format == TexelFormat::R8)
+        pair.operator()<std::uint8_t>(GL_UNSIGNED_BYTE, GL_RG8, unorm(255.0));
+    else if (format == TexelFormat::R16)
+        pair.operator()<std::uint16_t>(GL_UNSIGNED_SHORT, GL_RG16, unorm(65535.0));
+    else
+        pair.operator()<float>(GL_FLOAT, GL_RG32F, [](float g) { return g; });
+    for (GLenum filter : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
+        glTextureParameteri(p.texture.id(), filter, GL_LINEAR);
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        glTextureParameteri(p.texture.id(), wrap, GL_CLAMP_TO_EDGE);
+    // Atlas texel = volume coordinates / atlas scale; its paired texel = that - origin.
+    const glm::vec3 extent = 1.0f / glm::vec3(atlas_scale_[std::size_t(vb.atlas)]);
+    p.scale = extent / glm::vec3(size);
+    p.offset = -glm::vec3(origin) / glm::vec3(size);
+    return p;
+}
+
 void VolumeAtlas::upload_slot(std::size_t i, const Slot& slot, GLuint atlas, GLuint gradients,
                               const ResidentScene& resident) {
     const VolumeBricks& vb = volumes_[i];

@@ -87,6 +87,20 @@ public:
     // table. Returns the bricks uploaded.
     std::uint64_t follow_camera(ResidentScene& resident, const Camera& camera);
 
+    // Whole (unpaged) volume `volume`'s texels with a second channel beside each: a
+    // two-channel texture (RG of its atlas format) of its brick's stored extent, red exactly
+    // its atlas texels, green second[v] / range for the voxel v nearest each texel (second:
+    // one value per voxel, x fastest; rounded down to the format's steps, never up), filtered
+    // linearly, clamped to its edge; and the map to it from the volume's coordinates in the
+    // shaders: paired coordinates = volume coordinates * scale + offset. Throws GpuMemoryError
+    // naming `source` (the scene file) and render.oracle when it does not fit.
+    struct Paired {
+        gl::Texture texture;
+        glm::vec3 scale{1.0f}, offset{0.0f};
+    };
+    Paired paired(std::size_t volume, const std::vector<float>& second, float range,
+                  const std::string& source) const;
+
     const std::vector<VolumeBricks>& volumes() const { return volumes_; }
     std::int64_t bricks() const { return bricks_; } // uploaded
     std::size_t atlases() const { return atlases_.size(); }
