@@ -80,6 +80,9 @@ OracleTexture make_oracle_texture(const SceneVolume& sv, const VolumeBricks& bri
     return t;
 }
 
+namespace {
+
+// make_march_oracle's paired oracle of whole volume `index` of `atlas`.
 OracleTexture make_paired_oracle_texture(const SceneVolume& sv, const VolumeAtlas& atlas,
                                          std::size_t index, const RenderSettings& settings,
                                          int lmax, const std::string& source) {
@@ -103,6 +106,17 @@ OracleTexture make_paired_oracle_texture(const SceneVolume& sv, const VolumeAtla
         glm::vec2(range, float(sampling::reach_margin(1, spacing, settings.step) + 1.0 / 16.0));
     t.ms = ms_since(start);
     return t;
+}
+
+} // namespace
+
+OracleTexture make_march_oracle(const Scene& scene, const VolumeAtlas& atlas, int lmax) {
+    if (scene.render.oracle == OracleMode::None || scene.volumes.size() != 1)
+        return {};
+    if (scene.render.oracle != OracleMode::Depth && !atlas.volumes()[0].paged)
+        return make_paired_oracle_texture(scene.volumes[0], atlas, 0, scene.render, lmax,
+                                          scene.source);
+    return make_oracle_texture(scene.volumes[0], atlas.volumes()[0], scene.render, lmax);
 }
 
 std::string oracle_define(const OracleTexture& oracle, bool uses) {

@@ -46,11 +46,12 @@ struct OracleTexture {
 OracleTexture make_oracle_texture(const SceneVolume& volume, const VolumeBricks& bricks,
                                   const RenderSettings& settings, int lmax);
 
-// The same for whole volume `volume` of `atlas`, paired with its texels (minimum and data
-// oracles; the depth oracle has no field to pair). Throws GpuMemoryError naming `source`.
-OracleTexture make_paired_oracle_texture(const SceneVolume& volume, const VolumeAtlas& atlas,
-                                         std::size_t index, const RenderSettings& settings,
-                                         int lmax, const std::string& source);
+// The oracle of a raycaster's march of a scene's lone volume (volume 0 of `atlas`), as
+// render.oracle asks: paired with its texels (VolumeAtlas::paired) when the volume is whole
+// and the oracle minimum or data, else the cell texture or the depth oracle; none when
+// render.oracle is none or the scene has several volumes. Throws GpuMemoryError naming the
+// scene when the paired texture does not fit.
+OracleTexture make_march_oracle(const Scene& scene, const VolumeAtlas& atlas, int lmax);
 
 // "ORACLE 1" when `oracle` has a cell texture and the march `uses` it, "ORACLE 3" for a
 // paired one, "ORACLE 2" for the depth oracle, else "ORACLE 0" (volumes.glsl's switch).

@@ -137,10 +137,7 @@ void CellRaycastRenderer::set_scene(const Scene& scene, std::shared_ptr<SceneRes
     // As the raycaster: the oracle drives a lone volume's whole steps, and pre-integrated
     // segments take them when its transfer function asks, a table per length the oracle
     // may give.
-    oracle_ = {};
-    if (scene.render.oracle != OracleMode::None && scene.volumes.size() == 1)
-        oracle_ = make_oracle_texture(scene.volumes[0], cells_->volumes().volumes()[0],
-                                      scene.render, kOracleLmax);
+    oracle_ = make_march_oracle(scene, cells_->volumes(), kOracleLmax);
     preintegration_ = {};
     if (scene.volumes.size() == 1 && scene.volumes[0].preintegrated)
         preintegration_ = make_preintegration_texture(

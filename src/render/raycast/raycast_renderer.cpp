@@ -59,15 +59,7 @@ public:
         configured_.clear();
         // The oracle drives the march of a lone volume (the steps wholly inside its box); a
         // whole one is marched from its texels paired with the oracle, one fetch a step.
-        oracle_ = {};
-        if (scene.render.oracle != OracleMode::None && scene.volumes.size() == 1) {
-            const bool paired =
-                scene.render.oracle != OracleMode::Depth && !volumes.volumes()[0].paged;
-            oracle_ = paired ? make_paired_oracle_texture(scene.volumes[0], volumes, 0,
-                                                          scene.render, kOracleLmax, scene.source)
-                             : make_oracle_texture(scene.volumes[0], volumes.volumes()[0],
-                                                   scene.render, kOracleLmax);
-        }
+        oracle_ = make_march_oracle(scene, volumes, kOracleLmax);
         // Pre-integrated segments for a lone volume that asks for them, a table per length
         // the oracle may give.
         preintegration_ = {};
