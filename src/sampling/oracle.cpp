@@ -19,23 +19,21 @@ namespace {
 
 constexpr int kMaxCellsPerAxis = 256;
 
-int cell_edge(const glm::ivec3& dims, int asked) {
-    if (asked > 0)
-        return asked;
+} // namespace
+
+int default_oracle_cell(const glm::ivec3& dims) {
     int cell = 1;
     while ((std::max({dims.x, dims.y, dims.z}) + cell - 1) / cell > kMaxCellsPerAxis)
         cell *= 2;
     return cell;
 }
 
-} // namespace
-
 OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_index,
                            const std::function<double(double)>& opacity,
                            const OracleOptions& options, const Progress& progress) {
     assert(options.lmax >= 0 && options.lmax <= 7 && "compute_oracle(): lmax out of range");
     OracleField field;
-    field.cell = cell_edge(volume.dims, options.cell);
+    field.cell = options.cell > 0 ? options.cell : default_oracle_cell(volume.dims);
     field.cells = (volume.dims + field.cell - 1) / field.cell;
     const std::size_t count =
         std::size_t(field.cells.x) * std::size_t(field.cells.y) * std::size_t(field.cells.z);

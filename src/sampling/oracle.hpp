@@ -73,6 +73,10 @@ inline float reach_limit(int lmax) {
     return 2.0f * float(1 << lmax);
 }
 
+// Voxels per cell edge when OracleOptions::cell is 0: 1, doubled until at most 256 cells an
+// axis.
+int default_oracle_cell(const glm::ivec3& dims);
+
 // What a reader of OracleField::reach subtracts from its trilinear interpolation before
 // rounding down: half a cell's diagonal (`spacing`: one voxel's world extent per axis) in
 // base steps.

@@ -30,7 +30,7 @@ OracleTexture depth_oracle(const SceneVolume& sv, const VolumeBricks& bricks, in
 }
 
 // The field of the minimum or data oracle of `sv` (render.oracle) with steps up to 2^lmax,
-// with the reach field when asked (then at one cell a voxel).
+// with the reach field when asked.
 sampling::OracleField compute_field(const SceneVolume& sv, const RenderSettings& settings, int lmax,
                                     bool reach) {
     sampling::OracleOptions options;
@@ -40,8 +40,6 @@ sampling::OracleField compute_field(const SceneVolume& sv, const RenderSettings&
     options.base_step = settings.step;
     options.threshold = settings.oracle_threshold;
     options.reach = reach;
-    if (reach)
-        options.cell = 1; // the paired texture's texels are the voxels
     const double step = settings.step;
     auto opacity = [&](double value) {
         return 1.0 - std::exp(-sv.tf.sample(sv.normalize(value)).w * step);
@@ -90,6 +88,7 @@ OracleTexture make_paired_oracle_texture(const SceneVolume& sv, const VolumeAtla
     const auto start = std::chrono::steady_clock::now();
     OracleTexture t;
     t.field = compute_field(sv, settings, lmax, true);
+    assert(t.field.cell == 1 && "make_paired_oracle_texture(): the paired texels are the voxels");
     t.longest = 1 << lmax;
     const float range = sampling::reach_limit(lmax);
     VolumeAtlas::Paired paired = atlas.paired(index, t.field.reach, range, source);
@@ -113,7 +112,12 @@ OracleTexture make_paired_oracle_texture(const SceneVolume& sv, const VolumeAtla
 OracleTexture make_march_oracle(const Scene& scene, const VolumeAtlas& atlas, int lmax) {
     if (scene.render.oracle == OracleMode::None || scene.volumes.size() != 1)
         return {};
-    if (scene.render.oracle != OracleMode::Depth && !atlas.volumes()[0].paged)
+    // Paired only where the oracle's cells are the voxels anyway: for a larger volume the
+    // paired texture would make the oracle 8x the work (Colin27's brain at 0.5 mm took 5.7 s
+    // instead of 0.5) and, on llvmpipe, double the bytes of the fetches that already miss
+    // the caches (68 against 53 ms there; bench/README.md, "Oracle").
+    if (scene.render.oracle != OracleMode::Depth && !atlas.volumes()[0].paged &&
+        sampling::default_oracle_cell(scene.volumes[0].volume->dims) == 1)
         return make_paired_oracle_texture(scene.volumes[0], atlas, 0, scene.render, lmax,
                                           scene.source);
     return make_oracle_texture(scene.volumes[0], atlas.volumes()[0], scene.render, lmax);

@@ -47,8 +47,9 @@ OracleTexture make_oracle_texture(const SceneVolume& volume, const VolumeBricks&
                                   const RenderSettings& settings, int lmax);
 
 // The oracle of a raycaster's march of a scene's lone volume (volume 0 of `atlas`), as
-// render.oracle asks: paired with its texels (VolumeAtlas::paired) when the volume is whole
-// and the oracle minimum or data, else the cell texture or the depth oracle; none when
+// render.oracle asks: paired with its texels (VolumeAtlas::paired) when the volume is whole,
+// at most 256 voxels an axis (the oracle's cells its voxels) and the oracle minimum or data,
+// else the cell texture or the depth oracle; none when
 // render.oracle is none or the scene has several volumes. Throws GpuMemoryError naming the
 // scene when the paired texture does not fit.
 OracleTexture make_march_oracle(const Scene& scene, const VolumeAtlas& atlas, int lmax);
