@@ -12,12 +12,12 @@
 //
 // With ORACLE 1 (the raycasters' lone volume under render.oracle) volume_march_steps takes
 // the steps the sampling-distance oracle allows (sampling/oracle.hpp), u_oracle, each one
-// sample at its centre standing for its whole length; with ORACLE 3 (the raycaster's whole
-// lone volume) from the paired texture, whose one fetch gives both a step's value and its
-// length, and the sample at the step's start (ORACLE 2: the depth oracle). With PREINTEGRATED 1 (the lone volume's
-// transfer_function.preintegrated) each step is instead the pre-integrated segment between
-// the values at its two ends (u_preint: PREINT_LAYERS tables, one per length, PREINT_SIZE
-// entries a side), one new fetch a step. The adaptive renderer (adaptive/adaptive.comp) uses
+// sample at its centre standing for its whole length; with ORACLE 3 (a whole lone volume of
+// at most 256 voxels an axis) from the paired texture, whose one fetch gives both a step's
+// value and its length, the sample at the step's start; ORACLE 2 is the depth oracle. With
+// PREINTEGRATED 1 (the lone volume's transfer_function.preintegrated) each step is instead
+// the pre-integrated segment between the values at its two ends (u_preint: PREINT_LAYERS
+// tables, one per length, PREINT_SIZE entries a side), one new fetch a step. The adaptive renderer (adaptive/adaptive.comp) uses
 // the oracle's and the tables' functions for its own walk, the cell slicer
 // (slice/cell_slice.frag) preintegrated_shaded for each slab.
 //
