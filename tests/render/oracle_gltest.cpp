@@ -10,7 +10,10 @@
 // keep: it steps only where the opacity is constant, where one sample stands exactly for
 // the whole step.
 #include <cmath>
+#include <cstdint>
 #include <gtest/gtest.h>
+#include <memory>
+#include <vector>
 
 #include <volfuse/volume.hpp>
 
@@ -43,11 +46,35 @@ TEST_P(Oracle, DataStepsThroughThePlateauAndMatchesTheReference) {
     const Frame reference = render("reference", scene);
     std::cout << "[oracle] bricks " << GetParam() << ": " << data.stats.samples << " samples of "
               << none.stats.samples << ", oracle " << data.stats.oracle_ms << " ms\n";
-    EXPECT_LT(data.stats.samples, none.stats.samples * 85 / 100); // measured: 55 %
+    EXPECT_LT(data.stats.samples, none.stats.samples * 85 / 100); // measured: 62 %, 59 % bricked
     EXPECT_GT(data.stats.oracle_ms, 0.0);
     const std::string label = "oracle-data-" + std::to_string(GetParam());
     EXPECT_TRUE(images_match(label + "-none", none.image, reference.image, kReference));
     EXPECT_TRUE(images_match(label, data.image, reference.image, kReference));
+}
+
+// The paired march of integer data: the plateau as uint8 (in a 16-bit texture on llvmpipe,
+// RG16 paired; the float plateau above pairs as RG32F), whole, so the march reads its texels
+// and the oracle's reach field in one fetch.
+TEST(Oracle, PairedMarchOfIntegerDataMatchesTheReference) {
+    Scene scene = plateau_scene(0);
+    SceneVolume& sv = scene.volumes[0];
+    auto bytes = std::make_shared<Volume>(*sv.volume);
+    std::vector<std::uint8_t> raw;
+    sv.volume->values.visit([&](auto voxels) {
+        for (const auto x : voxels)
+            raw.push_back(std::uint8_t(std::lround(double(x) * 255.0)));
+    });
+    bytes->values = VoxelData::owned(std::move(raw));
+    bytes->compute_range();
+    sv.volume = bytes;
+    sv.window_hi = 255.0;
+    const Frame none = render("raycast", scene);
+    scene.render.oracle = OracleMode::Data;
+    const Frame data = render("raycast", scene);
+    const Frame reference = render("reference", scene);
+    EXPECT_LT(data.stats.samples, none.stats.samples * 85 / 100);
+    EXPECT_TRUE(images_match("oracle-paired-uint8", data.image, reference.image, kReference));
 }
 
 TEST_P(Oracle, PreintegratedSegmentsMatchTheReference) {
