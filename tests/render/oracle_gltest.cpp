@@ -56,7 +56,7 @@ TEST_P(Oracle, DataStepsThroughThePlateauAndMatchesTheReference) {
 // The paired march of integer data: the plateau as uint8 (in a 16-bit texture on llvmpipe,
 // RG16 paired; the float plateau above pairs as RG32F), whole, so the march reads its texels
 // and the oracle's reach field in one fetch.
-TEST(Oracle, PairedMarchOfIntegerDataMatchesTheReference) {
+TEST(PairedOracle, MarchOfIntegerDataMatchesTheReference) {
     Scene scene = plateau_scene(0);
     SceneVolume& sv = scene.volumes[0];
     auto bytes = std::make_shared<Volume>(*sv.volume);

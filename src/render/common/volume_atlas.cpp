@@ -524,15 +524,6 @@ VolumeAtlas::Paired VolumeAtlas::paired(std::size_t i, const std::vector<float>&
     const glm::ivec3 size = vb.layout.stored(), origin = slots_[i][0].origin;
     const glm::ivec3 first = vb.layout.first_voxel(glm::ivec3(0));
     const std::size_t count = std::size_t(size.x) * std::size_t(size.y) * std::size_t(size.z);
-    // The voxel nearest stored texel t (x fastest): the apron repeats the edge voxels.
-    auto voxel_of = [&](std::size_t t) {
-        const glm::ivec3 q(int(t % std::size_t(size.x)),
-                           int(t / std::size_t(size.x) % std::size_t(size.y)),
-                           int(t / (std::size_t(size.x) * std::size_t(size.y))));
-        const glm::ivec3 v = glm::clamp(first + q, glm::ivec3(0), dims - 1);
-        return (std::size_t(v.z) * std::size_t(dims.y) + std::size_t(v.y)) * std::size_t(dims.x) +
-               std::size_t(v.x);
-    };
     const TexelFormat format = TexelFormat(formats_[i]);
     const GLuint atlas = atlases_[std::size_t(vb.atlas)].id();
     Paired p;
@@ -544,10 +535,20 @@ VolumeAtlas::Paired VolumeAtlas::paired(std::size_t i, const std::vector<float>&
         std::vector<T> red(count), rg(2 * count);
         glGetTextureSubImage(atlas, 0, origin.x, origin.y, origin.z, size.x, size.y, size.z, GL_RED,
                              type, GLsizei(count * sizeof(T)), red.data());
-        for (std::size_t t = 0; t < count; ++t) {
-            rg[2 * t] = red[t];
-            rg[2 * t + 1] = green_of(second[voxel_of(t)] / range);
-        }
+        // Each stored texel beside the voxel nearest it: the apron repeats the edge voxels.
+        std::size_t t = 0;
+        for (int z = 0; z < size.z; ++z)
+            for (int y = 0; y < size.y; ++y)
+                for (int x = 0; x < size.x; ++x, ++t) {
+                    const glm::ivec3 v =
+                        glm::clamp(first + glm::ivec3(x, y, z), glm::ivec3(0), dims - 1);
+                    const std::size_t voxel =
+                        (std::size_t(v.z) * std::size_t(dims.y) + std::size_t(v.y)) *
+                            std::size_t(dims.x) +
+                        std::size_t(v.x);
+                    rg[2 * t] = red[t];
+                    rg[2 * t + 1] = green_of(second[voxel] / range);
+                }
         glTextureStorage3D(p.texture.id(), 1, internal, size.x, size.y, size.z);
         gl::check_allocation({source, "render.oracle",
                               "the paired copy of a volume and its oracle (" +
