@@ -19,6 +19,13 @@ namespace {
 
 constexpr int kMaxCellsPerAxis = 256;
 
+// One voxel's world extent per index axis: the lengths of world_from_index's columns.
+glm::dvec3 axis_lengths(const glm::dmat4& world_from_index) {
+    return {glm::length(glm::dvec3(world_from_index[0])),
+            glm::length(glm::dvec3(world_from_index[1])),
+            glm::length(glm::dvec3(world_from_index[2]))};
+}
+
 } // namespace
 
 int default_oracle_cell(const glm::ivec3& dims) {
@@ -199,9 +206,7 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
     // half the diagonal of the span of its cell's voxel centres, cell - 1 voxels, of its
     // cell's centre: from anywhere in a cell to the nearest feature voxel is at least the
     // cells' distance less (cell - 1/2) voxel diagonals.
-    const glm::dvec3 spacing(glm::length(glm::dvec3(world_from_index[0])),
-                             glm::length(glm::dvec3(world_from_index[1])),
-                             glm::length(glm::dvec3(world_from_index[2])));
+    const glm::dvec3 spacing = axis_lengths(world_from_index);
     const glm::dvec3 cell_size = spacing * double(field.cell);
     const double diagonal = (double(field.cell) - 0.5) * glm::length(spacing);
     field.steps.assign(count, 1);
@@ -242,8 +247,8 @@ OracleField compute_oracle(const Volume& volume, const glm::dmat4& world_from_in
     return field;
 }
 
-double reach_margin(int cell, const glm::dvec3& spacing, double base_step) {
-    return 0.5 * double(cell) * glm::length(spacing) / base_step;
+double reach_margin(int cell, const glm::dmat4& world_from_index, double base_step) {
+    return 0.5 * double(cell) * glm::length(axis_lengths(world_from_index)) / base_step;
 }
 
 } // namespace volfuse::sampling

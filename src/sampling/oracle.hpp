@@ -78,9 +78,9 @@ inline float reach_limit(int lmax) {
 int default_oracle_cell(const glm::ivec3& dims);
 
 // What a reader of OracleField::reach subtracts from its trilinear interpolation before
-// rounding down: half a cell's diagonal (`spacing`: one voxel's world extent per axis) in
-// base steps.
-double reach_margin(int cell, const glm::dvec3& spacing, double base_step);
+// rounding down: half a cell's diagonal (voxels spaced as world_from_index, compute_oracle's)
+// in base steps.
+double reach_margin(int cell, const glm::dmat4& world_from_index, double base_step);
 
 // The oracle of `volume` (index i spacing from world_from_index) for classified opacity
 // opacity(raw value) in [0, 1], which is called from every hardware thread (it must be

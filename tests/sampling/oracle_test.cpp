@@ -279,7 +279,8 @@ TEST(Oracle, InterpolatedReachNeverStepsPastAFeatureOnRandomVolumes) {
         const OracleField f = random_case_oracle(rc);
         const OracleOptions& o = rc.options;
         ASSERT_EQ(f.reach.size(), f.steps.size());
-        const double margin = reach_margin(f.cell, rc.spacing, o.base_step);
+        const double margin =
+            reach_margin(f.cell, glm::scale(glm::dmat4(1.0), rc.spacing), o.base_step);
         auto reach_at = [&](glm::ivec3 c) {
             c = glm::clamp(c, glm::ivec3(0), f.cells - 1);
             return double(f.reach[std::size_t((c.z * f.cells.y + c.y) * f.cells.x + c.x)]);

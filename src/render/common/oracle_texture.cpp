@@ -98,11 +98,8 @@ OracleTexture make_paired_oracle_texture(const SceneVolume& sv, const VolumeAtla
     t.paired = true;
     // Beyond the interpolation's margin, 1/16 base step for the filter's rounding: 8-bit
     // weights (GPUs) move the point it interpolates at by at most 1/512 voxel an axis.
-    const glm::dvec3 spacing(glm::length(glm::dvec3(sv.world_from_index()[0])),
-                             glm::length(glm::dvec3(sv.world_from_index()[1])),
-                             glm::length(glm::dvec3(sv.world_from_index()[2])));
-    t.reach =
-        glm::vec2(range, float(sampling::reach_margin(1, spacing, settings.step) + 1.0 / 16.0));
+    t.reach = glm::vec2(
+        range, float(sampling::reach_margin(1, sv.world_from_index(), settings.step) + 1.0 / 16.0));
     t.ms = ms_since(start);
     return t;
 }
